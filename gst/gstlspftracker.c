@@ -125,6 +125,7 @@ enum
   PROP_LIKELIHOOD_LAMBDA,
   PROP_LOST_THRESHOLD,
   PROP_REACQUIRE_THRESHOLD,
+  PROP_LOST_SPREAD,
   PROP_MODEL_UPDATE,
   PROP_ESTIMATE,
   PROP_POST_MESSAGES,
@@ -914,6 +915,9 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     case PROP_REACQUIRE_THRESHOLD:
       cfg.reacquire_threshold = g_value_get_double (value);
       break;
+    case PROP_LOST_SPREAD:
+      cfg.lost_spread = g_value_get_double (value);
+      break;
     case PROP_MODEL_UPDATE:
       cfg.model_update = g_value_get_double (value);
       break;
@@ -1100,6 +1104,9 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
       break;
     case PROP_REACQUIRE_THRESHOLD:
       g_value_set_double (value, cfg->reacquire_threshold);
+      break;
+    case PROP_LOST_SPREAD:
+      g_value_set_double (value, cfg->lost_spread);
       break;
     case PROP_MODEL_UPDATE:
       g_value_set_double (value, cfg->model_update);
@@ -1474,12 +1481,26 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:reacquire-threshold:
    *
    * Confidence at or above which a lost target is found again (values
-   * below lost-threshold act as it).
+   * below lost-threshold act as it).  The candidate must also stand out
+   * that much from the boxes around it.
    */
   install_double (gobject_class, PROP_REACQUIRE_THRESHOLD,
       "reacquire-threshold", "Reacquire threshold",
       "Confidence at which a lost target is found again", 0.0, 1.0,
       d.reacquire_threshold);
+  /**
+   * GstLspfTracker:lost-spread:
+   *
+   * Weighted spread of the particles, in target sizes, at which the
+   * confidence falls to 0.5: a target in view gathers the weights within
+   * a fraction of its size, while background that matches about as well
+   * everywhere (a grey car's road) leaves them spread out.  0 judges by
+   * the match score alone.
+   */
+  install_double (gobject_class, PROP_LOST_SPREAD, "lost-spread",
+      "Lost spread", "Spread of the particle weights, in target sizes, at "
+      "which the confidence is 0.5 (0: score only)", 0.0, 100.0,
+      d.lost_spread);
   /**
    * GstLspfTracker:model-update:
    *

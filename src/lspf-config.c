@@ -22,13 +22,14 @@ lspf_config_init (LspfConfig * cfg)
   cfg->ls_max_iter = 10;
   cfg->lambda = 20.0;
   cfg->lost_threshold = 0.5;
-  cfg->reacquire_threshold = 0.6;
+  cfg->reacquire_threshold = 0.65;
   cfg->grid_cols = 2;
   cfg->grid_rows = 2;
   cfg->grad_weight = 0.5;
   cfg->grad_bins = 8;
   cfg->grad_min = 16;
   cfg->model_update = 0.0;
+  cfg->lost_spread = 0.7;
   cfg->seed = 0;
 }
 
@@ -79,6 +80,8 @@ lspf_config_validate (const LspfConfig * cfg, const char **why)
     w = "edge feature out of range";
   else if (!IN_RANGE (cfg->model_update, 0.0, 1.0))
     w = "model update rate out of range";
+  else if (!IN_RANGE (cfg->lost_spread, 0.0, 100.0))
+    w = "lost spread out of range";
 
   if (why)
     *why = w;

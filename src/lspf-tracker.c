@@ -37,6 +37,7 @@ struct _LspfTracker
   double vx, vy;                /* last displacement of the estimate */
   double lx, ly, ls;            /* the estimate when last tracking */
   int need_global;              /* spread particles over the next frame */
+  double spread;                /* last frame's, in target sizes */
   int need_remodel;             /* model the target again (binning changed) */
 
   /* Buffers, sized for n_cap particles of n_bins bins, and a map of
@@ -445,6 +446,40 @@ confidence (const LspfTracker * t, double score)
   return clampd ((score - t->bg_score) / span, 0.0, 1.0);
 }
 
+/* The weighted spread of the particle centres around their weighted
+ * mean, in sizes of @box (the best one).  The floor of two steps of the
+ * random walk keeps a target of a few pixels from reading as spread out
+ * by the walk alone. */
+static double
+particle_spread (const LspfTracker * t, const LspfRect * box)
+{
+  double mx = 0.0, my = 0.0, var = 0.0, size;
+  int i, n = t->cfg.n_particles;
+
+  for (i = 0; i < n; i++) {
+    mx += t->weights[i] * t->parts[i].x;
+    my += t->weights[i] * t->parts[i].y;
+  }
+  for (i = 0; i < n; i++) {
+    double dx = t->parts[i].x - mx, dy = t->parts[i].y - my;
+    var += t->weights[i] * (dx * dx + dy * dy);
+  }
+  size = sqrt ((double) box->width * box->height);
+  if (size < 2.0 * t->cfg.sigma_pos)
+    size = 2.0 * t->cfg.sigma_pos;
+  return size > 0.0 ? sqrt (var) / size : 0.0;
+}
+
+/* Confidence of a spread: 1 up to half the limit, 0.5 at the limit, 0 at
+ * one and a half. */
+static double
+spread_confidence (const LspfTracker * t, double spread)
+{
+  if (t->cfg.lost_spread <= 0.0)
+    return 1.0;
+  return clampd (1.5 - spread / t->cfg.lost_spread, 0.0, 1.0);
+}
+
 /* Models the target as the cell histograms of @box (inside the frame). */
 static int
 model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
@@ -533,6 +568,7 @@ fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
   res->scale = t->es;
   res->score = score;
   res->confidence = clampd (conf, 0.0, 1.0);
+  res->spread = t->spread;
   res->iterations = iters;
   res->evaluations = t->evals;
   res->global = global;
@@ -654,6 +690,7 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
   t->vx = t->vy = 0.0;
   t->need_global = 0;
   t->need_remodel = 0;
+  t->spread = 0.0;
   t->state = LSPF_STATE_TRACKING;
   /* The same seed gives the same run from each new target. */
   lspf_rng_seed (&t->rng, t->cfg.seed);
@@ -921,13 +958,33 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
     score = best_score;
   }
   conf = confidence (t, score);
+  /* A target in view gathers the weights within a fraction of its size;
+   * background that matches about as well everywhere leaves them spread
+   * out, however well it scores.  A global search's spread says where the
+   * particles were thrown, not where the target is. */
+  t->spread = global ? 0.0 : particle_spread (t, &best_box);
+  if (!global) {
+    double sc = spread_confidence (t, t->spread);
+    if (sc < conf)
+      conf = sc;
+  }
 
   /* The state machine: lost below lost_threshold; found again, while
    * searching, at reacquire_threshold (hysteresis against flicker). */
   if (t->state == LSPF_STATE_LOST) {
     double th = c->reacquire_threshold > c->lost_threshold ?
         c->reacquire_threshold : c->lost_threshold;
-    if (conf >= th)
+    int found = conf >= th;
+    if (found && global) {
+      /* A candidate must also stand out from its surroundings now, as
+       * the target did when selected: background that matches about as
+       * well everywhere does not. */
+      double bg = background_score (t, &best_box), span = 1.0 - bg;
+      if (span < LSPF_MIN_SPAN)
+        span = LSPF_MIN_SPAN;
+      found = (score - bg) / span >= th;
+    }
+    if (found)
       t->state = LSPF_STATE_TRACKING;
   } else if (conf < c->lost_threshold) {
     t->state = LSPF_STATE_LOST;

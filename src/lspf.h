@@ -82,7 +82,9 @@ typedef enum
  * @lambda: particle weight = exp (-lambda * (1 - score)) (default 20)
  * @lost_threshold: confidence below which the target is lost (default 0.5)
  * @reacquire_threshold: confidence at or above which a lost target is
- *   found again (default 0.6; values below lost_threshold act as it)
+ *   found again (default 0.65; values below lost_threshold act as it);
+ *   the candidate must also stand out that much from the 8 boxes around
+ *   it, so that background matching as well everywhere is not taken
  * @grid_cols, @grid_rows: the box is split into this grid of cells
  *   (1..8 each, default 2 x 2; 1 x 1 is the paper), each with its own
  *   histogram; the score is the mean of the cells' scores, so the layout
@@ -94,6 +96,11 @@ typedef enum
  *   a pixel counts as flat
  * @model_update: rate (0..1) at which the target's histogram follows the
  *   tracked box while tracking confidently; 0 keeps the first model
+ * @lost_spread: the weighted spread of the particle centres, in target
+ *   sizes, at which the confidence falls to 0.5 (0..100, default 0.7;
+ *   0 leaves the spread out).  A target in view gathers the weights
+ *   within a fraction of its size; background that matches about as well
+ *   everywhere leaves them spread out
  * @seed: random seed: equal frames and seed give equal boxes
  */
 typedef struct
@@ -120,6 +127,7 @@ typedef struct
   int grad_bins;
   int grad_min;
   double model_update;
+  double lost_spread;
   uint64_t seed;
 } LspfConfig;
 
@@ -140,6 +148,8 @@ int lspf_config_validate (const LspfConfig * cfg, const char **why);
  * @scale: its scale relative to the target's size
  * @score: match score of the refined best particle, in [0,1]
  * @confidence: in [0,1]; the target is lost below lost_threshold
+ * @spread: weighted spread of the particle centres in target sizes (0 on
+ *   frames searched globally)
  * @iterations: local search moves made this frame
  * @evaluations: box histograms compared this frame
  * @global: the particles were spread over the whole frame this frame
@@ -153,6 +163,7 @@ typedef struct
   double scale;
   double score;
   double confidence;
+  double spread;
   int iterations;
   int evaluations;
   int global;

@@ -8,7 +8,8 @@
  *   lspf-core-eval [key=value ...] SEQUENCE_DIR ...
  *   keys: particles measure(0-3) resampling(0-3) estimate(0-1) sigma
  *         velocity sigma_scale ls(0/1) step iters lambda lost reacquire
- *         update seed hbins sbins vbins smin vmin gx gy gw gbins gmin frames
+ *         update seed hbins sbins vbins smin vmin gx gy gw gbins gmin
+ *         lostspread frames verbose
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -138,6 +139,7 @@ main (int argc, char **argv)
   std::vector < std::string > dirs;
   double sum_auc = 0, sum_p20 = 0;
   long absent = 0, absent_lost = 0, present = 0, present_lost = 0;
+  long on = 0, on_lost = 0, off = 0, off_tracking = 0;
 
   lspf_config_init (&cfg);
   for (int i = 1; i < argc; i++) {
@@ -173,6 +175,7 @@ main (int argc, char **argv)
     else if (k == "gbins") cfg.grad_bins = (int) v;
     else if (k == "gmin") cfg.grad_min = (int) v;
     else if (k == "gy") cfg.grid_rows = (int) v;
+    else if (k == "lostspread") cfg.lost_spread = v;
     else if (k == "frames") max_frames = (int) v;
     else if (k == "verbose") verbose = (int) v;
     else {
@@ -186,8 +189,8 @@ main (int argc, char **argv)
     return 2;
   }
 
-  printf ("%-12s %6s %6s %6s %8s %8s %7s\n", "sequence", "frames", "AUC",
-      "P@20", "absLost", "presLost", "ms/f");
+  printf ("%-12s %6s %6s %6s %8s %8s %7s %7s %7s\n", "sequence", "frames",
+      "AUC", "P@20", "absLost", "presLost", "ms/f", "onLost", "offTrk");
   for (const std::string & d:dirs) {
     std::vector < cv::Mat > frames;
     std::vector < Box > gt;
@@ -198,7 +201,8 @@ main (int argc, char **argv)
     size_t n = std::min (frames.size (), gt.size ());
     LspfTracker *t = lspf_tracker_new (&cfg, NULL);
     std::vector < double >ious;
-    long hits20 = 0, a = 0, al = 0, p = 0, pl = 0;
+    long hits20 = 0, a = 0, al = 0, p = 0, pl = 0, sn = 0, snl = 0, sf = 0,
+        sft = 0;
     double ms = 0;
     for (size_t i = 0; i < n; i++) {
       const cv::Mat & m = frames[i];
@@ -222,10 +226,34 @@ main (int argc, char **argv)
       ms += std::chrono::duration < double, std::milli >
           (std::chrono::steady_clock::now () - t0).count ();
       bool lost = r.state != LSPF_STATE_TRACKING;
+      if (verbose) {
+        /* How concentrated the weights are: a flat likelihood (nothing
+         * like the target) spreads them. */
+        int np;
+        const LspfParticle *ps = lspf_tracker_get_particles (t, &np);
+        double mx = 0, my = 0, vv = 0, w2 = 0, ux = 0, uy = 0, uv = 0;
+        for (int k = 0; k < np; k++) {
+          ux += ps[k].x / np;
+          uy += ps[k].y / np;
+          mx += ps[k].weight * ps[k].x;
+          my += ps[k].weight * ps[k].y;
+          w2 += (double) ps[k].weight * ps[k].weight;
+        }
+        for (int k = 0; k < np; k++)
+          uv += ((ps[k].x - ux) * (ps[k].x - ux) +
+              (ps[k].y - uy) * (ps[k].y - uy)) / np;
+        for (int k = 0; k < np; k++)
+          vv += ps[k].weight * ((ps[k].x - mx) * (ps[k].x - mx) +
+              (ps[k].y - my) * (ps[k].y - my));
+        fprintf (stderr, "%zu: spread %.3f ess %.1f flat %.3f\n", i,
+            std::sqrt (vv) / std::sqrt ((double) r.box.width * r.box.height),
+            w2 > 0 ? 1.0 / w2 : 0.0, uv > 0 ? std::sqrt (vv / uv) : 0.0);
+      }
       if (!gt[i].present) {
         if (verbose)
-          fprintf (stderr, "%zu: absent score %.3f state %d\n", i, r.score,
-              r.state);
+          fprintf (stderr, "%zu: box %d,%d %dx%d absent score %.3f conf %.3f"
+              " state %d\n", i, r.box.x, r.box.y, r.box.width, r.box.height,
+              r.score, r.confidence, r.state);
         a++;
         al += lost;
         continue;
@@ -235,10 +263,22 @@ main (int argc, char **argv)
       double ov = iou (r.box, gt[i]);
       if (verbose)
         fprintf (stderr, "%zu: box %d,%d %dx%d gt %.0f,%.0f %.0fx%.0f iou %.2f"
-            " score %.3f state %d iters %d global %d\n", i, r.box.x, r.box.y,
-            r.box.width, r.box.height, gt[i].x, gt[i].y, gt[i].w, gt[i].h, ov,
-            r.score, r.state, r.iterations, r.global);
+            " score %.3f conf %.3f state %d iters %d global %d\n", i, r.box.x,
+            r.box.y, r.box.width, r.box.height, gt[i].x, gt[i].y, gt[i].w,
+            gt[i].h, ov, r.score, r.confidence, r.state, r.iterations,
+            r.global);
       ious.push_back (ov);
+      /* On the target: the box's centre inside the true box; off: no
+       * overlap at all. */
+      double bcx = r.box.x + r.box.width / 2.0, bcy = r.box.y + r.box.height / 2.0;
+      if (bcx >= gt[i].x && bcx <= gt[i].x + gt[i].w && bcy >= gt[i].y
+          && bcy <= gt[i].y + gt[i].h) {
+        sn++;
+        snl += lost;
+      } else if (ov <= 0.0) {
+        sf++;
+        sft += !lost;
+      }
       double dx = r.box.x + r.box.width / 2.0 - (gt[i].x + gt[i].w / 2);
       double dy = r.box.y + r.box.height / 2.0 - (gt[i].y + gt[i].h / 2);
       hits20 += std::hypot (dx, dy) <= 20.0;
@@ -254,10 +294,11 @@ main (int argc, char **argv)
     }
     auc /= 21;
     double p20 = p ? (double) hits20 / p : 0;
-    printf ("%-12s %6zu %6.3f %6.3f %8s %8.3f %7.3f\n",
+    printf ("%-12s %6zu %6.3f %6.3f %8s %8.3f %7.3f %7.3f %7.3f\n",
         d.substr (d.find_last_of ('/') + 1).c_str (), n, auc, p20,
         a ? std::to_string ((double) al / a).substr (0, 5).c_str () : "-",
-        p ? (double) pl / p : 0.0, ms / (n > 1 ? n - 1 : 1));
+        p ? (double) pl / p : 0.0, ms / (n > 1 ? n - 1 : 1),
+        sn ? (double) snl / sn : 0.0, sf ? (double) sft / sf : 0.0);
     fflush (stdout);
     sum_auc += auc;
     sum_p20 += p20;
@@ -265,11 +306,16 @@ main (int argc, char **argv)
     absent_lost += al;
     present += p;
     present_lost += pl;
+    on += sn;
+    on_lost += snl;
+    off += sf;
+    off_tracking += sft;
   }
   if (!dirs.empty ())
-    printf ("%-12s %6s %6.3f %6.3f %8.3f %8.3f\n", "MEAN", "",
+    printf ("%-12s %6s %6.3f %6.3f %8.3f %8.3f %7s %7.3f %7.3f\n", "MEAN", "",
         sum_auc / dirs.size (), sum_p20 / dirs.size (),
         absent ? (double) absent_lost / absent : 0.0,
-        present ? (double) present_lost / present : 0.0);
+        present ? (double) present_lost / present : 0.0, "",
+        on ? (double) on_lost / on : 0.0, off ? (double) off_tracking / off : 0.0);
   return 0;
 }

@@ -298,6 +298,9 @@ test_config (void)
   BAD (binning.h_bins, 1000);
   BAD (scale_min, 0.0);
   BAD (model_update, NAN);
+  BAD (lost_spread, -0.1);
+  BAD (lost_spread, NAN);
+  BAD (lost_spread, 101.0);
   CHECK (lspf_config_validate (NULL, &why) == LSPF_ERROR_INVALID, "NULL");
   CHECK (lspf_tracker_new (NULL, NULL) == NULL, "tracker from NULL config");
   CHECK (strcmp (lspf_error_string (LSPF_ERROR_EMPTY_BOX), "unknown error"),

@@ -2,7 +2,8 @@
  *
  * A textured red-orange-yellow target moves over a blue-green mosaic:
  * the tracker must stay on it, report it lost when it leaves the frame,
- * find it again when it returns, and repeat itself exactly for a seed.
+ * find it again when it returns, tell it from a wall of its colour, and
+ * repeat itself exactly for a seed.
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -236,6 +237,80 @@ test_lost_and_found (void)
   lspf_tracker_free (t);
 }
 
+/* Fills the frame with noisy orange, or draws a @tw x @th patch of it. */
+static void
+orange (uint8_t * rgb, int x0, int y0, int tw, int th)
+{
+  uint32_t s = 77;
+  int x, y;
+  for (y = y0; y < y0 + th; y++)
+    for (x = x0; x < x0 + tw; x++) {
+      uint8_t *p = rgb + ((size_t) y * W + x) * 3;
+      p[0] = (uint8_t) (230 + synth_rand (&s) % 21);
+      p[1] = (uint8_t) (130 + synth_rand (&s) % 21);
+      p[2] = (uint8_t) (10 + synth_rand (&s) % 21);
+    }
+}
+
+/* A plain orange target, then frames that are orange all over (a wall of
+ * its colour in front of the camera): every box matches as well, so the
+ * weights spread out and the target is lost, though the score stays
+ * high; the search does not take the wall for it; it is found again when
+ * it is back.  Without the spread the tracker stays on the wall. */
+static void
+test_look_alike (void)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  LspfRect init = { 140, 100, TW, TH };
+  int limit;
+
+  for (limit = 0; limit < 2; limit++) {
+    LspfConfig c;
+    LspfTracker *t;
+    LspfResult r;
+    int i, wall = 0, lost = 0, first_lost = -1, found_at = -1;
+
+    lspf_config_init (&c);
+    if (!limit)
+      c.lost_spread = 0.0;
+    t = lspf_tracker_new (&c, NULL);
+    memcpy (rgb, bg, sizeof (bg));
+    orange (rgb, init.x, init.y, TW, TH);
+    lspf_tracker_set_target (t, &f, &init, NULL);
+    for (i = 1; i < 120; i++) {
+      memcpy (rgb, bg, sizeof (bg));
+      if (i >= 20 && i < 80)
+        orange (rgb, 0, 0, W, H);
+      else
+        orange (rgb, init.x, init.y, TW, TH);
+      lspf_tracker_update (t, &f, &r);
+      if (i >= 20 && i < 80) {
+        wall++;
+        lost += r.state == LSPF_STATE_LOST;
+        if (r.state == LSPF_STATE_LOST && first_lost < 0)
+          first_lost = i;
+        if (first_lost >= 0)
+          CHECK (r.state == LSPF_STATE_LOST, "frame %d: the wall was taken"
+              " for the target (confidence %.2f)", i, r.confidence);
+      } else if (i >= 80 && found_at < 0 && r.state == LSPF_STATE_TRACKING
+          && abs (r.box.x - init.x) <= 4 && abs (r.box.y - init.y) <= 4) {
+        found_at = i;
+      }
+    }
+    if (limit) {
+      CHECK (first_lost >= 20 && first_lost < 30,
+          "lost at frame %d, the wall from 20", first_lost);
+      CHECK (found_at >= 80 && found_at <= 85, "found again at frame %d",
+          found_at);
+    } else {
+      CHECK (lost == 0, "without the spread: lost on %d of %d frames", lost,
+          wall);
+    }
+    lspf_tracker_free (t);
+  }
+}
+
 /* Other formats: the same video through I420 and BGRx views. */
 static void
 test_formats (void)
@@ -420,6 +495,7 @@ main (void)
   test_follow ();
   test_determinism ();
   test_lost_and_found ();
+  test_look_alike ();
   test_formats ();
   test_edges ();
   return test_summary ("tracker");

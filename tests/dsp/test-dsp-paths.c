@@ -480,8 +480,8 @@ test_histograms (void)
     /* the path's own map, so that it may use what it knows about it */
     ops->bin_map (ops, &t.f, &rg, &bn, map, stride);
 
-    int cx = rg.x + rg.width / 2, cy = rg.y + rg.height / 2;
-    tracker_boxes (boxes, n, cx, cy, 40, 80, 24, &rng);
+    tracker_boxes (boxes, n, rg.x + rg.width / 2, rg.y + rg.height / 2, 40,
+        80, 24, &rng);
     bad += compare_hists (map, stride, &rg, boxes, n, nb, "tracker boxes");
     bad += climb (map, stride, &rg, boxes[0], 2, nb, &rng, "climb");
     bad += climb (map, stride, &rg, boxes[1], 5, nb, &rng, "climb 5");
@@ -762,11 +762,11 @@ test_real (void)
          * trip per local-search box, a part of it */
         int full = strcmp (ops->name, "simd") == 0 ? yuv.n : 300;
         int n = (m == 0 && ls) ? full : 120;
+        int diff = 0, low = 0;
+        double min_iou = 1.0;
 
         if (n > yuv.n)
           n = yuv.n;
-        int diff = 0, low = 0;
-        double min_iou = 1.0;
 
         lspf_config_init (&cfg);
         cfg.measure = m;
