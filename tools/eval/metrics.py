@@ -96,6 +96,7 @@ def evaluate(gt, result):
     """
     n = min(len(gt), len(result['boxes']))
     ious, cles, lost_present, lost_absent = [], [], [], []
+    lost_on, tracking_off = [], []
     pccs, pds = [], []
     for i in range(1, n):
         g, b, lost = gt[i], result['boxes'][i], result['lost'][i]
@@ -107,6 +108,14 @@ def evaluate(gt, result):
         ious.append(iou(g, b))
         cles.append(centre_error(g, b))
         lost_present.append(lost)
+        # Present frames split by where the box is: with its centre inside
+        # the true box, "lost" is wrong; not touching it, "tracking" is.
+        if b is not None:
+            cx, cy = b[0] + b[2] / 2.0, b[1] + b[3] / 2.0
+            if g[0] <= cx <= g[0] + g[2] and g[1] <= cy <= g[1] + g[3]:
+                lost_on.append(lost)
+            elif ious[-1] <= 0.0:
+                tracking_off.append(not lost)
         if result['pcc'][i] is not None:
             pccs.append(result['pcc'][i])
             pds.append(result['pd'][i])
@@ -127,6 +136,10 @@ def evaluate(gt, result):
         'mean_iou': mean(ious),
         'lost_absent': mean(lost_absent),      # share right to say lost
         'lost_present': mean(lost_present),    # share wrongly lost
+        'on_target': len(lost_on),
+        'lost_on_target': mean(lost_on),       # lost, box on the target
+        'off_target': len(tracking_off),
+        'tracking_off_target': mean(tracking_off),  # tracking, box off it
         'pcc': mean(pccs),
         'pd': mean(pds),
         'ms': mean(ms),

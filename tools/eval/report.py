@@ -17,6 +17,14 @@ def _fmt(v, pct=False, digits=3):
     return '%.*f' % (digits, v)
 
 
+def _pooled(rows, key, count):
+    """The share @key over all frames counted by @count."""
+    n = sum(r.get(count, 0) for r in rows)
+    if not n:
+        return float('nan')
+    return sum(r[key] * r[count] for r in rows if r.get(count)) / n
+
+
 def summarise(scores, trackers):
     """Mean of each measure over the sequences, per tracker.
 
@@ -42,6 +50,9 @@ def summarise(scores, trackers):
             'lost_present': sum(r['lost_present'] * r['scored']
                                 for r in rows) / present if present
             else float('nan'),
+            'lost_on_target': _pooled(rows, 'lost_on_target', 'on_target'),
+            'tracking_off_target': _pooled(rows, 'tracking_off_target',
+                                           'off_target'),
         }
     return out
 
@@ -52,15 +63,20 @@ def markdown(scores, sequences, trackers, header=''):
     lines = [header] if header else []
     lines += ['## Summary (mean over %d sequences)' % len(sequences), '',
               '| tracker | AUC | P@20 | absent→lost % | present→lost % '
+              '| on target→lost % | off target→tracking % '
               '| PCC % | PD % | ms/frame |',
-              '|---|---|---|---|---|---|---|---|']
+              '|---|---|---|---|---|---|---|---|---|---|']
     for t in trackers:
         s = summary.get(t)
         if not s:
             continue
-        lines.append('| `%s` | %s | %s | %s | %s | %s | %s | %s |' % (
-            t, _fmt(s['auc']), _fmt(s['p20']), _fmt(s['lost_absent'], True),
-            _fmt(s['lost_present'], True), _fmt(s['pcc'], digits=1),
+        lines.append('| `%s` | %s | %s | %s | %s | %s | %s | %s | %s | %s |'
+                     % (t, _fmt(s['auc']), _fmt(s['p20']),
+                        _fmt(s['lost_absent'], True),
+                        _fmt(s['lost_present'], True),
+                        _fmt(s['lost_on_target'], True),
+                        _fmt(s['tracking_off_target'], True),
+                        _fmt(s['pcc'], digits=1),
             _fmt(s['pd'], digits=1), _fmt(s['ms'], digits=2)))
     for title, key, pct in (('Success AUC', 'auc', False),
                             ('Precision at 20 px', 'p20', False),
@@ -68,6 +84,12 @@ def markdown(scores, sequences, trackers, header=''):
                              'lost_present', True),
                             ('Absent frames reported lost (%)',
                              'lost_absent', True),
+                            ('Present frames with the box on the target '
+                             '(centre inside) reported lost (%)',
+                             'lost_on_target', True),
+                            ('Present frames with the box off the target '
+                             '(no overlap) reported tracking (%)',
+                             'tracking_off_target', True),
                             ('Pixel cross-correlation (%)', 'pcc', False),
                             ('Pixel difference accuracy (%)', 'pd', False),
                             ('ms per frame (in the element)', 'ms', False)):
