@@ -18,15 +18,24 @@ import sys
 SKIP = 77
 
 # sequence: (minimum success AUC, minimum precision@20, maximum share of
-# present frames reported lost): the defaults' measurement in
-# docs/accuracy.md ("New defaults") less about 0.06, and the lost share
-# plus 6 points: crossing 0.484/0.765/38.7%, girl 0.566/0.798/17.4%, book
-# 0.374/0.598/51.7%.
+# present frames reported lost, minimum share of absent frames reported
+# lost or None): the defaults' measurement in docs/accuracy.md ("Current
+# defaults") less about 0.06, the present-frame loss plus about 6 points
+# and the absent-frame loss less about 12: crossing 0.484/0.765/38.7%,
+# girl 0.565/0.798/20.2%, book 0.378/0.609/56.3%, car 0.789/0.976/1.7%
+# with 42.4% of its 85 absent frames lost, panda 0.389/0.728/20.8% with
+# 100% of its 270 (0% and AUC 0.175 without lost-spread: panda is the
+# sequence that holds that step).
 FLOORS = {
-    'crossing': (0.42, 0.70, 0.45),
-    'girl': (0.50, 0.73, 0.24),
-    'book': (0.31, 0.53, 0.58),
+    'crossing': (0.42, 0.70, 0.45, None),
+    'girl': (0.50, 0.73, 0.26, None),
+    'book': (0.31, 0.54, 0.62, None),
+    'car': (0.73, 0.91, 0.08, 0.30),
+    'panda': (0.33, 0.67, 0.27, 0.85),
 }
+# TLD sequences are MPEG-1 video: without a decoder they are left out.
+VIDEO = {'car', 'panda'}
+MPEG_DECODERS = ('avdec_mpegvideo', 'avdec_mpeg2video', 'mpeg2dec')
 TRACKER = 'lspf'
 
 
@@ -70,12 +79,17 @@ def main():
               % os.environ.get('GST_PLUGIN_PATH'))
         return 1
 
-    seqs = sequences.find_sequences(list(FLOORS), args.data)
+    names = list(FLOORS)
+    if not any(Gst.ElementFactory.find(d) for d in MPEG_DECODERS):
+        print('no MPEG-1 decoder (%s): leaving out %s'
+              % (', '.join(MPEG_DECODERS), ', '.join(sorted(VIDEO))))
+        names = [n for n in names if n not in VIDEO]
+    seqs = sequences.find_sequences(names, args.data)
     scores = driver.run_all(seqs, [TRACKER], jobs=args.jobs, pixel=False)
     failures = []
     for q in seqs:
         s = scores[(q.name, TRACKER)]
-        auc_min, p20_min, lost_max = FLOORS[q.name]
+        auc_min, p20_min, lost_max, absent_min = FLOORS[q.name]
         print('%-10s AUC %.3f (floor %.2f)  P@20 %.3f (floor %.2f)  '
               'present lost %.1f%% (max %.0f%%)  %d frames, %d without a '
               'message' % (q.name, s['auc'], auc_min, s['p20'], p20_min,
@@ -98,6 +112,14 @@ def main():
         if s['lost_present'] > lost_max:
             failures.append('%s: %.1f%% of present frames lost > %.0f%%' % (
                 q.name, 100 * s['lost_present'], 100 * lost_max))
+        if absent_min is not None:
+            print('%-10s absent lost %.1f%% (floor %.0f%%) of %d frames'
+                  % ('', 100 * s['lost_absent'], 100 * absent_min,
+                     s['absent']))
+            if not s['absent'] or s['lost_absent'] < absent_min:
+                failures.append('%s: %.1f%% of absent frames lost < %.0f%%'
+                                % (q.name, 100 * s['lost_absent'],
+                                   100 * absent_min))
     for f in failures:
         print('FAIL: ' + f)
     if not failures:
