@@ -126,6 +126,7 @@ enum
   PROP_LOST_THRESHOLD,
   PROP_REACQUIRE_THRESHOLD,
   PROP_LOST_SPREAD,
+  PROP_BACKGROUND_WEIGHT,
   PROP_MODEL_UPDATE,
   PROP_ESTIMATE,
   PROP_POST_MESSAGES,
@@ -918,6 +919,9 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     case PROP_LOST_SPREAD:
       cfg.lost_spread = g_value_get_double (value);
       break;
+    case PROP_BACKGROUND_WEIGHT:
+      cfg.background_weight = g_value_get_double (value);
+      break;
     case PROP_MODEL_UPDATE:
       cfg.model_update = g_value_get_double (value);
       break;
@@ -1107,6 +1111,9 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
       break;
     case PROP_LOST_SPREAD:
       g_value_set_double (value, cfg->lost_spread);
+      break;
+    case PROP_BACKGROUND_WEIGHT:
+      g_value_set_double (value, cfg->background_weight);
       break;
     case PROP_MODEL_UPDATE:
       g_value_set_double (value, cfg->model_update);
@@ -1501,6 +1508,20 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
       "Lost spread", "Spread of the particle weights, in target sizes, at "
       "which the confidence is 0.5 (0: score only)", 0.0, 100.0,
       d.lost_spread);
+  /**
+   * GstLspfTracker:background-weight:
+   *
+   * Exponent of the weights of the colour bins in the target's model:
+   * colours that the ring around the target shares at selection count
+   * less (background-weighted histograms).  0 weighs every bin alike.
+   * Boxes follow a target that fills little of its box better (a bag on
+   * the ground), but the score falls faster when the target changes, so
+   * more frames on the target are reported lost (docs/accuracy.md).
+   */
+  install_double (gobject_class, PROP_BACKGROUND_WEIGHT, "background-weight",
+      "Background weight", "Exponent by which colours of the target's "
+      "surroundings count less in its model (0: off)", 0.0, 4.0,
+      d.background_weight);
   /**
    * GstLspfTracker:model-update:
    *

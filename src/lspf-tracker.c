@@ -32,6 +32,7 @@ struct _LspfTracker
   LspfRefHist *gref;            /* edges: one model per cell */
   int g_bins;                   /* edge bins, 0 when edges are not used */
   double bg_score;              /* how well the surroundings matched at first */
+  double top_score;             /* how well the target matched itself */
   int tw, th;                   /* target size at scale 1 */
   double ex, ey, es;            /* estimate: centre and scale */
   double vx, vy;                /* last displacement of the estimate */
@@ -67,7 +68,8 @@ struct _LspfTracker
   int evals;
 };
 
-/* Least span between the background score and 1 for the confidence. */
+/* Least span between the background score and the target's own score
+ * for the confidence. */
 #define LSPF_MIN_SPAN 0.05
 
 /* ---- helpers ---- */
@@ -409,8 +411,9 @@ ls_score (int x, int y, void *user_data)
  * map): how well background matches the model.  Scores of the same
  * target differ much between targets (a grey car on a grey road scores
  * background at 0.7, a red ball on green at 0.1); the confidence is the
- * score placed between this level and 1, so that one lost threshold
- * serves every target. */
+ * score placed between this level and the target's score of itself (1,
+ * less with background weighting), so that one lost threshold serves
+ * every target. */
 static double
 background_score (LspfTracker * t, const LspfRect * box)
 {
@@ -439,7 +442,7 @@ background_score (LspfTracker * t, const LspfRect * box)
 static double
 confidence (const LspfTracker * t, double score)
 {
-  double span = 1.0 - t->bg_score;
+  double span = t->top_score - t->bg_score;
 
   if (span < LSPF_MIN_SPAN)
     span = LSPF_MIN_SPAN;
@@ -486,6 +489,8 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
 {
   int ret, c, g, base;
   size_t off;
+  double bgw;
+  uint32_t ring[LSPF_MAX_BINS];
 
   /* The map covers the box's 8 neighbours too, for bg_score. */
   LspfRect around = { box->x - box->width, box->y - box->height,
@@ -505,10 +510,25 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
     return ret;
   base = t->n_cap - 1;
   off = (size_t) base * t->n_cells;
+  /* Background weighting (Comaniciu et al. 2003): bins common in the
+   * ring around the target count less in its model, by (least ring
+   * share / this bin's ring share) ^ background_weight. */
+  bgw = t->cfg.background_weight;
+  if (bgw > 0.0) {
+    const uint32_t *h0 = feat_hists (t, 0, off);
+    int b;
+    cell_histograms (t, &region, 1, base, 0);
+    memset (ring, 0, sizeof (ring));
+    for (c = 0; c < t->n_cells; c++)
+      for (b = 0; b < t->n_bins; b++)
+        ring[b] += h0[(size_t) c * t->n_bins + b];
+  }
   for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
     int nb = g ? t->g_bins : t->n_bins, b;
     uint32_t all[LSPF_MAX_BINS];
+    double v[LSPF_MAX_BINS];
     const uint32_t *h0 = feat_hists (t, g, off);
+    int weighted = 0;
 
     cell_histograms (t, box, 1, base, g);
     /* A cell too small to hold a pixel (a box narrower than the grid)
@@ -517,15 +537,41 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
     for (c = 0; c < t->n_cells; c++)
       for (b = 0; b < nb; b++)
         all[b] += h0[(size_t) c * nb + b];
+    if (g == 0 && bgw > 0.0) {
+      uint64_t tot = 0;
+      uint32_t least = 0;
+      for (b = 0; b < nb; b++) {
+        ring[b] -= all[b];
+        tot += ring[b];
+        if (ring[b] && (!least || ring[b] < least))
+          least = ring[b];
+      }
+      if (tot) {
+        weighted = 1;
+        for (b = 0; b < nb; b++)
+          v[b] = ring[b] ? pow ((double) least / ring[b], bgw) : 1.0;
+      }
+    }
     for (c = 0; c < t->n_cells; c++) {
       const uint32_t *h = h0 + (size_t) c * nb;
       int has = t->totals[feat_slot (t, g, off + c)] != 0;
-      if (lspf_ref_hist_set (g ? &t->gref[c] : &t->ref[c], has ? h : all,
-              nb) != 0)
+      const uint32_t *src = has ? h : all;
+      uint32_t wc[LSPF_MAX_BINS];
+      if (weighted) {
+        uint64_t sum = 0;
+        for (b = 0; b < nb; b++) {
+          wc[b] = (uint32_t) (src[b] * v[b] * 4096.0 + 0.5);
+          sum += wc[b];
+        }
+        if (sum)
+          src = wc;
+      }
+      if (lspf_ref_hist_set (g ? &t->gref[c] : &t->ref[c], src, nb) != 0)
         return LSPF_ERROR_EMPTY_BOX;
     }
   }
   t->bg_score = background_score (t, box);
+  t->top_score = score_box (t, box);
   return LSPF_OK;
 }
 
@@ -979,7 +1025,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
       /* A candidate must also stand out from its surroundings now, as
        * the target did when selected: background that matches about as
        * well everywhere does not. */
-      double bg = background_score (t, &best_box), span = 1.0 - bg;
+      double bg = background_score (t, &best_box), span = t->top_score - bg;
       if (span < LSPF_MIN_SPAN)
         span = LSPF_MIN_SPAN;
       found = (score - bg) / span >= th;

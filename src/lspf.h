@@ -96,6 +96,11 @@ typedef enum
  *   a pixel counts as flat
  * @model_update: rate (0..1) at which the target's histogram follows the
  *   tracked box while tracking confidently; 0 keeps the first model
+ * @background_weight: exponent (0..4, default 0: off) of the weights of
+ *   the colour bins in the target's model: a bin's weight is the least
+ *   share of any bin in the ring around the target at selection over its
+ *   own share there, so that colours the surroundings share count less
+ *   (background-weighted histograms, Comaniciu et al. 2003)
  * @lost_spread: the weighted spread of the particle centres, in target
  *   sizes, at which the confidence falls to 0.5 (0..100, default 0.7;
  *   0 leaves the spread out).  A target in view gathers the weights
@@ -127,6 +132,7 @@ typedef struct
   int grad_bins;
   int grad_min;
   double model_update;
+  double background_weight;
   double lost_spread;
   uint64_t seed;
 } LspfConfig;

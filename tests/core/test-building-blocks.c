@@ -301,6 +301,8 @@ test_config (void)
   BAD (lost_spread, -0.1);
   BAD (lost_spread, NAN);
   BAD (lost_spread, 101.0);
+  BAD (background_weight, -1.0);
+  BAD (background_weight, NAN);
   CHECK (lspf_config_validate (NULL, &why) == LSPF_ERROR_INVALID, "NULL");
   CHECK (lspf_tracker_new (NULL, NULL) == NULL, "tracker from NULL config");
   CHECK (strcmp (lspf_error_string (LSPF_ERROR_EMPTY_BOX), "unknown error"),

@@ -311,6 +311,60 @@ test_look_alike (void)
   }
 }
 
+/* Background weighting: a small orange target in a box that is mostly
+ * the green around it.  When the target goes, the green left in the box
+ * still matches three quarters of a plain model; with the green bins
+ * weighted down it matches much less, and the tracker follows the
+ * target alike while it is there. */
+static void
+test_background_weight (void)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  LspfRect init = { 140, 100, 40, 40 };
+  double gone[2];
+  int k;
+
+  for (k = 0; k < 2; k++) {
+    LspfConfig c;
+    LspfTracker *t;
+    LspfResult r;
+    int i, x, y;
+
+    lspf_config_init (&c);
+    c.background_weight = k ? 1.0 : 0.0;
+    c.grad_weight = 0.0;        /* colour alone: the weights are colour's */
+    t = lspf_tracker_new (&c, NULL);
+    for (i = 0; i < 12; i++) {
+      for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+          uint8_t *p = rgb + ((size_t) y * W + x) * 3;
+          /* green, with a blue column in ten: the weights go by how
+           * much of the ring a colour takes against the rarest one */
+          p[0] = 30;
+          p[1] = (uint8_t) (x % 10 ? 150 + (x * 7 + y * 13) % 11 : 40);
+          p[2] = (uint8_t) (x % 10 ? 40 : 200);
+        }
+      if (i < 11)
+        orange (rgb, init.x + 10 + i, init.y + 10, 20, 20);
+      if (i == 0) {
+        CHECK (lspf_tracker_set_target (t, &f, &init, &r) == LSPF_OK &&
+            r.confidence == 1.0, "weight %d: set target", k);
+        continue;
+      }
+      CHECK (lspf_tracker_update (t, &f, &r) == LSPF_OK, "update");
+      if (i < 11)
+        CHECK (abs (r.box.x - (init.x + i)) <= 4
+            && abs (r.box.y - init.y) <= 4, "weight %d frame %d: box at "
+            "%d,%d", k, i, r.box.x, r.box.y);
+    }
+    gone[k] = r.score;
+    lspf_tracker_free (t);
+  }
+  CHECK (gone[1] < gone[0] - 0.2, "score of the green without the target: "
+      "%.3f weighted, %.3f plain", gone[1], gone[0]);
+}
+
 /* Other formats: the same video through I420 and BGRx views. */
 static void
 test_formats (void)
@@ -496,6 +550,7 @@ main (void)
   test_determinism ();
   test_lost_and_found ();
   test_look_alike ();
+  test_background_weight ();
   test_formats ();
   test_edges ();
   return test_summary ("tracker");

@@ -204,9 +204,14 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
     cfg->model_update = fuzz_double (r, 0.0, 1.0);
   if (which & (1u << 26))
     cfg->seed = fuzz_u64 (r);
-  /* Out of bits: one more byte says whether the lost spread is set. */
-  if (fuzz_u8 (r) & 1)
-    cfg->lost_spread = fuzz_double (r, 0.0, 100.0);
+  /* Out of bits: one more byte says which of these are set. */
+  {
+    uint8_t more = fuzz_u8 (r);
+    if (more & 1)
+      cfg->lost_spread = fuzz_double (r, 0.0, 100.0);
+    if (more & 2)
+      cfg->background_weight = fuzz_double (r, 0.0, 4.0);
+  }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)
     cfg->n_particles = LSPF_MAX_PARTICLES;
