@@ -452,7 +452,8 @@ confidence (const LspfTracker * t, double score)
 /* The weighted spread of the particle centres around their weighted
  * mean, in sizes of @box (the best one).  The floor of two steps of the
  * random walk keeps a target of a few pixels from reading as spread out
- * by the walk alone. */
+ * by the walk alone; the ceiling of eight keeps a big target's loss from
+ * waiting on a cloud that diffuses only a step a frame. */
 static double
 particle_spread (const LspfTracker * t, const LspfRect * box)
 {
@@ -470,6 +471,8 @@ particle_spread (const LspfTracker * t, const LspfRect * box)
   size = sqrt ((double) box->width * box->height);
   if (size < 2.0 * t->cfg.sigma_pos)
     size = 2.0 * t->cfg.sigma_pos;
+  if (size > 8.0 * t->cfg.sigma_pos)
+    size = 8.0 * t->cfg.sigma_pos;
   return size > 0.0 ? sqrt (var) / size : 0.0;
 }
 

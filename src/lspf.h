@@ -102,7 +102,8 @@ typedef enum
  *   own share there, so that colours the surroundings share count less
  *   (background-weighted histograms, Comaniciu et al. 2003)
  * @lost_spread: the weighted spread of the particle centres, in target
- *   sizes, at which the confidence falls to 0.5 (0..100, default 0.7;
+ *   sizes (sqrt (w h), counted as 2 to 8 times sigma_pos), at which the
+ *   confidence falls to 0.5 (0..100, default 0.7;
  *   0 leaves the spread out).  A target in view gathers the weights
  *   within a fraction of its size; background that matches about as well
  *   everywhere leaves them spread out

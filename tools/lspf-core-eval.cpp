@@ -9,7 +9,8 @@
  *   keys: particles measure(0-3) resampling(0-3) estimate(0-1) sigma
  *         velocity sigma_scale ls(0/1) step iters lambda lost reacquire
  *         update seed hbins sbins vbins smin vmin gx gy gw gbins gmin
- *         lostspread bgw frames verbose
+ *         lostspread bgw frames verbose upscale (frames and boxes resized
+ *         by this factor: a bigger target in a bigger frame)
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -136,6 +137,7 @@ main (int argc, char **argv)
 {
   LspfConfig cfg;
   int max_frames = 1 << 30, verbose = 0;
+  double upscale = 1.0;
   std::vector < std::string > dirs;
   double sum_auc = 0, sum_p20 = 0;
   long absent = 0, absent_lost = 0, present = 0, present_lost = 0;
@@ -179,6 +181,7 @@ main (int argc, char **argv)
     else if (k == "bgw") cfg.background_weight = v;
     else if (k == "frames") max_frames = (int) v;
     else if (k == "verbose") verbose = (int) v;
+    else if (k == "upscale") upscale = v;
     else {
       fprintf (stderr, "unknown key %s\n", k.c_str ());
       return 2;
@@ -198,6 +201,13 @@ main (int argc, char **argv)
     if (!load (d, frames, gt, max_frames)) {
       fprintf (stderr, "%s: cannot read\n", d.c_str ());
       continue;
+    }
+    if (upscale > 0.0 && upscale != 1.0) {
+      for (cv::Mat & m:frames)
+        cv::resize (m, m, cv::Size (), upscale, upscale, cv::INTER_LINEAR);
+      for (Box & b:gt)
+        b = { b.x * upscale, b.y * upscale, b.w * upscale, b.h * upscale,
+          b.present };
     }
     size_t n = std::min (frames.size (), gt.size ());
     LspfTracker *t = lspf_tracker_new (&cfg, NULL);

@@ -256,34 +256,43 @@ orange (uint8_t * rgb, int x0, int y0, int tw, int th)
  * its colour in front of the camera): every box matches as well, so the
  * weights spread out and the target is lost, though the score stays
  * high; the search does not take the wall for it; it is found again when
- * it is back.  Without the spread the tracker stays on the wall. */
+ * it is back.  Without the spread the tracker stays on the wall.  A big
+ * target is lost as soon. */
 static void
 test_look_alike (void)
 {
   static uint8_t rgb[W * H * 3];
   LspfFrame f = rgb_frame (rgb, W, H);
-  LspfRect init = { 140, 100, TW, TH };
-  int limit;
+  int k;
 
-  for (limit = 0; limit < 2; limit++) {
+  /* plain spread off; on; on, with a target of 120 x 100 */
+  for (k = 0; k < 3; k++) {
+    LspfRect init = { 140, 100, TW, TH };
+    int limit = k > 0;
     LspfConfig c;
     LspfTracker *t;
     LspfResult r;
     int i, wall = 0, lost = 0, first_lost = -1, found_at = -1;
 
+    if (k == 2) {
+      init.x = 100;
+      init.y = 70;
+      init.width = 120;
+      init.height = 100;
+    }
     lspf_config_init (&c);
     if (!limit)
       c.lost_spread = 0.0;
     t = lspf_tracker_new (&c, NULL);
     memcpy (rgb, bg, sizeof (bg));
-    orange (rgb, init.x, init.y, TW, TH);
+    orange (rgb, init.x, init.y, init.width, init.height);
     lspf_tracker_set_target (t, &f, &init, NULL);
     for (i = 1; i < 120; i++) {
       memcpy (rgb, bg, sizeof (bg));
       if (i >= 20 && i < 80)
         orange (rgb, 0, 0, W, H);
       else
-        orange (rgb, init.x, init.y, TW, TH);
+        orange (rgb, init.x, init.y, init.width, init.height);
       lspf_tracker_update (t, &f, &r);
       if (i >= 20 && i < 80) {
         wall++;
@@ -299,10 +308,13 @@ test_look_alike (void)
       }
     }
     if (limit) {
-      CHECK (first_lost >= 20 && first_lost < 30,
-          "lost at frame %d, the wall from 20", first_lost);
-      CHECK (found_at >= 80 && found_at <= 85, "found again at frame %d",
-          found_at);
+      /* the cloud must diffuse over the wall first: a step a frame, and
+       * the yardstick is at most 8 steps however big the target */
+      CHECK (first_lost >= 20 && first_lost < (k == 2 ? 40 : 30),
+          "%dx%d: lost at frame %d, the wall from 20", init.width,
+          init.height, first_lost);
+      CHECK (found_at >= 80 && found_at <= 85, "%dx%d: found again at frame"
+          " %d", init.width, init.height, found_at);
     } else {
       CHECK (lost == 0, "without the spread: lost on %d of %d frames", lost,
           wall);
