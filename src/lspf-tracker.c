@@ -38,7 +38,6 @@ struct _LspfTracker
   double vx, vy;                /* last displacement of the estimate */
   double lx, ly, ls;            /* the estimate when last tracking */
   int need_global;              /* spread particles over the next frame */
-  double spread;                /* last frame's, in target sizes */
   int need_remodel;             /* model the target again (binning changed) */
 
   /* Buffers, sized for n_cap particles of n_bins bins, and a map of
@@ -438,15 +437,16 @@ background_score (LspfTracker * t, const LspfRect * box)
   return n ? sum / n : 0.0;
 }
 
-/* Confidence of a score: see background_score(). */
+/* @score placed between a background level @bg and the target's own
+ * score: see background_score(). */
 static double
-confidence (const LspfTracker * t, double score)
+confidence_over (const LspfTracker * t, double score, double bg)
 {
-  double span = t->top_score - t->bg_score;
+  double span = t->top_score - bg;
 
   if (span < LSPF_MIN_SPAN)
     span = LSPF_MIN_SPAN;
-  return clampd ((score - t->bg_score) / span, 0.0, 1.0);
+  return clampd ((score - bg) / span, 0.0, 1.0);
 }
 
 /* The weighted spread of the particle centres around their weighted
@@ -599,7 +599,7 @@ update_model (LspfTracker * t, LspfRefHist * ref, const uint32_t * c,
 
 static void
 fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
-    double conf, int iters, int global, LspfResult * res)
+    double conf, double spread, int iters, int global, LspfResult * res)
 {
   LspfRect b = box_at (t, t->ex, t->ey, t->es);
 
@@ -617,7 +617,7 @@ fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
   res->scale = t->es;
   res->score = score;
   res->confidence = clampd (conf, 0.0, 1.0);
-  res->spread = t->spread;
+  res->spread = spread;
   res->iterations = iters;
   res->evaluations = t->evals;
   res->global = global;
@@ -739,7 +739,6 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
   t->vx = t->vy = 0.0;
   t->need_global = 0;
   t->need_remodel = 0;
-  t->spread = 0.0;
   t->state = LSPF_STATE_TRACKING;
   /* The same seed gives the same run from each new target. */
   lspf_rng_seed (&t->rng, t->cfg.seed);
@@ -750,7 +749,7 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
     t->parts[i].weight = 1.0f / t->cfg.n_particles;
   }
   t->n_prev = 0;
-  fill_result (t, frame, 1.0, 1.0, 0, 0, res);
+  fill_result (t, frame, 1.0, 1.0, 0.0, 0, 0, res);
   return LSPF_OK;
 }
 
@@ -893,7 +892,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
 {
   const LspfConfig *c;
   LspfRect region, best_box;
-  double wsum = 0.0, best_score, score, conf, px, py;
+  double wsum = 0.0, best_score, score, conf, px, py, spread = 0.0;
   int i, n, best = 0, global, iters = 0, ret, was_global;
 
   if (res)
@@ -1006,14 +1005,15 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
     t->es = t->parts[best].scale;
     score = best_score;
   }
-  conf = confidence (t, score);
+  conf = confidence_over (t, score, t->bg_score);
   /* A target in view gathers the weights within a fraction of its size;
    * background that matches about as well everywhere leaves them spread
    * out, however well it scores.  A global search's spread says where the
    * particles were thrown, not where the target is. */
-  t->spread = global ? 0.0 : particle_spread (t, &best_box);
   if (!global) {
-    double sc = spread_confidence (t, t->spread);
+    double sc;
+    spread = particle_spread (t, &best_box);
+    sc = spread_confidence (t, spread);
     if (sc < conf)
       conf = sc;
   }
@@ -1028,10 +1028,8 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
       /* A candidate must also stand out from its surroundings now, as
        * the target did when selected: background that matches about as
        * well everywhere does not. */
-      double bg = background_score (t, &best_box), span = t->top_score - bg;
-      if (span < LSPF_MIN_SPAN)
-        span = LSPF_MIN_SPAN;
-      found = (score - bg) / span >= th;
+      found = confidence_over (t, score, background_score (t, &best_box))
+          >= th;
     }
     if (found)
       t->state = LSPF_STATE_TRACKING;
@@ -1085,6 +1083,6 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   }
 
   t->frame = NULL;
-  fill_result (t, frame, score, conf, iters, was_global, res);
+  fill_result (t, frame, score, conf, spread, iters, was_global, res);
   return LSPF_OK;
 }

@@ -237,34 +237,11 @@ main (int argc, char **argv)
       ms += std::chrono::duration < double, std::milli >
           (std::chrono::steady_clock::now () - t0).count ();
       bool lost = r.state != LSPF_STATE_TRACKING;
-      if (verbose) {
-        /* How concentrated the weights are: a flat likelihood (nothing
-         * like the target) spreads them. */
-        int np;
-        const LspfParticle *ps = lspf_tracker_get_particles (t, &np);
-        double mx = 0, my = 0, vv = 0, w2 = 0, ux = 0, uy = 0, uv = 0;
-        for (int k = 0; k < np; k++) {
-          ux += ps[k].x / np;
-          uy += ps[k].y / np;
-          mx += ps[k].weight * ps[k].x;
-          my += ps[k].weight * ps[k].y;
-          w2 += (double) ps[k].weight * ps[k].weight;
-        }
-        for (int k = 0; k < np; k++)
-          uv += ((ps[k].x - ux) * (ps[k].x - ux) +
-              (ps[k].y - uy) * (ps[k].y - uy)) / np;
-        for (int k = 0; k < np; k++)
-          vv += ps[k].weight * ((ps[k].x - mx) * (ps[k].x - mx) +
-              (ps[k].y - my) * (ps[k].y - my));
-        fprintf (stderr, "%zu: spread %.3f ess %.1f flat %.3f\n", i,
-            std::sqrt (vv) / std::sqrt ((double) r.box.width * r.box.height),
-            w2 > 0 ? 1.0 / w2 : 0.0, uv > 0 ? std::sqrt (vv / uv) : 0.0);
-      }
       if (!gt[i].present) {
         if (verbose)
           fprintf (stderr, "%zu: box %d,%d %dx%d absent score %.3f conf %.3f"
-              " state %d\n", i, r.box.x, r.box.y, r.box.width, r.box.height,
-              r.score, r.confidence, r.state);
+              " state %d spread %.3f\n", i, r.box.x, r.box.y, r.box.width,
+              r.box.height, r.score, r.confidence, r.state, r.spread);
         a++;
         al += lost;
         continue;
@@ -274,10 +251,10 @@ main (int argc, char **argv)
       double ov = iou (r.box, gt[i]);
       if (verbose)
         fprintf (stderr, "%zu: box %d,%d %dx%d gt %.0f,%.0f %.0fx%.0f iou %.2f"
-            " score %.3f conf %.3f state %d iters %d global %d\n", i, r.box.x,
-            r.box.y, r.box.width, r.box.height, gt[i].x, gt[i].y, gt[i].w,
-            gt[i].h, ov, r.score, r.confidence, r.state, r.iterations,
-            r.global);
+            " score %.3f conf %.3f state %d iters %d global %d spread %.3f\n", i,
+            r.box.x, r.box.y, r.box.width, r.box.height, gt[i].x, gt[i].y,
+            gt[i].w, gt[i].h, ov, r.score, r.confidence, r.state,
+            r.iterations, r.global, r.spread);
       ious.push_back (ov);
       /* On the target: the box's centre inside the true box; off: no
        * overlap at all. */
