@@ -34,7 +34,6 @@ FLOORS = {
     'panda': (0.33, 0.67, 0.27, 0.85),
 }
 # TLD sequences are MPEG-1 video: without a decoder they are left out.
-VIDEO = {'car', 'panda'}
 MPEG_DECODERS = ('avdec_mpegvideo', 'avdec_mpeg2video', 'mpeg2dec')
 TRACKER = 'lspf'
 
@@ -79,12 +78,12 @@ def main():
               % os.environ.get('GST_PLUGIN_PATH'))
         return 1
 
-    names = list(FLOORS)
+    seqs = sequences.find_sequences(list(FLOORS), args.data)
     if not any(Gst.ElementFactory.find(d) for d in MPEG_DECODERS):
+        videos = [q for q in seqs if q.video]
         print('no MPEG-1 decoder (%s): leaving out %s'
-              % (', '.join(MPEG_DECODERS), ', '.join(sorted(VIDEO))))
-        names = [n for n in names if n not in VIDEO]
-    seqs = sequences.find_sequences(names, args.data)
+              % (', '.join(MPEG_DECODERS), ', '.join(q.name for q in videos)))
+        seqs = [q for q in seqs if not q.video]
     scores = driver.run_all(seqs, [TRACKER], jobs=args.jobs, pixel=False)
     failures = []
     for q in seqs:

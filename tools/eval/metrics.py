@@ -105,7 +105,8 @@ def evaluate(gt, result):
             continue
         # A box reported while lost still counts: the tracker's output is
         # what it is, and OTB scores every visible frame.
-        ious.append(iou(g, b))
+        overlap = iou(g, b)
+        ious.append(overlap)
         cles.append(centre_error(g, b))
         lost_present.append(lost)
         # Present frames split by where the box is: with its centre inside
@@ -114,7 +115,7 @@ def evaluate(gt, result):
             cx, cy = b[0] + b[2] / 2.0, b[1] + b[3] / 2.0
             if g[0] <= cx <= g[0] + g[2] and g[1] <= cy <= g[1] + g[3]:
                 lost_on.append(lost)
-            elif ious[-1] <= 0.0:
+            elif overlap <= 0.0:
                 tracking_off.append(not lost)
         if result['pcc'][i] is not None:
             pccs.append(result['pcc'][i])
