@@ -37,19 +37,12 @@ def summarise(scores, trackers):
         if not rows:
             continue
         mean = lambda k: float(np.nanmean([r[k] for r in rows]))  # noqa
-        absent = sum(r['absent'] for r in rows)
-        present = sum(r['scored'] for r in rows)
         out[t] = {
             'sequences': len(rows),
             'auc': mean('auc'), 'p20': mean('p20'),
             'pcc': mean('pcc'), 'pd': mean('pd'), 'ms': mean('ms'),
-            'lost_absent': (sum(0 if math.isnan(r['lost_absent'])
-                                else r['lost_absent'] * r['absent']
-                                for r in rows) / absent) if absent
-            else float('nan'),
-            'lost_present': sum(r['lost_present'] * r['scored']
-                                for r in rows) / present if present
-            else float('nan'),
+            'lost_absent': _pooled(rows, 'lost_absent', 'absent'),
+            'lost_present': _pooled(rows, 'lost_present', 'scored'),
             'lost_on_target': _pooled(rows, 'lost_on_target', 'on_target'),
             'tracking_off_target': _pooled(rows, 'tracking_off_target',
                                            'off_target'),
@@ -76,8 +69,8 @@ def markdown(scores, sequences, trackers, header=''):
                         _fmt(s['lost_present'], True),
                         _fmt(s['lost_on_target'], True),
                         _fmt(s['tracking_off_target'], True),
-                        _fmt(s['pcc'], digits=1),
-            _fmt(s['pd'], digits=1), _fmt(s['ms'], digits=2)))
+                        _fmt(s['pcc'], digits=1), _fmt(s['pd'], digits=1),
+                        _fmt(s['ms'], digits=2)))
     for title, key, pct in (('Success AUC', 'auc', False),
                             ('Precision at 20 px', 'p20', False),
                             ('Present frames reported lost (%)',
