@@ -127,6 +127,7 @@ enum
   PROP_REACQUIRE_THRESHOLD,
   PROP_LOST_SPREAD,
   PROP_BACKGROUND_WEIGHT,
+  PROP_DISTRACTORS,
   PROP_MODEL_UPDATE,
   PROP_ESTIMATE,
   PROP_POST_MESSAGES,
@@ -922,6 +923,9 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     case PROP_BACKGROUND_WEIGHT:
       cfg.background_weight = g_value_get_double (value);
       break;
+    case PROP_DISTRACTORS:
+      cfg.distractors = g_value_get_int (value);
+      break;
     case PROP_MODEL_UPDATE:
       cfg.model_update = g_value_get_double (value);
       break;
@@ -1114,6 +1118,9 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
       break;
     case PROP_BACKGROUND_WEIGHT:
       g_value_set_double (value, cfg->background_weight);
+      break;
+    case PROP_DISTRACTORS:
+      g_value_set_int (value, cfg->distractors);
       break;
     case PROP_MODEL_UPDATE:
       g_value_set_double (value, cfg->model_update);
@@ -1522,6 +1529,21 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
       "Background weight", "Exponent by which colours of the target's "
       "surroundings count less in its model (0: off)", 0.0, 4.0,
       d.background_weight);
+  /**
+   * GstLspfTracker:distractors:
+   *
+   * How many look-alikes to remember.  When the target is lost after a
+   * steady track, the box is on whatever drew it off the target (a dark
+   * stump beside a panda); that place is remembered with its own model
+   * while it looks as it did, and a box there that matches it better than
+   * the target scores lower by the difference, so that the tracker neither
+   * stays on it nor takes it again.  0 remembers none.  It finds panda
+   * again past a stump that looks like it, but a target that stops where
+   * it was wrongly lost is held down until it moves (docs/accuracy.md).
+   */
+  install_int (gobject_class, PROP_DISTRACTORS, "distractors",
+      "Distractors", "Look-alike places to remember where the target was "
+      "lost (0: none)", 0, LSPF_MAX_DISTRACTORS, d.distractors);
   /**
    * GstLspfTracker:model-update:
    *

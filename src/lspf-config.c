@@ -31,6 +31,7 @@ lspf_config_init (LspfConfig * cfg)
   cfg->model_update = 0.0;
   cfg->background_weight = 0.0;
   cfg->lost_spread = 0.7;
+  cfg->distractors = 0;
   cfg->seed = 0;
 }
 
@@ -85,6 +86,8 @@ lspf_config_validate (const LspfConfig * cfg, const char **why)
     w = "background weight out of range";
   else if (!IN_RANGE (cfg->lost_spread, 0.0, 100.0))
     w = "lost spread out of range";
+  else if (!IN_RANGE (cfg->distractors, 0, LSPF_MAX_DISTRACTORS))
+    w = "distractor count out of range";
 
   if (why)
     *why = w;

@@ -18,6 +18,13 @@
 #include <string.h>
 #include "lspf.h"
 
+/* A place where the target was lost: background that matched it. */
+typedef struct
+{
+  LspfRect box;
+  int age;                      /* frames since it last took a score down */
+} LspfDistractor;
+
 struct _LspfTracker
 {
   LspfConfig cfg;
@@ -39,6 +46,10 @@ struct _LspfTracker
   double lx, ly, ls;            /* the estimate when last tracking */
   int need_global;              /* spread particles over the next frame */
   int need_remodel;             /* model the target again (binning changed) */
+  LspfDistractor dis[LSPF_MAX_DISTRACTORS];
+  int n_dis;
+  int run;                      /* frames tracked since last lost */
+  LspfRefHist *dref;            /* their models: see dis_ref() */
 
   /* Buffers, sized for n_cap particles of n_bins bins, and a map of
    * map_cap bytes; they grow in configure or on a larger frame only. */
@@ -54,7 +65,7 @@ struct _LspfTracker
    * LSPF_MAX_ORIENT + 1; totals and cell_scores two halves likewise. */
   uint32_t *hists, *totals;
   double *cell_scores;
-  double *scores, *weights, *work;
+  double *scores, *weights, *work, *dscores;
   int *idx;
   uint8_t *map, *gmap, *scratch;
   size_t map_cap, scratch_cap;
@@ -142,12 +153,13 @@ free_buffers (LspfTracker * t)
   free (t->scores);
   free (t->weights);
   free (t->work);
+  free (t->dscores);
   free (t->idx);
   t->parts = t->prev = NULL;
   t->boxes = t->cells = NULL;
   t->cell_scores = NULL;
   t->hists = t->totals = NULL;
-  t->scores = t->weights = t->work = NULL;
+  t->scores = t->weights = t->work = t->dscores = NULL;
   t->idx = NULL;
   t->n_cap = 0;
   t->hist_bins = 0;
@@ -185,14 +197,18 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   tmp.scores = calloc (n, sizeof (double));
   tmp.weights = calloc (n, sizeof (double));
   tmp.work = calloc (2 * (size_t) n, sizeof (double));
+  tmp.dscores = calloc (n, sizeof (double));
+  tmp.dref = calloc ((size_t) 2 * LSPF_MAX_DISTRACTORS * cells,
+      sizeof (LspfRefHist));
   tmp.idx = calloc (n, sizeof (int));
   ok = tmp.parts && tmp.prev && tmp.boxes && tmp.cells && tmp.cell_scores
       && tmp.hists && tmp.totals && tmp.ref && tmp.gref && tmp.scores
-      && tmp.weights && tmp.work && tmp.idx;
+      && tmp.weights && tmp.work && tmp.dscores && tmp.dref && tmp.idx;
   if (!ok) {
     free_buffers (&tmp);
     free (tmp.ref);
     free (tmp.gref);
+    free (tmp.dref);
     return LSPF_ERROR_NO_MEMORY;
   }
   /* Keep the particles and models that exist. */
@@ -205,8 +221,12 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   free_buffers (t);
   free (t->ref);
   free (t->gref);
+  free (t->dref);
   t->ref = tmp.ref;
   t->gref = tmp.gref;
+  /* The distractors' models are laid out by the old cell count. */
+  t->dref = tmp.dref;
+  t->n_dis = 0;
   t->parts = tmp.parts;
   t->prev = tmp.prev;
   t->boxes = tmp.boxes;
@@ -217,6 +237,7 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   t->scores = tmp.scores;
   t->weights = tmp.weights;
   t->work = tmp.work;
+  t->dscores = tmp.dscores;
   t->idx = tmp.idx;
   t->n_cap = n;
   t->hist_bins = n_bins;
@@ -335,12 +356,13 @@ cell_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base,
       t->totals + feat_slot (t, g, off));
 }
 
-/* Scores of @n boxes on the current maps: the mean over the grid's cells
- * of each cell's colour match with that cell's model, blended with the
- * mean of the edge matches by grad_weight. */
+/* Scores of the @n boxes at slot @base, whose cell histograms are made,
+ * against the cell models @ref (colour) and @gref (edges): the mean over
+ * the grid's cells of each cell's colour match, blended with the mean of
+ * the edge matches by grad_weight. */
 static void
-score_boxes (LspfTracker * t, const LspfRect * boxes, int n, int base,
-    double *scores)
+match_boxes (LspfTracker * t, const LspfRefHist * ref,
+    const LspfRefHist * gref, int n, int base, double *scores)
 {
   int k = t->n_cells, c, i, g, n_feat = t->g_bins ? 2 : 1;
   size_t off = (size_t) base * k;
@@ -348,10 +370,9 @@ score_boxes (LspfTracker * t, const LspfRect * boxes, int n, int base,
 
   for (g = 0; g < n_feat; g++) {
     int nb = g ? t->g_bins : t->n_bins;
-    cell_histograms (t, boxes, n, base, g);
     for (c = 0; c < k; c++) {
       size_t o = off + (size_t) c * n;
-      t->ops->scores (t->ops, t->cfg.measure, g ? &t->gref[c] : &t->ref[c],
+      t->ops->scores (t->ops, t->cfg.measure, g ? &gref[c] : &ref[c],
           feat_hists (t, g, off) + (size_t) c * n * nb,
           t->totals + feat_slot (t, g, o), n,
           t->cell_scores + feat_slot (t, g, o));
@@ -366,7 +387,72 @@ score_boxes (LspfTracker * t, const LspfRect * boxes, int n, int base,
     }
     scores[i] = (1.0 - wg) * (sum / k) + wg * (gsum / k);
   }
+}
+
+/* Cell histograms of feature 0 and, when used, 1 of @n boxes. */
+static void
+box_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base)
+{
+  int g;
+
+  for (g = 0; g < (t->g_bins ? 2 : 1); g++)
+    cell_histograms (t, boxes, n, base, g);
+}
+
+/* Scores of @n boxes on the current maps against the target's models. */
+static void
+score_boxes (LspfTracker * t, const LspfRect * boxes, int n, int base,
+    double *scores)
+{
+  box_histograms (t, boxes, n, base);
+  match_boxes (t, t->ref, t->gref, n, base, scores);
   t->evals += n;
+}
+
+/* Models of feature @g of distractor @d. */
+static LspfRefHist *
+dis_ref (LspfTracker * t, int d, int g)
+{
+  return t->dref + ((size_t) d * 2 + g) * t->cell_cap;
+}
+
+/* TRUE when the centre of @b lies within half a size of @d's centre:
+ * the box is mostly on that place. */
+static int
+on_place (const LspfRect * b, const LspfRect * d)
+{
+  double dx = (b->x + b->width * 0.5) - (d->x + d->width * 0.5);
+  double dy = (b->y + b->height * 0.5) - (d->y + d->height * 0.5);
+
+  return fabs (dx) < d->width * 0.5 && fabs (dy) < d->height * 0.5;
+}
+
+/* Lowers the scores of those of the @n boxes at slot @base (histograms
+ * made) that sit on a remembered distractor and match it better than
+ * the target, by the difference: the same place, looking as it did when
+ * the target was lost there, is not the target. */
+static void
+suppress_distractors (LspfTracker * t, const LspfRect * boxes, int n,
+    int base, double *scores)
+{
+  int d, i, any;
+
+  for (d = 0; d < t->n_dis; d++) {
+    const LspfRect *db = &t->dis[d].box;
+    for (i = 0, any = 0; i < n && !any; i++)
+      any = on_place (&boxes[i], db);
+    if (!any)
+      continue;
+    match_boxes (t, dis_ref (t, d, 0), dis_ref (t, d, 1), n, base,
+        t->dscores);
+    for (i = 0; i < n; i++) {
+      double ds = t->dscores[i];
+      if (ds > scores[i] && on_place (&boxes[i], db)) {
+        scores[i] = scores[i] > ds - scores[i] ? 2.0 * scores[i] - ds : 0.0;
+        t->dis[d].age = 0;
+      }
+    }
+  }
 }
 
 /* Widens the maps to t->wide when the part of @box in the frame is not
@@ -396,6 +482,16 @@ score_box (LspfTracker * t, const LspfRect * box)
   return s;
 }
 
+/* score_box() less what a distractor there takes away. */
+static double
+weigh_box (LspfTracker * t, const LspfRect * box)
+{
+  double s = score_box (t, box);
+
+  suppress_distractors (t, box, 1, t->n_cap - 1, &s);
+  return s;
+}
+
 /* Local search landscape: the score of the box with top-left (x, y). */
 static double
 ls_score (int x, int y, void *user_data)
@@ -403,7 +499,7 @@ ls_score (int x, int y, void *user_data)
   LspfTracker *t = user_data;
   LspfRect r = { x, y, t->ls_w, t->ls_h };
 
-  return score_box (t, &r);
+  return weigh_box (t, &r);
 }
 
 /* The mean score of the 8 boxes next to @box (those with pixels in the
@@ -486,12 +582,57 @@ spread_confidence (const LspfTracker * t, double spread)
   return clampd (1.5 - spread / t->cfg.lost_spread, 0.0, 1.0);
 }
 
+/* The sum of the cell histograms of feature @g of the box at slot @base:
+ * the whole box's histogram. */
+static void
+box_total (LspfTracker * t, int g, int base, uint32_t * all)
+{
+  int nb = g ? t->g_bins : t->n_bins, b, c;
+  const uint32_t *h0 = feat_hists (t, g, (size_t) base * t->n_cells);
+
+  memset (all, 0, sizeof (uint32_t) * nb);
+  for (c = 0; c < t->n_cells; c++)
+    for (b = 0; b < nb; b++)
+      all[b] += h0[(size_t) c * nb + b];
+}
+
+/* Sets the cell models @ref of feature @g from the box at slot @base
+ * (histograms made), its bins weighted by @v unless NULL.  A cell too
+ * small to hold a pixel (a box narrower than the grid) takes the whole
+ * box's histogram. */
+static int
+set_models (LspfTracker * t, int g, int base, const double *v,
+    LspfRefHist * ref)
+{
+  int nb = g ? t->g_bins : t->n_bins, b, c;
+  size_t off = (size_t) base * t->n_cells;
+  const uint32_t *h0 = feat_hists (t, g, off);
+  uint32_t all[LSPF_MAX_BINS], wc[LSPF_MAX_BINS];
+
+  box_total (t, g, base, all);
+  for (c = 0; c < t->n_cells; c++) {
+    const uint32_t *src = t->totals[feat_slot (t, g, off + c)] ?
+        h0 + (size_t) c * nb : all;
+    if (v) {
+      uint64_t sum = 0;
+      for (b = 0; b < nb; b++) {
+        wc[b] = (uint32_t) (src[b] * v[b] * 4096.0 + 0.5);
+        sum += wc[b];
+      }
+      if (sum)
+        src = wc;
+    }
+    if (lspf_ref_hist_set (&ref[c], src, nb) != 0)
+      return LSPF_ERROR_EMPTY_BOX;
+  }
+  return LSPF_OK;
+}
+
 /* Models the target as the cell histograms of @box (inside the frame). */
 static int
 model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
 {
-  int ret, c, g, base;
-  size_t off;
+  int ret, g, base;
   double bgw;
   uint32_t ring[LSPF_MAX_BINS];
 
@@ -512,38 +653,25 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
   if (ret != LSPF_OK)
     return ret;
   base = t->n_cap - 1;
-  off = (size_t) base * t->n_cells;
   /* Background weighting (Comaniciu et al. 2003): bins common in the
    * ring around the target count less in its model, by (least ring
    * share / this bin's ring share) ^ background_weight. */
   bgw = t->cfg.background_weight;
   if (bgw > 0.0) {
-    const uint32_t *h0 = feat_hists (t, 0, off);
-    int b;
     cell_histograms (t, &region, 1, base, 0);
-    memset (ring, 0, sizeof (ring));
-    for (c = 0; c < t->n_cells; c++)
-      for (b = 0; b < t->n_bins; b++)
-        ring[b] += h0[(size_t) c * t->n_bins + b];
+    box_total (t, 0, base, ring);
   }
   for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
-    int nb = g ? t->g_bins : t->n_bins, b;
-    uint32_t all[LSPF_MAX_BINS];
     double v[LSPF_MAX_BINS];
-    const uint32_t *h0 = feat_hists (t, g, off);
     int weighted = 0;
 
     cell_histograms (t, box, 1, base, g);
-    /* A cell too small to hold a pixel (a box narrower than the grid)
-     * takes the whole box's histogram. */
-    memset (all, 0, sizeof (all));
-    for (c = 0; c < t->n_cells; c++)
-      for (b = 0; b < nb; b++)
-        all[b] += h0[(size_t) c * nb + b];
     if (g == 0 && bgw > 0.0) {
+      uint32_t all[LSPF_MAX_BINS], least = 0;
       uint64_t tot = 0;
-      uint32_t least = 0;
-      for (b = 0; b < nb; b++) {
+      int b;
+      box_total (t, 0, base, all);
+      for (b = 0; b < t->n_bins; b++) {
         ring[b] -= all[b];
         tot += ring[b];
         if (ring[b] && (!least || ring[b] < least))
@@ -551,27 +679,13 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
       }
       if (tot) {
         weighted = 1;
-        for (b = 0; b < nb; b++)
+        for (b = 0; b < t->n_bins; b++)
           v[b] = ring[b] ? pow ((double) least / ring[b], bgw) : 1.0;
       }
     }
-    for (c = 0; c < t->n_cells; c++) {
-      const uint32_t *h = h0 + (size_t) c * nb;
-      int has = t->totals[feat_slot (t, g, off + c)] != 0;
-      const uint32_t *src = has ? h : all;
-      uint32_t wc[LSPF_MAX_BINS];
-      if (weighted) {
-        uint64_t sum = 0;
-        for (b = 0; b < nb; b++) {
-          wc[b] = (uint32_t) (src[b] * v[b] * 4096.0 + 0.5);
-          sum += wc[b];
-        }
-        if (sum)
-          src = wc;
-      }
-      if (lspf_ref_hist_set (g ? &t->gref[c] : &t->ref[c], src, nb) != 0)
-        return LSPF_ERROR_EMPTY_BOX;
-    }
+    ret = set_models (t, g, base, weighted ? v : NULL, g ? t->gref : t->ref);
+    if (ret != LSPF_OK)
+      return ret;
   }
   t->bg_score = background_score (t, box);
   t->top_score = score_box (t, box);
@@ -621,6 +735,94 @@ fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
   res->iterations = iters;
   res->evaluations = t->evals;
   res->global = global;
+}
+
+/* A distractor's own box matches its model at least this well while the
+ * place looks as it did; below, it has changed (a wrongly lost target
+ * has moved on) and is forgotten. */
+#define LSPF_DISTRACTOR_KEEP 0.8
+
+/* Frames of tracking before a loss that makes a distractor: 4 s at 25
+ * frames a second.  After 30 frames, losses of a target that changes
+ * (book, crossing, girl) make distractors of the target and cost them;
+ * 100 and 200 measure the same (docs/accuracy.md). */
+#define LSPF_DISTRACTOR_RUN 100
+
+/* Forgets distractor @d: the last one, models and all, takes its place. */
+static void
+forget_distractor (LspfTracker * t, int d)
+{
+  int last = --t->n_dis, g;
+
+  if (d == last)
+    return;
+  t->dis[d] = t->dis[last];
+  for (g = 0; g < 2; g++)
+    memcpy (dis_ref (t, d, g), dis_ref (t, last, g),
+        sizeof (LspfRefHist) * t->n_cells);
+}
+
+/* Remembers @box, where the target was just lost, as a distractor. */
+static void
+remember_distractor (LspfTracker * t, const LspfFrame * frame,
+    const LspfRect * box)
+{
+  LspfRect b;
+  int d, slot = -1, g, base = t->n_cap - 1;
+
+  if (t->cfg.distractors <= 0
+      || !rect_clip (box, frame->width, frame->height, &b))
+    return;
+  /* A place is remembered once; a full memory forgets the one that has
+   * gone longest without taking a score down. */
+  for (d = 0; d < t->n_dis && slot < 0; d++)
+    if (on_place (&b, &t->dis[d].box))
+      slot = d;
+  if (slot < 0 && t->n_dis < t->cfg.distractors)
+    slot = t->n_dis++;
+  if (slot < 0) {
+    slot = 0;
+    for (d = 1; d < t->n_dis; d++)
+      if (t->dis[d].age > t->dis[slot].age)
+        slot = d;
+  }
+  ensure_mapped (t, &b);
+  box_histograms (t, &b, 1, base);
+  for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
+    if (set_models (t, g, base, NULL, dis_ref (t, slot, g)) != LSPF_OK) {
+      forget_distractor (t, slot);      /* no pixel: nothing to keep */
+      return;
+    }
+  }
+  t->dis[slot].box = b;
+  t->dis[slot].age = 0;
+
+}
+
+/* Ages the distractors and forgets those that no longer look as they
+ * did, where the maps show all of them. */
+static void
+check_distractors (LspfTracker * t)
+{
+  const LspfRect *r = &t->region;
+  int d = 0, base = t->n_cap - 1;
+
+  while (d < t->n_dis) {
+    const LspfRect *b = &t->dis[d].box;
+    double s;
+    t->dis[d].age++;
+    if (b->x < r->x || b->y < r->y || b->x + b->width > r->x + r->width
+        || b->y + b->height > r->y + r->height) {
+      d++;
+      continue;
+    }
+    box_histograms (t, b, 1, base);
+    match_boxes (t, dis_ref (t, d, 0), dis_ref (t, d, 1), 1, base, &s);
+    if (s < LSPF_DISTRACTOR_KEEP)
+      forget_distractor (t, d);
+    else
+      d++;
+  }
 }
 
 /* ---- public API ---- */
@@ -696,6 +898,8 @@ lspf_tracker_configure (LspfTracker * t, const LspfConfig * cfg)
   }
   if (cfg->seed != t->cfg.seed)
     lspf_rng_seed (&t->rng, cfg->seed);
+  if (t->n_dis > cfg->distractors)
+    t->n_dis = cfg->distractors;
   t->cfg = *cfg;
   t->n_bins = n_bins;
   return LSPF_OK;
@@ -739,6 +943,8 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
   t->vx = t->vy = 0.0;
   t->need_global = 0;
   t->need_remodel = 0;
+  t->n_dis = 0;
+  t->run = 0;
   t->state = LSPF_STATE_TRACKING;
   /* The same seed gives the same run from each new target. */
   lspf_rng_seed (&t->rng, t->cfg.seed);
@@ -761,6 +967,7 @@ lspf_tracker_reset (LspfTracker * t)
   t->state = LSPF_STATE_IDLE;
   t->need_global = 0;
   t->need_remodel = 0;
+  t->n_dis = 0;
   t->n_prev = 0;
 }
 
@@ -914,6 +1121,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   if (t->need_remodel) {
     LspfRect b = box_at (t, t->ex, t->ey, t->es), bc;
     t->need_remodel = 0;
+    t->n_dis = 0;               /* their models are in the old binning */
     if (rect_clip (&b, frame->width, frame->height, &bc))
       model_target (t, frame, &bc);
   }
@@ -942,9 +1150,11 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   if (ret != LSPF_OK)
     return ret;
   t->frame = frame;
+  check_distractors (t);
 
   /* Step 3: weights from the match scores. */
   score_boxes (t, t->boxes, n, 0, t->scores);
+  suppress_distractors (t, t->boxes, n, 0, t->scores);
   for (i = 0; i < n; i++) {
     if (t->scores[i] > t->scores[best])
       best = i;
@@ -996,7 +1206,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
     t->ey = my;
     t->es = ms;
     mb = box_at (t, mx, my, ms);
-    score = score_box (t, &mb);
+    score = weigh_box (t, &mb);
   } else {
     t->ex = clampd (best_box.x + best_box.width * 0.5, 0.0,
         frame->width - 1.0);
@@ -1035,8 +1245,16 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
       t->state = LSPF_STATE_TRACKING;
   } else if (conf < c->lost_threshold) {
     t->state = LSPF_STATE_LOST;
+    /* Lost after a steady track, the box is on whatever drew it off the
+     * target.  Losses soon after a (re)acquisition are the tracker's
+     * doubt about a changing target, not a look-alike: not kept. */
+    if (t->run >= LSPF_DISTRACTOR_RUN) {
+      LspfRect eb = box_at (t, t->ex, t->ey, t->es);
+      remember_distractor (t, frame, &eb);
+    }
   }
   t->need_global = 0;
+  t->run = t->state == LSPF_STATE_TRACKING ? t->run + 1 : 0;
 
   if (t->state == LSPF_STATE_TRACKING && !was_global) {
     t->vx = t->ex - px;

@@ -107,6 +107,13 @@ typedef enum
  *   0 leaves the spread out).  A target in view gathers the weights
  *   within a fraction of its size; background that matches about as well
  *   everywhere leaves them spread out
+ * @distractors: how many look-alikes to remember (0..LSPF_MAX_DISTRACTORS,
+ *   default 0: none).  Where the target is lost, the box is on
+ *   background that matched it; that place is remembered with its own
+ *   model for as long as it stays as it was, and a box there that matches
+ *   it better than the target scores lower by the difference, so that the
+ *   tracker neither stays on it nor takes it again; only a loss after
+ *   a steady track counts (docs/algorithm.md, step 7)
  * @seed: random seed: equal frames and seed give equal boxes
  */
 typedef struct
@@ -135,10 +142,12 @@ typedef struct
   double model_update;
   double background_weight;
   double lost_spread;
+  int distractors;
   uint64_t seed;
 } LspfConfig;
 
 #define LSPF_MAX_PARTICLES 100000
+#define LSPF_MAX_DISTRACTORS 8
 
 /* Fills @cfg with the defaults documented above. */
 void lspf_config_init (LspfConfig * cfg);

@@ -377,6 +377,71 @@ test_background_weight (void)
       "%.3f weighted, %.3f plain", gone[1], gone[0]);
 }
 
+/* Distractors: after a steady track the target vanishes, and the place
+ * where it is lost (background) is remembered.  A box there that looks
+ * more like that background than like the target (a quarter of the
+ * target showing) then scores lower than it would without the memory;
+ * the whole target coming back there matches it better than the
+ * remembered background, and is found.  A loss after a short track is
+ * not remembered: the run is the same as without the memory. */
+static void
+test_distractors (void)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  LspfRect init = { 140, 100, TW, TH };
+  double part[2][2];
+  int found[2][2], k, steady;
+
+  for (steady = 0; steady < 2; steady++) {
+    int track = steady ? 110 : 20;
+    for (k = 0; k < 2; k++) {
+      LspfConfig c;
+      LspfTracker *t;
+      LspfResult r;
+      int i;
+
+      lspf_config_init (&c);
+      c.distractors = k ? 4 : 0;
+      t = lspf_tracker_new (&c, NULL);
+      memcpy (rgb, bg, sizeof (bg));
+      orange (rgb, init.x, init.y, init.width, init.height);
+      lspf_tracker_set_target (t, &f, &init, NULL);
+      part[steady][k] = 0.0;
+      found[steady][k] = -1;
+      for (i = 1; i < track + 80; i++) {
+        int j = i - track;      /* frames since the target went */
+        memcpy (rgb, bg, sizeof (bg));
+        if (j < 0 || j >= 50)
+          orange (rgb, init.x, init.y, init.width, init.height);
+        else if (j >= 30)
+          orange (rgb, init.x, init.y, init.width / 4, init.height);
+        lspf_tracker_update (t, &f, &r);
+        if (j == -1)
+          CHECK (r.state == LSPF_STATE_TRACKING, "track %d memory %d: "
+              "lost before the target went", track, k);
+        if (j >= 30 && j < 50) {
+          CHECK (r.state == LSPF_STATE_LOST, "track %d memory %d frame %d:"
+              " a quarter of the target taken for it", track, k, i);
+          part[steady][k] += r.score / 20;
+        }
+        if (j >= 50 && found[steady][k] < 0 && r.state == LSPF_STATE_TRACKING
+            && abs (r.box.x - init.x) <= 4 && abs (r.box.y - init.y) <= 4)
+          found[steady][k] = j - 50;
+      }
+      CHECK (found[steady][k] >= 0 && found[steady][k] <= 5, "track %d "
+          "memory %d: found again %d frames after its return", track, k,
+          found[steady][k]);
+      lspf_tracker_free (t);
+    }
+  }
+  CHECK (part[1][1] < part[1][0] - 0.03, "steady track: best score with a "
+      "quarter of the target %.3f with the memory, %.3f without",
+      part[1][1], part[1][0]);
+  CHECK (part[0][1] == part[0][0], "short track: %.3f with the memory, "
+      "%.3f without", part[0][1], part[0][0]);
+}
+
 /* Other formats: the same video through I420 and BGRx views. */
 static void
 test_formats (void)
@@ -563,6 +628,7 @@ main (void)
   test_lost_and_found ();
   test_look_alike ();
   test_background_weight ();
+  test_distractors ();
   test_formats ();
   test_edges ();
   return test_summary ("tracker");

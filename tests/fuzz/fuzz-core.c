@@ -211,6 +211,8 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
       cfg->lost_spread = fuzz_double (r, 0.0, 100.0);
     if (more & 2)
       cfg->background_weight = fuzz_double (r, 0.0, 4.0);
+    if (more & 4)
+      cfg->distractors = fuzz_int (r, 0, LSPF_MAX_DISTRACTORS);
   }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)
