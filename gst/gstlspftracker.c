@@ -127,6 +127,7 @@ enum
   PROP_REACQUIRE_THRESHOLD,
   PROP_LOST_SPREAD,
   PROP_BACKGROUND_WEIGHT,
+  PROP_BACKGROUND_LEVEL,
   PROP_DISTRACTORS,
   PROP_MODEL_UPDATE,
   PROP_ESTIMATE,
@@ -923,6 +924,9 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     case PROP_BACKGROUND_WEIGHT:
       cfg.background_weight = g_value_get_double (value);
       break;
+    case PROP_BACKGROUND_LEVEL:
+      cfg.background_level = g_value_get_double (value);
+      break;
     case PROP_DISTRACTORS:
       cfg.distractors = g_value_get_int (value);
       break;
@@ -1118,6 +1122,9 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
       break;
     case PROP_BACKGROUND_WEIGHT:
       g_value_set_double (value, cfg->background_weight);
+      break;
+    case PROP_BACKGROUND_LEVEL:
+      g_value_set_double (value, cfg->background_level);
       break;
     case PROP_DISTRACTORS:
       g_value_set_int (value, cfg->distractors);
@@ -1522,13 +1529,26 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * colours that the ring around the target shares at selection count
    * less (background-weighted histograms).  0 weighs every bin alike.
    * Boxes follow a target that fills little of its box better (a bag on
-   * the ground), but the score falls faster when the target changes, so
-   * more frames on the target are reported lost (docs/accuracy.md).
+   * the ground); it applies only where the box holds much background
+   * (#GstLspfTracker:background-level), because elsewhere it makes a
+   * target's absence harder to tell (docs/accuracy.md).
    */
   install_double (gobject_class, PROP_BACKGROUND_WEIGHT, "background-weight",
       "Background weight", "Exponent by which colours of the target's "
       "surroundings count less in its model (0: off)", 0.0, 4.0,
       d.background_weight);
+  /**
+   * GstLspfTracker:background-level:
+   *
+   * Background weighting applies only where the 8 boxes around the
+   * target match its plain colour model at least this well at selection:
+   * a box that holds much background (0.73 on a bag on the ground, 0.56
+   * to 0.60 on targets that fill their box).  0 weighs always.
+   */
+  install_double (gobject_class, PROP_BACKGROUND_LEVEL, "background-level",
+      "Background level", "Background weighting only where the "
+      "surroundings match the plain model at least this well (0: always)",
+      0.0, 1.0, d.background_level);
   /**
    * GstLspfTracker:distractors:
    *

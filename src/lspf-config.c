@@ -29,7 +29,8 @@ lspf_config_init (LspfConfig * cfg)
   cfg->grad_bins = 8;
   cfg->grad_min = 16;
   cfg->model_update = 0.0;
-  cfg->background_weight = 0.0;
+  cfg->background_weight = 0.5;
+  cfg->background_level = 0.7;
   cfg->lost_spread = 0.7;
   cfg->distractors = 0;
   cfg->seed = 0;
@@ -82,7 +83,8 @@ lspf_config_validate (const LspfConfig * cfg, const char **why)
     w = "edge feature out of range";
   else if (!IN_RANGE (cfg->model_update, 0.0, 1.0))
     w = "model update rate out of range";
-  else if (!IN_RANGE (cfg->background_weight, 0.0, 4.0))
+  else if (!IN_RANGE (cfg->background_weight, 0.0, 4.0)
+      || !IN_RANGE (cfg->background_level, 0.0, 1.0))
     w = "background weight out of range";
   else if (!IN_RANGE (cfg->lost_spread, 0.0, 100.0))
     w = "lost spread out of range";

@@ -653,41 +653,45 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
   if (ret != LSPF_OK)
     return ret;
   base = t->n_cap - 1;
-  /* Background weighting (Comaniciu et al. 2003): bins common in the
-   * ring around the target count less in its model, by (least ring
-   * share / this bin's ring share) ^ background_weight. */
-  bgw = t->cfg.background_weight;
-  if (bgw > 0.0) {
-    cell_histograms (t, &region, 1, base, 0);
-    box_total (t, 0, base, ring);
-  }
   for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
-    double v[LSPF_MAX_BINS];
-    int weighted = 0;
-
     cell_histograms (t, box, 1, base, g);
-    if (g == 0 && bgw > 0.0) {
-      uint32_t all[LSPF_MAX_BINS], least = 0;
-      uint64_t tot = 0;
-      int b;
-      box_total (t, 0, base, all);
-      for (b = 0; b < t->n_bins; b++) {
-        ring[b] -= all[b];
-        tot += ring[b];
-        if (ring[b] && (!least || ring[b] < least))
-          least = ring[b];
-      }
-      if (tot) {
-        weighted = 1;
-        for (b = 0; b < t->n_bins; b++)
-          v[b] = ring[b] ? pow ((double) least / ring[b], bgw) : 1.0;
-      }
-    }
-    ret = set_models (t, g, base, weighted ? v : NULL, g ? t->gref : t->ref);
+    ret = set_models (t, g, base, NULL, g ? t->gref : t->ref);
     if (ret != LSPF_OK)
       return ret;
   }
   t->bg_score = background_score (t, box);
+  /* Background weighting (Comaniciu et al. 2003): bins common in the
+   * ring around the target count less in its colour model, by (least
+   * ring share / this bin's ring share) ^ background_weight; only where
+   * the surroundings match the plain model at least background_level:
+   * the box holds much background, whose colours then outweigh the
+   * target's (a bag on the ground). */
+  bgw = t->cfg.background_weight;
+  if (bgw > 0.0 && t->bg_score >= t->cfg.background_level) {
+    uint32_t all[LSPF_MAX_BINS], least = 0;
+    uint64_t tot = 0;
+    double v[LSPF_MAX_BINS];
+    int b;
+
+    cell_histograms (t, &region, 1, base, 0);
+    box_total (t, 0, base, ring);
+    cell_histograms (t, box, 1, base, 0);
+    box_total (t, 0, base, all);
+    for (b = 0; b < t->n_bins; b++) {
+      ring[b] -= all[b];
+      tot += ring[b];
+      if (ring[b] && (!least || ring[b] < least))
+        least = ring[b];
+    }
+    if (tot) {
+      for (b = 0; b < t->n_bins; b++)
+        v[b] = ring[b] ? pow ((double) least / ring[b], bgw) : 1.0;
+      ret = set_models (t, 0, base, v, t->ref);
+      if (ret != LSPF_OK)
+        return ret;
+      t->bg_score = background_score (t, box);
+    }
+  }
   t->top_score = score_box (t, box);
   return LSPF_OK;
 }

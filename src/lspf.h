@@ -96,11 +96,17 @@ typedef enum
  *   a pixel counts as flat
  * @model_update: rate (0..1) at which the target's histogram follows the
  *   tracked box while tracking confidently; 0 keeps the first model
- * @background_weight: exponent (0..4, default 0: off) of the weights of
+ * @background_weight: exponent (0..4, default 0.5; 0: off) of the weights of
  *   the colour bins in the target's model: a bin's weight is the least
  *   share of any bin in the ring around the target at selection over its
  *   own share there, so that colours the surroundings share count less
  *   (background-weighted histograms, Comaniciu et al. 2003)
+ * @background_level: background weighting applies only where the 8 boxes
+ *   around the target match its plain model at least this well at
+ *   selection (0..1, default 0.7; 0: always): a box that holds much
+ *   background.  The plain model's background match at selection is 0.56
+ *   to 0.60 on book, crossing, girl and panda, whose boxes are mostly
+ *   target, and 0.73 to 1 on bag, car, david and pedestrian1
  * @lost_spread: the weighted spread of the particle centres, in target
  *   sizes (sqrt (w h), counted as 2 to 8 times sigma_pos), at which the
  *   confidence falls to 0.5 (0..100, default 0.7;
@@ -141,6 +147,7 @@ typedef struct
   int grad_min;
   double model_update;
   double background_weight;
+  double background_level;
   double lost_spread;
   int distractors;
   uint64_t seed;

@@ -9,7 +9,7 @@
  *   keys: particles measure(0-3) resampling(0-3) estimate(0-1) sigma
  *         velocity sigma_scale ls(0/1) step iters lambda lost reacquire
  *         update seed hbins sbins vbins smin vmin gx gy gw gbins gmin
- *         lostspread bgw dis (distractors) frames verbose upscale
+ *         lostspread bgw bglevel dis (distractors) frames verbose upscale
  *         (frames and boxes resized by this factor: a bigger target in a
  *         bigger frame)
  *
@@ -181,6 +181,7 @@ main (int argc, char **argv)
     else if (k == "lostspread") cfg.lost_spread = v;
     else if (k == "bgw") cfg.background_weight = v;
     else if (k == "dis") cfg.distractors = (int) v;
+    else if (k == "bglevel") cfg.background_level = v;
     else if (k == "frames") max_frames = (int) v;
     else if (k == "verbose") verbose = (int) v;
     else if (k == "upscale") upscale = v;

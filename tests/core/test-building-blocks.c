@@ -303,6 +303,8 @@ test_config (void)
   BAD (lost_spread, 101.0);
   BAD (background_weight, -1.0);
   BAD (background_weight, NAN);
+  BAD (background_level, -0.1);
+  BAD (background_level, 1.5);
   BAD (distractors, -1);
   BAD (distractors, LSPF_MAX_DISTRACTORS + 1);
   CHECK (lspf_config_validate (NULL, &why) == LSPF_ERROR_INVALID, "NULL");

@@ -327,17 +327,19 @@ test_look_alike (void)
  * the green around it.  When the target goes, the green left in the box
  * still matches three quarters of a plain model; with the green bins
  * weighted down it matches much less, and the tracker follows the
- * target alike while it is there. */
+ * target alike while it is there.  Above the background level of the
+ * scene the model stays plain. */
 static void
 test_background_weight (void)
 {
   static uint8_t rgb[W * H * 3];
   LspfFrame f = rgb_frame (rgb, W, H);
   LspfRect init = { 140, 100, 40, 40 };
-  double gone[2];
+  double gone[3];
   int k;
 
-  for (k = 0; k < 2; k++) {
+  /* plain; weighted; weighted only above a level this scene is under */
+  for (k = 0; k < 3; k++) {
     LspfConfig c;
     LspfTracker *t;
     LspfResult r;
@@ -345,6 +347,7 @@ test_background_weight (void)
 
     lspf_config_init (&c);
     c.background_weight = k ? 1.0 : 0.0;
+    c.background_level = k == 2 ? 1.0 : 0.0;
     c.grad_weight = 0.0;        /* colour alone: the weights are colour's */
     t = lspf_tracker_new (&c, NULL);
     for (i = 0; i < 12; i++) {
@@ -375,6 +378,8 @@ test_background_weight (void)
   }
   CHECK (gone[1] < gone[0] - 0.2, "score of the green without the target: "
       "%.3f weighted, %.3f plain", gone[1], gone[0]);
+  CHECK (gone[2] == gone[0], "under the background level: %.3f, plain "
+      "%.3f", gone[2], gone[0]);
 }
 
 /* Distractors: after a steady track the target vanishes, and the place

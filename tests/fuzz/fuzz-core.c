@@ -213,6 +213,8 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
       cfg->background_weight = fuzz_double (r, 0.0, 4.0);
     if (more & 4)
       cfg->distractors = fuzz_int (r, 0, LSPF_MAX_DISTRACTORS);
+    if (more & 8)
+      cfg->background_level = fuzz_double (r, 0.0, 1.0);
   }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)

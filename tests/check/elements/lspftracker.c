@@ -308,7 +308,8 @@ GST_START_TEST (test_properties)
     {"likelihood-lambda", 10, -1}, {"lost-threshold", 0.3, 1.1},
     {"reacquire-threshold", 0.7, -0.1}, {"model-update", 0.1, 2},
     {"lost-spread", 0.5, -0.5}, {"lost-spread", 0, 101},
-    {"background-weight", 0.5, 4.5}, {"distractors", 0, 9},
+    {"background-weight", 0.5, 4.5}, {"background-level", 0.4, 1.1},
+    {"distractors", 0, 9},
     {"box-color", 0xff0000ff, NAN}, {"lost-color", 0xffffff00, NAN},
     {"line-thickness", 3, 0}, {"line-thickness", 3, 101},
   };
