@@ -771,9 +771,20 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
   if (command == GST_LSPF_COMMAND_SET) {
     ret = lspf_tracker_set_target (self->tracker, &view, &box, &res);
     if (ret == LSPF_OK) {
-      GST_DEBUG_OBJECT (self, "target %d,%d %dx%d", res.box.x, res.box.y,
-          res.box.width, res.box.height);
+      GST_DEBUG_OBJECT (self, "target %d,%d %dx%d, contrast %.3f",
+          res.box.x, res.box.y, res.box.width, res.box.height, res.contrast);
       just_set = TRUE;
+      /* Tracked all the same: the scene may brighten, and a user may
+       * select again. */
+      if (res.contrast < LSPF_LOW_CONTRAST)
+        GST_ELEMENT_WARNING (self, STREAM, FAILED,
+            ("The selected target can hardly be told from its surroundings"),
+            ("target %d,%d %dx%d: its 8 neighbouring boxes match its model "
+                "within %.3f of itself (a uniform or dark region; %.2f at "
+                "least is good); tracking and the lost state will be "
+                "unreliable", res.box.x,
+                res.box.y, res.box.width, res.box.height, res.contrast,
+                LSPF_LOW_CONTRAST));
     } else {
       GST_WARNING_OBJECT (self, "target %d,%d %dx%d refused: %s", box.x,
           box.y, box.width, box.height, lspf_error_string (ret));

@@ -155,6 +155,9 @@ typedef struct
 
 #define LSPF_MAX_PARTICLES 100000
 #define LSPF_MAX_DISTRACTORS 8
+/* See LspfResult.contrast: 0.09 on david's face in the dark, which is
+ * lost at once; 0.22 to 0.46 on the other sequences of ../shared/data. */
+#define LSPF_LOW_CONTRAST 0.15
 
 /* Fills @cfg with the defaults documented above. */
 void lspf_config_init (LspfConfig * cfg);
@@ -173,6 +176,10 @@ int lspf_config_validate (const LspfConfig * cfg, const char **why);
  * @confidence: in [0,1]; the target is lost below lost_threshold
  * @spread: weighted spread of the particle centres in target sizes (0 on
  *   frames searched globally)
+ * @contrast: how much better the target matched its own model at
+ *   selection than the 8 boxes around it did (0..1); below
+ *   LSPF_LOW_CONTRAST it can hardly be told from its surroundings, and
+ *   neither the box nor the confidence can be relied on
  * @iterations: local search moves made this frame
  * @evaluations: box histograms compared this frame
  * @global: the particles were spread over the whole frame this frame
@@ -187,6 +194,7 @@ typedef struct
   double score;
   double confidence;
   double spread;
+  double contrast;
   int iterations;
   int evaluations;
   int global;

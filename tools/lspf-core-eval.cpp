@@ -233,6 +233,9 @@ main (int argc, char **argv)
           (int) lround (gt[0].w), (int) lround (gt[0].h)
         };
         lspf_tracker_set_target (t, &f, &b, &r);
+        if (verbose)
+          fprintf (stderr, "0: target %d,%d %dx%d contrast %.3f\n", r.box.x,
+              r.box.y, r.box.width, r.box.height, r.contrast);
         continue;
       }
       auto t0 = std::chrono::steady_clock::now ();

@@ -278,6 +278,54 @@ GST_START_TEST (test_track_rgb)
 
 GST_END_TEST;
 
+/* A target selected in a black frame matches its surroundings exactly:
+ * the element warns on the bus once, and tracks all the same.  The
+ * textured scene's square does not warn. */
+GST_START_TEST (test_indistinct_target_warns)
+{
+  gint k;
+
+  for (k = 0; k < 2; k++) {
+    GstVideoInfo info;
+    GstBus *bus;
+    GstHarness *h = lspf_harness_new ("RGB", W, H, &info, &bus);
+    GstMessage *msg;
+    gint n, warnings = 0, results = 0;
+
+    set_initial_box (h, 60, 40, SQ, SQ);
+    for (n = 0; n < 3; n++) {
+      GstBuffer *buf;
+      if (k == 0) {
+        buf = gst_buffer_new_allocate (NULL, info.size, NULL);
+        gst_buffer_memset (buf, 0, 0, info.size);
+        GST_BUFFER_PTS (buf) = n * 40 * GST_MSECOND;
+      } else {
+        buf = make_frame_at (&info, n, 60, 40);
+      }
+      push_and_pull (h, buf);
+    }
+    /* Not pop_result (): filtering would drop the warning. */
+    while ((msg = gst_bus_pop (bus))) {
+      if (GST_MESSAGE_TYPE (msg) == GST_MESSAGE_WARNING) {
+        GError *err = NULL;
+        gst_message_parse_warning (msg, &err, NULL);
+        fail_unless (strstr (err->message, "surroundings") != NULL,
+            "unexpected warning: %s", err->message);
+        g_error_free (err);
+        warnings++;
+      } else if (GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ELEMENT) {
+        results++;
+      }
+      gst_message_unref (msg);
+    }
+    fail_unless_equals_int (results, 3);
+    fail_unless_equals_int (warnings, k == 0 ? 1 : 0);
+    lspf_harness_free (h, bus);
+  }
+}
+
+GST_END_TEST;
+
 /* ---- properties ---- */
 
 typedef struct
@@ -1177,6 +1225,7 @@ lspftracker_suite (void)
   tcase_add_test (tc, test_all_formats_track);
   tcase_add_test (tc, test_padded_stride);
   tcase_add_test (tc, test_track_rgb);
+  tcase_add_test (tc, test_indistinct_target_warns);
   tcase_add_test (tc, test_track_i420_nv12_yuy2);
   tcase_add_test (tc, test_properties);
   tcase_add_test (tc, test_property_defaults);
