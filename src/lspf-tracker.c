@@ -50,6 +50,7 @@ struct _LspfTracker
   int n_dis;
   int run;                      /* frames tracked since last lost */
   LspfRefHist *dref;            /* their models: see dis_ref() */
+  int dis_cap;                  /* distractors dref has room for */
 
   /* Buffers, sized for n_cap particles of n_bins bins, and a map of
    * map_cap bytes; they grow in configure or on a larger frame only. */
@@ -198,17 +199,14 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   tmp.weights = calloc (n, sizeof (double));
   tmp.work = calloc (2 * (size_t) n, sizeof (double));
   tmp.dscores = calloc (n, sizeof (double));
-  tmp.dref = calloc ((size_t) 2 * LSPF_MAX_DISTRACTORS * cells,
-      sizeof (LspfRefHist));
   tmp.idx = calloc (n, sizeof (int));
   ok = tmp.parts && tmp.prev && tmp.boxes && tmp.cells && tmp.cell_scores
       && tmp.hists && tmp.totals && tmp.ref && tmp.gref && tmp.scores
-      && tmp.weights && tmp.work && tmp.dscores && tmp.dref && tmp.idx;
+      && tmp.weights && tmp.work && tmp.dscores && tmp.idx;
   if (!ok) {
     free_buffers (&tmp);
     free (tmp.ref);
     free (tmp.gref);
-    free (tmp.dref);
     return LSPF_ERROR_NO_MEMORY;
   }
   /* Keep the particles and models that exist. */
@@ -221,11 +219,13 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   free_buffers (t);
   free (t->ref);
   free (t->gref);
-  free (t->dref);
   t->ref = tmp.ref;
   t->gref = tmp.gref;
-  /* The distractors' models are laid out by the old cell count. */
-  t->dref = tmp.dref;
+  /* The distractors' models are laid out by the old cell count:
+   * ensure_distractors() makes room again. */
+  free (t->dref);
+  t->dref = NULL;
+  t->dis_cap = 0;
   t->n_dis = 0;
   t->parts = tmp.parts;
   t->prev = tmp.prev;
@@ -242,6 +242,24 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   t->n_cap = n;
   t->hist_bins = n_bins;
   t->cell_cap = cells;
+  return LSPF_OK;
+}
+
+/* Models for @count distractors (none for 0, the default), laid out by
+ * cell_cap; those remembered stay where they are when it grows. */
+static int
+ensure_distractors (LspfTracker * t, int count)
+{
+  LspfRefHist *d;
+
+  if (count <= t->dis_cap)
+    return LSPF_OK;
+  d = realloc (t->dref, sizeof (LspfRefHist) * 2 * (size_t) count *
+      t->cell_cap);
+  if (!d)
+    return LSPF_ERROR_NO_MEMORY;
+  t->dref = d;
+  t->dis_cap = count;
   return LSPF_OK;
 }
 
@@ -801,7 +819,6 @@ remember_distractor (LspfTracker * t, const LspfFrame * frame,
   }
   t->dis[slot].box = b;
   t->dis[slot].age = 0;
-
 }
 
 /* Ages the distractors and forgets those that no longer look as they
@@ -849,7 +866,8 @@ lspf_tracker_new (const LspfConfig * cfg, const LspfDspOps * ops)
   t->gx = cfg->grid_cols;
   t->gy = cfg->grid_rows;
   t->n_cells = t->gx * t->gy;
-  if (ensure_buffers (t, cfg->n_particles, t->n_cells, t->n_bins) != LSPF_OK) {
+  if (ensure_buffers (t, cfg->n_particles, t->n_cells, t->n_bins) != LSPF_OK
+      || ensure_distractors (t, cfg->distractors) != LSPF_OK) {
     lspf_tracker_free (t);
     return NULL;
   }
@@ -865,6 +883,7 @@ lspf_tracker_free (LspfTracker * t)
   free_buffers (t);
   free (t->ref);
   free (t->gref);
+  free (t->dref);
   free (t->map);
   free (t->gmap);
   free (t->scratch);
@@ -881,6 +900,8 @@ lspf_tracker_configure (LspfTracker * t, const LspfConfig * cfg)
   n_bins = lspf_binning_n_bins (&cfg->binning);
   ret = ensure_buffers (t, cfg->n_particles,
       cfg->grid_cols * cfg->grid_rows, n_bins);
+  if (ret == LSPF_OK)
+    ret = ensure_distractors (t, cfg->distractors);
   if (ret != LSPF_OK)
     return ret;
   if ((memcmp (&cfg->binning, &t->cfg.binning, sizeof (LspfBinning)) != 0
