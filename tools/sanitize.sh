@@ -42,6 +42,16 @@ case "$mode" in
     # accuracy measures the tracker, not memory safety: too slow here
     meson test -C "$B" --no-rebuild --print-errorlogs --num-processes 2 \
       --no-suite accuracy --timeout-multiplier 3 "$@"
+    # The GStreamer-free core keeps nothing for the life of the process:
+    # its tests and its fuzz corpus again, with leak detection.
+    if [ $# -eq 0 ]; then
+      ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=0/detect_leaks=1} \
+        meson test -C "$B" --no-rebuild --print-errorlogs --num-processes 2 \
+        --suite core --timeout-multiplier 3
+      ASAN_OPTIONS=${ASAN_OPTIONS/detect_leaks=0/detect_leaks=1} \
+        meson test -C "$B" --no-rebuild --print-errorlogs \
+        --timeout-multiplier 3 fuzz-core-corpus
+    fi
     ;;
   tsan)
     need_clang
