@@ -168,16 +168,38 @@ compare_grad_map (const LspfFrame * f, const LspfRect * rg, int n_orient,
   return bad;
 }
 
+/* Frame sizes of the random tests: tiny, odd and common. */
+static const int sizes[][2] = {
+  {1, 1}, {2, 3}, {3, 2}, {17, 9}, {64, 48}, {333, 61}, {97, 131},
+  {320, 240}
+};
+
+/* Region @k of a random test on a @w x @h frame: the whole frame for 0,
+ * else anywhere in it, touching the right and bottom edges for 1. */
+static void
+random_region (uint64_t * rng, int w, int h, int k, LspfRect * rg)
+{
+  rg->x = rg->y = 0;
+  rg->width = w;
+  rg->height = h;
+  if (k > 0) {
+    rg->x = test_rand (rng) % w;
+    rg->y = test_rand (rng) % h;
+    rg->width = 1 + test_rand (rng) % (w - rg->x);
+    rg->height = 1 + test_rand (rng) % (h - rg->y);
+  }
+  if (k == 1) {
+    rg->width = w - rg->x;
+    rg->height = h - rg->y;
+  }
+}
+
 /* Edge maps on random frames: every format, odd sizes and strides,
  * regions anywhere, at each frame edge and corner, and the whole
  * frame; a region outside the frame must write nothing. */
 static void
 test_random_grad (void)
 {
-  static const int sizes[][2] = {
-    {1, 1}, {2, 3}, {3, 2}, {17, 9}, {64, 48}, {333, 61}, {97, 131},
-    {320, 240}
-  };
   uint64_t rng = 4242;
   int bad = 0, checked = 0;
 
@@ -188,19 +210,10 @@ test_random_grad (void)
 
       tframe_alloc (&t, fmt, w, h, (int) (test_rand (&rng) % 14), &rng);
       for (int k = 0; k < 16; k++) {
-        LspfRect rg = { 0, 0, w, h };
+        LspfRect rg;
         const int *gc = grad_cfgs[k % N_GRAD_CFGS];
-        if (k > 0) {
-          rg.x = test_rand (&rng) % w;
-          rg.y = test_rand (&rng) % h;
-          rg.width = 1 + test_rand (&rng) % (w - rg.x);
-          rg.height = 1 + test_rand (&rng) % (h - rg.y);
-        }
+        random_region (&rng, w, h, k, &rg);
         switch (k) {
-          case 1:              /* touching the right and bottom edges */
-            rg.width = w - rg.x;
-            rg.height = h - rg.y;
-            break;
           case 2:              /* the top-left corner */
             rg.x = rg.y = 0;
             break;
@@ -270,10 +283,6 @@ test_all_gradients (void)
 static void
 test_random_frames (void)
 {
-  static const int sizes[][2] = {
-    {1, 1}, {2, 3}, {3, 2}, {17, 9}, {64, 48}, {333, 61}, {97, 131},
-    {320, 240}
-  };
   LspfBinning bn[4];
   uint64_t rng = 12345;
   int bad = 0;
@@ -286,17 +295,8 @@ test_random_frames (void)
 
       tframe_alloc (&t, fmt, w, h, (int) (test_rand (&rng) % 14), &rng);
       for (int k = 0; k < 12; k++) {
-        LspfRect rg = { 0, 0, w, h };
-        if (k > 0) {
-          rg.x = test_rand (&rng) % w;
-          rg.y = test_rand (&rng) % h;
-          rg.width = 1 + test_rand (&rng) % (w - rg.x);
-          rg.height = 1 + test_rand (&rng) % (h - rg.y);
-        }
-        if (k == 1) {           /* touching the right and bottom edges */
-          rg.width = w - rg.x;
-          rg.height = h - rg.y;
-        }
+        LspfRect rg;
+        random_region (&rng, w, h, k, &rg);
         bad += compare_bin_map (&t.f, &rg, &bn[k % 4], "random");
       }
       tframe_free (&t);
