@@ -1,6 +1,8 @@
-# Accuracy regression (suite "accuracy"): lspftracker with its defaults on
-# a few of ../shared/data's sequences, through tools/eval, against floors.
-# Skips (77) when the data or Debian's Python with python3-gi is absent.
+# Accuracy (suite "accuracy"): the evaluation's measures on hand-made runs,
+# and the regression: lspftracker with its defaults on a few of
+# ../shared/data's sequences, through tools/eval, against floors.
+# The regression skips (77) when the data or Debian's Python with python3-gi
+# is absent.
 # It runs the installed python3-gi, so it needs Debian's /usr/bin/python3,
 # not whatever python3 comes first on PATH.
 debian_python = find_program('/usr/bin/python3', required : false)
@@ -8,6 +10,13 @@ if not debian_python.found()
   message('/usr/bin/python3 not found: accuracy test disabled')
   subdir_done()
 endif
+
+# The measures themselves, on hand-made runs (numpy only; no data).
+test('eval-metrics', debian_python,
+  args : [files('test-metrics.py'),
+          '--tools', meson.project_source_root() / 'tools'],
+  suite : 'accuracy',
+  timeout : 60)
 
 accuracy_env = environment()
 # This build's plugin; system plugins stay on for decoders and videoconvert.

@@ -96,7 +96,7 @@ def evaluate(gt, result):
     """
     n = min(len(gt), len(result['boxes']))
     ious, cles, lost_present, lost_absent = [], [], [], []
-    lost_on, tracking_off = [], []
+    lost_on, tracking_off, box_off = [], [], []
     pccs, pds = [], []
     for i in range(1, n):
         g, b, lost = gt[i], result['boxes'][i], result['lost'][i]
@@ -109,6 +109,9 @@ def evaluate(gt, result):
         ious.append(overlap)
         cles.append(centre_error(g, b))
         lost_present.append(lost)
+        # No overlap (or no box): a lost state that tells the truth says
+        # "lost" here, so this share is the least present→lost it can show.
+        box_off.append(overlap <= 0.0)
         # Present frames split by where the box is: with its centre inside
         # the true box, "lost" is wrong; not touching it, "tracking" is.
         if b is not None:
@@ -141,6 +144,7 @@ def evaluate(gt, result):
         'lost_on_target': mean(lost_on),       # lost, box on the target
         'off_target': len(tracking_off),
         'tracking_off_target': mean(tracking_off),  # tracking, box off it
+        'box_off': mean(box_off),              # no overlap or no box
         'pcc': mean(pccs),
         'pd': mean(pds),
         'ms': mean(ms),

@@ -36,13 +36,16 @@ def summarise(scores, trackers):
         rows = [s for (seq, tr), s in scores.items() if tr == t]
         if not rows:
             continue
-        mean = lambda k: float(np.nanmean([r[k] for r in rows]))  # noqa
+        def mean(k):
+            v = [r[k] for r in rows if not math.isnan(r[k])]
+            return float(np.mean(v)) if v else float('nan')
         out[t] = {
             'sequences': len(rows),
             'auc': mean('auc'), 'p20': mean('p20'),
             'pcc': mean('pcc'), 'pd': mean('pd'), 'ms': mean('ms'),
             'lost_absent': _pooled(rows, 'lost_absent', 'absent'),
             'lost_present': _pooled(rows, 'lost_present', 'scored'),
+            'box_off': _pooled(rows, 'box_off', 'scored'),
             'lost_on_target': _pooled(rows, 'lost_on_target', 'on_target'),
             'tracking_off_target': _pooled(rows, 'tracking_off_target',
                                            'off_target'),
@@ -57,18 +60,20 @@ def markdown(scores, sequences, trackers, header=''):
     lines += ['## Summary (mean over %d sequences)' % len(sequences), '',
               '| tracker | AUC | P@20 | absent→lost % | present→lost % '
               '| on target→lost % | off target→tracking % '
-              '| PCC % | PD % | ms/frame |',
-              '|---|---|---|---|---|---|---|---|---|---|']
+              '| box off target % | PCC % | PD % | ms/frame |',
+              '|---|---|---|---|---|---|---|---|---|---|---|']
     for t in trackers:
         s = summary.get(t)
         if not s:
             continue
-        lines.append('| `%s` | %s | %s | %s | %s | %s | %s | %s | %s | %s |'
+        lines.append('| `%s` | %s | %s | %s | %s | %s | %s | %s | %s | %s '
+                     '| %s |'
                      % (t, _fmt(s['auc']), _fmt(s['p20']),
                         _fmt(s['lost_absent'], True),
                         _fmt(s['lost_present'], True),
                         _fmt(s['lost_on_target'], True),
                         _fmt(s['tracking_off_target'], True),
+                        _fmt(s['box_off'], True),
                         _fmt(s['pcc'], digits=1), _fmt(s['pd'], digits=1),
                         _fmt(s['ms'], digits=2)))
     for title, key, pct in (('Success AUC', 'auc', False),
@@ -83,6 +88,9 @@ def markdown(scores, sequences, trackers, header=''):
                             ('Present frames with the box off the target '
                              '(no overlap) reported tracking (%)',
                              'tracking_off_target', True),
+                            ('Present frames with no overlap or no box '
+                             '(%): the least present→lost of a truthful '
+                             'lost state', 'box_off', True),
                             ('Pixel cross-correlation (%)', 'pcc', False),
                             ('Pixel difference accuracy (%)', 'pd', False),
                             ('ms per frame (in the element)', 'ms', False)):
