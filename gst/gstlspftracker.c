@@ -1578,8 +1578,14 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
   /**
    * GstLspfTracker:model-update:
    *
-   * Rate at which the target's colour model follows the tracked box while
-   * tracking confidently; 0 keeps the first model.
+   * Rate at which the target's model learns the boxes tracked
+   * confidently: the boxes are placed by half the first model and half
+   * this running average, while the confidence and the lost state stay
+   * the first model's, so that the model cannot drift onto background.
+   * It follows a changing target better (mean success AUC 0.447 -> 0.463
+   * at 0.05 on docs/accuracy.md's sequences) but says "lost" more often
+   * on a target that no longer looks as it did when selected; 0 keeps
+   * the first model.
    */
   install_double (gobject_class, PROP_MODEL_UPDATE, "model-update",
       "Model update", "Rate at which the target model follows the box "

@@ -35,8 +35,12 @@ struct _LspfTracker
   LspfState state;
   int gx, gy;                   /* the grid, no finer than the target */
   int n_cells;                  /* gx * gy */
+  /* Three sets of cell_cap models each: the one boxes are scored with,
+   * the first one (made at selection), and the running average of the
+   * confidently tracked boxes (see update_models()). */
   LspfRefHist *ref;             /* colour: one model per cell of the grid */
   LspfRefHist *gref;            /* edges: one model per cell */
+  int adapted;                  /* the scoring models differ from the first */
   int g_bins;                   /* edge bins, 0 when edges are not used */
   double bg_score;              /* how well the surroundings matched at first */
   double top_score;             /* how well the target matched itself */
@@ -83,7 +87,25 @@ struct _LspfTracker
  * for the confidence. */
 #define LSPF_MIN_SPAN 0.05
 
+/* Model sets in ref and gref: scoring, first, running (see the struct). */
+#define LSPF_MODEL_SETS 3
+#define LSPF_SET_FIRST 1
+#define LSPF_SET_RUNNING 2
+
+/* The running average's share in the scoring model when it is updated:
+ * the rest stays the first model, so that the model follows a target
+ * whose look changes but cannot drift away from it (0.3 and 0.7 measured
+ * lower, docs/accuracy.md). */
+#define LSPF_UPDATE_SHARE 0.5
+
 /* ---- helpers ---- */
+
+/* Model set @set of feature @g (0 colour, 1 edges). */
+static LspfRefHist *
+model_set (const LspfTracker * t, int g, int set)
+{
+  return (g ? t->gref : t->ref) + (size_t) set * t->cell_cap;
+}
 
 static int
 clampi (int v, int lo, int hi)
@@ -193,8 +215,8 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   tmp.cell_scores = calloc (2 * nc, sizeof (double));
   tmp.hists = calloc (nc * (n_bins + LSPF_MAX_ORIENT + 1), sizeof (uint32_t));
   tmp.totals = calloc (2 * nc, sizeof (uint32_t));
-  tmp.ref = calloc (cells, sizeof (LspfRefHist));
-  tmp.gref = calloc (cells, sizeof (LspfRefHist));
+  tmp.ref = calloc (LSPF_MODEL_SETS * (size_t) cells, sizeof (LspfRefHist));
+  tmp.gref = calloc (LSPF_MODEL_SETS * (size_t) cells, sizeof (LspfRefHist));
   tmp.scores = calloc (n, sizeof (double));
   tmp.weights = calloc (n, sizeof (double));
   tmp.work = calloc (2 * (size_t) n, sizeof (double));
@@ -213,8 +235,13 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   if (t->parts)
     memcpy (tmp.parts, t->parts, sizeof (LspfParticle) * t->n_cap);
   if (t->ref) {
-    memcpy (tmp.ref, t->ref, sizeof (LspfRefHist) * t->cell_cap);
-    memcpy (tmp.gref, t->gref, sizeof (LspfRefHist) * t->cell_cap);
+    int k;
+    for (k = 0; k < LSPF_MODEL_SETS; k++) {
+      memcpy (tmp.ref + (size_t) k * cells, t->ref + (size_t) k * t->cell_cap,
+          sizeof (LspfRefHist) * t->cell_cap);
+      memcpy (tmp.gref + (size_t) k * cells, t->gref + (size_t) k *
+          t->cell_cap, sizeof (LspfRefHist) * t->cell_cap);
+    }
   }
   free_buffers (t);
   free (t->ref);
@@ -490,14 +517,32 @@ ensure_mapped (LspfTracker * t, const LspfRect * box)
     make_map (t, t->frame, &t->wide);
 }
 
+/* The score of @box against model set @set. */
 static double
-score_box (LspfTracker * t, const LspfRect * box)
+score_box_in (LspfTracker * t, const LspfRect * box, int set)
 {
+  int base = t->n_cap - 1;
   double s;
 
   ensure_mapped (t, box);
-  score_boxes (t, box, 1, t->n_cap - 1, &s);
+  box_histograms (t, box, 1, base);
+  match_boxes (t, model_set (t, 0, set), model_set (t, 1, set), 1, base, &s);
+  t->evals++;
   return s;
+}
+
+static double
+score_box (LspfTracker * t, const LspfRect * box)
+{
+  return score_box_in (t, box, 0);
+}
+
+/* The set that says whether the target is there: the first one.  A model
+ * that followed the box could follow it onto background as well. */
+static int
+judge_set (const LspfTracker * t)
+{
+  return t->adapted ? LSPF_SET_FIRST : 0;
 }
 
 /* score_box() less what a distractor there takes away. */
@@ -528,7 +573,7 @@ ls_score (int x, int y, void *user_data)
  * less with background weighting), so that one lost threshold serves
  * every target. */
 static double
-background_score (LspfTracker * t, const LspfRect * box)
+background_score (LspfTracker * t, const LspfRect * box, int set)
 {
   static const int dx[8] = { 0, 1, 1, 1, 0, -1, -1, -1 };
   static const int dy[8] = { -1, -1, 0, 1, 1, 1, 0, -1 };
@@ -545,7 +590,7 @@ background_score (LspfTracker * t, const LspfRect * box)
         || (int64_t) in.width * in.height * 2 <
         (int64_t) box->width * box->height)
       continue;               /* less than half of it in the frame */
-    sum += score_box (t, &in);
+    sum += score_box_in (t, &in, set);
     n++;
   }
   return n ? sum / n : 0.0;
@@ -677,7 +722,7 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
     if (ret != LSPF_OK)
       return ret;
   }
-  t->bg_score = background_score (t, box);
+  t->bg_score = background_score (t, box, 0);
   /* Background weighting (Comaniciu et al. 2003): bins common in the
    * ring around the target count less in its colour model, by (least
    * ring share / this bin's ring share) ^ background_weight; only where
@@ -707,30 +752,63 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
       ret = set_models (t, 0, base, v, t->ref);
       if (ret != LSPF_OK)
         return ret;
-      t->bg_score = background_score (t, box);
+      t->bg_score = background_score (t, box, 0);
     }
   }
   t->top_score = score_box (t, box);
+  for (g = 0; g < 2; g++) {
+    memcpy (model_set (t, g, LSPF_SET_FIRST), model_set (t, g, 0),
+        sizeof (LspfRefHist) * t->n_cells);
+    memcpy (model_set (t, g, LSPF_SET_RUNNING), model_set (t, g, 0),
+        sizeof (LspfRefHist) * t->n_cells);
+  }
+  t->adapted = 0;
   return LSPF_OK;
 }
 
-/* Blends the histogram @c of @total pixels into model @ref at @rate. */
+/* Sets @out to (1 - @share) @a + @share @b. */
 static void
-update_model (LspfTracker * t, LspfRefHist * ref, const uint32_t * c,
-    uint32_t total, int n_bins, double rate)
+blend_model (LspfRefHist * out, const LspfRefHist * a, const LspfRefHist * b,
+    double share, int n_bins)
 {
-  /* Rebuild from scaled counts: lspf_ref_hist_set normalises, so counts
+  /* Rebuilt from scaled counts: lspf_ref_hist_set normalises, so counts
    * in units of 2^-20 of the histogram mass keep 6 digits. */
   uint32_t blended[LSPF_MAX_BINS];
   int i;
 
-  if (total == 0)
-    return;
-  for (i = 0; i < n_bins; i++) {
-    double p = (1.0 - rate) * ref->p[i] + rate * ((double) c[i] / total);
-    blended[i] = (uint32_t) (p * 1048576.0 + 0.5);
+  for (i = 0; i < n_bins; i++)
+    blended[i] = (uint32_t) (((1.0 - share) * a->p[i] + share * b->p[i]) *
+        1048576.0 + 0.5);
+  lspf_ref_hist_set (out, blended, n_bins);
+}
+
+/* The model update, on a confidently tracked box @box: its cell
+ * histograms join the running average at model_update, and the scoring
+ * models become the first ones blended with it (LSPF_UPDATE_SHARE). */
+static void
+update_models (LspfTracker * t, const LspfRect * box)
+{
+  int base = t->n_cap - 1, k, g;
+  size_t off = (size_t) base * t->n_cells;
+
+  for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
+    int nb = g ? t->g_bins : t->n_bins;
+    LspfRefHist *run = model_set (t, g, LSPF_SET_RUNNING);
+    const LspfRefHist *first = model_set (t, g, LSPF_SET_FIRST);
+    cell_histograms (t, box, 1, base, g);
+    for (k = 0; k < t->n_cells; k++) {
+      const uint32_t *c = feat_hists (t, g, off) + (size_t) k * nb;
+      uint32_t total = t->totals[feat_slot (t, g, off + k)];
+      LspfRefHist now;
+
+      if (total == 0 || lspf_ref_hist_set (&now, c, nb) != 0)
+        continue;
+      blend_model (&run[k], &run[k], &now, t->cfg.model_update, nb);
+      blend_model (&model_set (t, g, 0)[k], &first[k], &run[k],
+          LSPF_UPDATE_SHARE, nb);
+    }
   }
-  lspf_ref_hist_set (ref, blended, n_bins);
+  t->adapted = 1;
 }
 
 static void
@@ -1124,7 +1202,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
     LspfResult * res)
 {
   const LspfConfig *c;
-  LspfRect region, best_box;
+  LspfRect region, best_box, est_box;
   double wsum = 0.0, best_score, score, conf, px, py, spread = 0.0;
   int i, n, best = 0, global, iters = 0, ret, was_global;
 
@@ -1233,6 +1311,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
     t->es = ms;
     mb = box_at (t, mx, my, ms);
     score = weigh_box (t, &mb);
+    est_box = mb;
   } else {
     t->ex = clampd (best_box.x + best_box.width * 0.5, 0.0,
         frame->width - 1.0);
@@ -1240,6 +1319,13 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
         frame->height - 1.0);
     t->es = t->parts[best].scale;
     score = best_score;
+    est_box = best_box;
+  }
+  /* The boxes were placed by the scoring models; whether the target is
+   * there is judged by the first one (judge_set()). */
+  if (t->adapted) {
+    score = score_box_in (t, &est_box, LSPF_SET_FIRST);
+    suppress_distractors (t, &est_box, 1, t->n_cap - 1, &score);
   }
   conf = confidence_over (t, score, t->bg_score);
   /* A target in view gathers the weights within a fraction of its size;
@@ -1264,8 +1350,8 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
       /* A candidate must also stand out from its surroundings now, as
        * the target did when selected: background that matches about as
        * well everywhere does not. */
-      found = confidence_over (t, score, background_score (t, &best_box))
-          >= th;
+      found = confidence_over (t, score, background_score (t, &best_box,
+              judge_set (t))) >= th;
     }
     if (found)
       t->state = LSPF_STATE_TRACKING;
@@ -1292,16 +1378,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   if (t->state == LSPF_STATE_TRACKING && c->model_update > 0.0
       && conf >= c->reacquire_threshold) {
     LspfRect eb = box_at (t, t->ex, t->ey, t->es);
-    int base = t->n_cap - 1, k, g;
-    size_t off = (size_t) base * t->n_cells;
-    for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
-      int nb = g ? t->g_bins : t->n_bins;
-      cell_histograms (t, &eb, 1, base, g);
-      for (k = 0; k < t->n_cells; k++)
-        update_model (t, g ? &t->gref[k] : &t->ref[k],
-            feat_hists (t, g, off) + (size_t) k * nb,
-            t->totals[feat_slot (t, g, off + k)], nb, c->model_update);
-    }
+    update_models (t, &eb);
   }
 
   /* Keep this frame's weighted particles for drawing. */

@@ -94,8 +94,12 @@ typedef enum
  * @grad_bins: edge orientation bins (1..LSPF_MAX_ORIENT, default 8)
  * @grad_min: luma gradient (|dx| + |dy|, 0..1020, default 16) below which
  *   a pixel counts as flat
- * @model_update: rate (0..1) at which the target's histogram follows the
- *   tracked box while tracking confidently; 0 keeps the first model
+ * @model_update: rate (0..1) at which a running average of the boxes
+ *   tracked confidently (by the first model) learns the target; the boxes
+ *   are then scored against half the first model and half that average,
+ *   while the confidence and the state stay the first model's, so that
+ *   the model cannot drift onto background.  0 (default) keeps the first
+ *   model
  * @background_weight: exponent (0..4, default 0.5; 0: off) of the weights of
  *   the colour bins in the target's model: a bin's weight is the least
  *   share of any bin in the ring around the target at selection over its

@@ -382,6 +382,92 @@ test_background_weight (void)
       "%.3f", gone[2], gone[0]);
 }
 
+/* The target at (x0, y0), its bands turned from red, orange and yellow
+ * towards magenta, rose and violet by @a (0..1). */
+static void
+changed_target (uint8_t * rgb, int x0, int y0, double a)
+{
+  static const int from[3][3] = { {220, 30, 30}, {240, 140, 20},
+  {230, 220, 40}
+  };
+  static const int to[3][3] = { {210, 40, 190}, {240, 60, 120},
+  {150, 60, 230}
+  };
+  int x, y, k;
+
+  for (y = y0; y < y0 + TH; y++)
+    for (x = x0; x < x0 + TW; x++) {
+      uint8_t *p;
+      int u = x - x0, v = y - y0, band = v * 3 / TH;
+      if (x < 0 || x >= W || y < 0 || y >= H)
+        continue;
+      p = rgb + ((size_t) y * W + x) * 3;
+      for (k = 0; k < 3; k++)
+        p[k] = (uint8_t) ((1.0 - a) * from[band][k] + a * to[band][k]);
+      if (((u / 4) + (v / 4)) & 1)
+        p[0] = (uint8_t) (p[0] - 40);
+    }
+}
+
+/* The model update: over 120 frames of a target whose colours waver a
+ * little, in a box twice its size, the running model learns it and the
+ * boxes stay on it (and differ from those of the first model alone: the
+ * update acts).  Then it is gone, and the updated tracker reports it lost
+ * on every frame, as the first model alone does.  Half of each box was
+ * background, which the running model learned too: judged by that model
+ * instead of the first, the tracker takes background for the target. */
+static void
+test_model_update (void)
+{
+  static uint8_t rgb[W * H * 3];
+  static LspfRect boxes[2][120];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  int k, i, differ = 0;
+
+  for (k = 0; k < 2; k++) {
+    LspfConfig c;
+    LspfTracker *t;
+    LspfResult r;
+    LspfRect init;
+    int tx, ty, far = 0, tracked_absent = 0;
+
+    lspf_config_init (&c);
+    c.seed = 3;
+    c.model_update = k ? 0.05 : 0.0;
+    t = lspf_tracker_new (&c, NULL);
+    for (i = 0; i < 160; i++) {
+      path (i, &tx, &ty);
+      memcpy (rgb, bg, sizeof (bg));
+      if (i < 120)
+        changed_target (rgb, tx, ty, 0.03 * (1.0 + sin (i * 0.4)));
+      if (i == 0) {
+        init.x = tx - TW / 2;
+        init.y = ty - TH / 2;
+        init.width = 2 * TW;
+        init.height = 2 * TH;
+        CHECK (lspf_tracker_set_target (t, &f, &init, NULL) == LSPF_OK,
+            "set target");
+        continue;
+      }
+      CHECK (lspf_tracker_update (t, &f, &r) == LSPF_OK, "update %d", i);
+      if (i < 120) {
+        boxes[k][i] = r.box;
+        far += hypot (r.box.x + TW / 2 - tx, r.box.y + TH / 2 - ty) > 10.0;
+      } else if (i >= 125) {
+        tracked_absent += r.state == LSPF_STATE_TRACKING;
+      }
+    }
+    CHECK (far == 0, "update %.2f: %d of 119 frames more than 10 px off",
+        c.model_update, far);
+    CHECK (tracked_absent == 0, "update %.2f: %d absent frames reported "
+        "tracking", c.model_update, tracked_absent);
+    lspf_tracker_free (t);
+  }
+  for (i = 1; i < 120; i++)
+    differ += memcmp (&boxes[0][i], &boxes[1][i], sizeof (LspfRect)) != 0;
+  CHECK (differ > 0, "the update changed no box");
+}
+
 /* Distractors: after a steady track the target vanishes, and the place
  * where it is lost (background) is remembered.  A box there that looks
  * more like that background than like the target (a quarter of the
@@ -634,6 +720,7 @@ main (void)
   test_look_alike ();
   test_background_weight ();
   test_distractors ();
+  test_model_update ();
   test_formats ();
   test_edges ();
   return test_summary ("tracker");
