@@ -35,11 +35,12 @@ struct _LspfTracker
   LspfState state;
   int gx, gy;                   /* the grid, no finer than the target */
   int n_cells;                  /* gx * gy */
-  /* Three sets of cell_cap models each: the one boxes are scored with,
-   * the first one (made at selection), and the running average of the
-   * confidently tracked boxes (see update_models()). */
+  /* The models boxes are scored with, and (xref) the first ones, made at
+   * selection, and the running average of the confidently tracked boxes
+   * (see update_models()), cell_cap of each: model_set(). */
   LspfRefHist *ref;             /* colour: one model per cell of the grid */
   LspfRefHist *gref;            /* edges: one model per cell */
+  LspfRefHist *xref;
   int adapted;                  /* the scoring models differ from the first */
   int g_bins;                   /* edge bins, 0 when edges are not used */
   double bg_score;              /* how well the surroundings matched at first */
@@ -87,10 +88,10 @@ struct _LspfTracker
  * for the confidence. */
 #define LSPF_MIN_SPAN 0.05
 
-/* Model sets in ref and gref: scoring, first, running (see the struct). */
-#define LSPF_MODEL_SETS 3
+/* Model sets: scoring (ref, gref), first and running (xref). */
 #define LSPF_SET_FIRST 1
 #define LSPF_SET_RUNNING 2
+#define LSPF_XREF_SETS 4        /* first and running, colour and edges */
 
 /* The running average's share in the scoring model when it is updated:
  * the rest stays the first model, so that the model follows a target
@@ -104,7 +105,9 @@ struct _LspfTracker
 static LspfRefHist *
 model_set (const LspfTracker * t, int g, int set)
 {
-  return (g ? t->gref : t->ref) + (size_t) set * t->cell_cap;
+  if (set == 0)
+    return g ? t->gref : t->ref;
+  return t->xref + (size_t) ((set - 1) * 2 + g) * t->cell_cap;
 }
 
 static int
@@ -215,20 +218,23 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   tmp.cell_scores = calloc (2 * nc, sizeof (double));
   tmp.hists = calloc (nc * (n_bins + LSPF_MAX_ORIENT + 1), sizeof (uint32_t));
   tmp.totals = calloc (2 * nc, sizeof (uint32_t));
-  tmp.ref = calloc (LSPF_MODEL_SETS * (size_t) cells, sizeof (LspfRefHist));
-  tmp.gref = calloc (LSPF_MODEL_SETS * (size_t) cells, sizeof (LspfRefHist));
+  tmp.ref = calloc (cells, sizeof (LspfRefHist));
+  tmp.gref = calloc (cells, sizeof (LspfRefHist));
   tmp.scores = calloc (n, sizeof (double));
   tmp.weights = calloc (n, sizeof (double));
   tmp.work = calloc (2 * (size_t) n, sizeof (double));
   tmp.dscores = calloc (n, sizeof (double));
   tmp.idx = calloc (n, sizeof (int));
+  tmp.xref = calloc (LSPF_XREF_SETS * (size_t) cells, sizeof (LspfRefHist));
   ok = tmp.parts && tmp.prev && tmp.boxes && tmp.cells && tmp.cell_scores
-      && tmp.hists && tmp.totals && tmp.ref && tmp.gref && tmp.scores
+      && tmp.hists && tmp.totals && tmp.ref && tmp.gref && tmp.xref
+      && tmp.scores
       && tmp.weights && tmp.work && tmp.dscores && tmp.idx;
   if (!ok) {
     free_buffers (&tmp);
     free (tmp.ref);
     free (tmp.gref);
+    free (tmp.xref);
     return LSPF_ERROR_NO_MEMORY;
   }
   /* Keep the particles and models that exist. */
@@ -236,18 +242,19 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
     memcpy (tmp.parts, t->parts, sizeof (LspfParticle) * t->n_cap);
   if (t->ref) {
     int k;
-    for (k = 0; k < LSPF_MODEL_SETS; k++) {
-      memcpy (tmp.ref + (size_t) k * cells, t->ref + (size_t) k * t->cell_cap,
-          sizeof (LspfRefHist) * t->cell_cap);
-      memcpy (tmp.gref + (size_t) k * cells, t->gref + (size_t) k *
+    memcpy (tmp.ref, t->ref, sizeof (LspfRefHist) * t->cell_cap);
+    memcpy (tmp.gref, t->gref, sizeof (LspfRefHist) * t->cell_cap);
+    for (k = 0; k < LSPF_XREF_SETS; k++)
+      memcpy (tmp.xref + (size_t) k * cells, t->xref + (size_t) k *
           t->cell_cap, sizeof (LspfRefHist) * t->cell_cap);
-    }
   }
   free_buffers (t);
   free (t->ref);
   free (t->gref);
+  free (t->xref);
   t->ref = tmp.ref;
   t->gref = tmp.gref;
+  t->xref = tmp.xref;
   /* The distractors' models are laid out by the old cell count:
    * ensure_distractors() makes room again. */
   free (t->dref);
@@ -961,6 +968,7 @@ lspf_tracker_free (LspfTracker * t)
   free_buffers (t);
   free (t->ref);
   free (t->gref);
+  free (t->xref);
   free (t->dref);
   free (t->map);
   free (t->gmap);
