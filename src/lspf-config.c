@@ -85,7 +85,7 @@ lspf_config_validate (const LspfConfig * cfg, const char **why)
     w = "model update rate out of range";
   else if (!IN_RANGE (cfg->background_weight, 0.0, 4.0)
       || !IN_RANGE (cfg->background_level, 0.0, 1.0))
-    w = "background weight out of range";
+    w = "background weight or level out of range";
   else if (!IN_RANGE (cfg->lost_spread, 0.0, 100.0))
     w = "lost spread out of range";
   else if (!IN_RANGE (cfg->distractors, 0, LSPF_MAX_DISTRACTORS))

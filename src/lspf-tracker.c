@@ -451,13 +451,15 @@ box_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base)
     cell_histograms (t, boxes, n, base, g);
 }
 
-/* Scores of @n boxes on the current maps against the target's models. */
+/* Scores of @n boxes on the current maps against the target's model set
+ * @set (see model_set()). */
 static void
 score_boxes (LspfTracker * t, const LspfRect * boxes, int n, int base,
-    double *scores)
+    int set, double *scores)
 {
   box_histograms (t, boxes, n, base);
-  match_boxes (t, t->ref, t->gref, n, base, scores);
+  match_boxes (t, model_set (t, 0, set), model_set (t, 1, set), n, base,
+      scores);
   t->evals += n;
 }
 
@@ -528,13 +530,10 @@ ensure_mapped (LspfTracker * t, const LspfRect * box)
 static double
 score_box_in (LspfTracker * t, const LspfRect * box, int set)
 {
-  int base = t->n_cap - 1;
   double s;
 
   ensure_mapped (t, box);
-  box_histograms (t, box, 1, base);
-  match_boxes (t, model_set (t, 0, set), model_set (t, 1, set), 1, base, &s);
-  t->evals++;
+  score_boxes (t, box, 1, t->n_cap - 1, set, &s);
   return s;
 }
 
@@ -745,6 +744,7 @@ model_target (LspfTracker * t, const LspfFrame * frame, const LspfRect * box)
 
     cell_histograms (t, &region, 1, base, 0);
     box_total (t, 0, base, ring);
+    /* The box's cells again: set_models() weighs them. */
     cell_histograms (t, box, 1, base, 0);
     box_total (t, 0, base, all);
     for (b = 0; b < t->n_bins; b++) {
@@ -1265,7 +1265,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   check_distractors (t);
 
   /* Step 3: weights from the match scores. */
-  score_boxes (t, t->boxes, n, 0, t->scores);
+  score_boxes (t, t->boxes, n, 0, 0, t->scores);
   suppress_distractors (t, t->boxes, n, 0, t->scores);
   for (i = 0; i < n; i++) {
     if (t->scores[i] > t->scores[best])
