@@ -1,5 +1,9 @@
 # Developer tools built with the project.
-if opencv_dep.found()
+# It reads the sequences with imgcodecs and videoio, which a cross
+# build's sysroot may leave out (tools/check-arm.sh has core and imgproc).
+if opencv_dep.found() and \
+    cxx.has_header('opencv2/videoio.hpp', dependencies : opencv_dep) and \
+    cxx.has_header('opencv2/imgcodecs.hpp', dependencies : opencv_dep)
   executable('lspf-core-eval', 'lspf-core-eval.cpp',
     dependencies : [lspf_dep, opencv_dep])
 endif
