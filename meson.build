@@ -27,7 +27,9 @@ cdata.set_quoted('PACKAGE', 'gst-lspf')
 cdata.set_quoted('VERSION', meson.project_version())
 cdata.set_quoted('PACKAGE_NAME', 'gst-lspf')
 cdata.set_quoted('GST_PACKAGE_NAME', 'gst-lspf')
-cdata.set_quoted('GST_PACKAGE_ORIGIN', 'https://example.invalid/gst-lspf')
+# As GStreamer's own modules: a distribution or the maintainers set it
+# (-Dpackage-origin=URL); the default says that it is not known.
+cdata.set_quoted('GST_PACKAGE_ORIGIN', get_option('package-origin'))
 cdata.set_quoted('GST_LICENSE', 'LGPL')
 cdata.set10('HAVE_OPENCV', opencv_dep.found())
 

@@ -6,4 +6,8 @@ if gst_dep.found()
   subdir('check')
   subdir('accuracy')
   subdir('stress')
+  # They run the host's gst-inspect-1.0 and meson on the plugin.
+  if not meson.is_cross_build()
+    subdir('install')
+  endif
 endif
