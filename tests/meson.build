@@ -9,5 +9,6 @@ if gst_dep.found()
   # They run the host's gst-inspect-1.0 and meson on the plugin.
   if not meson.is_cross_build()
     subdir('install')
+    subdir('docs')
   endif
 endif
