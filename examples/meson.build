@@ -1,5 +1,5 @@
 # Applications using the element, as users write them.  Built, not
 # installed; track.py needs no build.
-executable('track', 'track.c',
+track_exe = executable('track', 'track.c',
   dependencies : [gst_dep],
   install : false)

@@ -10,5 +10,6 @@ if gst_dep.found()
   if not meson.is_cross_build()
     subdir('install')
     subdir('docs')
+    subdir('examples')
   endif
 endif
