@@ -6,10 +6,12 @@ pushes the same frames through `appsrc ! lspftracker ! fakesink` and
 `appsrc ! cvtracker ! fakesink`, timing the element alone with buffer
 probes on its sink and src pads (a GstVideoFilter transforms inside the
 chain call, so the interval is its processing time).  Also runs the
-core-level benchmark (tools/benchmark-core) and writes docs/benchmarks.md.
+core-level benchmark (tools/benchmark-core).  Prints the results; writes
+them as a Markdown page only when asked: --out FILE, or --write-docs to
+rewrite docs/benchmarks.md.
 
 Usage: /usr/bin/python3 tools/benchmark.py [--build DIR] [--frames N]
-       [--big-frames N] [--no-core] [--out docs/benchmarks.md]
+       [--big-frames N] [--no-core] [--out FILE | --write-docs]
 """
 import argparse
 import os
@@ -151,9 +153,14 @@ def main():
     ap.add_argument("--frames", type=int, default=0)
     ap.add_argument("--big-frames", type=int, default=60)
     ap.add_argument("--no-core", action="store_true")
-    ap.add_argument("--out", default=os.path.join(ROOT, "docs",
-                                                  "benchmarks.md"))
+    out = ap.add_mutually_exclusive_group()
+    out.add_argument("--out", metavar="FILE",
+                     help="write the results as a Markdown page to FILE")
+    out.add_argument("--write-docs", action="store_true",
+                     help="rewrite docs/benchmarks.md with the results")
     args = ap.parse_args()
+    if args.write_docs:
+        args.out = os.path.join(ROOT, "docs", "benchmarks.md")
 
     os.environ["GST_PLUGIN_PATH"] = os.path.join(args.build, "gst")
     Gst.init(None)
@@ -188,6 +195,9 @@ def main():
     run_size("upscaled", big, bw, bh, bbox, (sx * sy) ** 0.5, rows)
     del big
 
+    if not args.out:
+        print("not written to a file (--out FILE or --write-docs)")
+        return 0
     cpu = machine.cpu_name()
     with open(args.out, "w") as f:
         f.write(BENCH_HEADER.format(
@@ -225,8 +235,9 @@ the sequence's first box, 250 particles; the upscaled run scales the
 frames, the template, `spread` and `search-step` by the same factor.
 
 How to run it: build (`meson setup build && ninja -C build`), then
-`/usr/bin/python3 tools/benchmark.py --build build` (about 10 minutes on
-2 cores; `--frames N` and `--big-frames N` shorten it).  The core-level
+`/usr/bin/python3 tools/benchmark.py --build build --write-docs` (about
+10 minutes on 2 cores; `--frames N` and `--big-frames N` shorten it;
+without `--write-docs` or `--out FILE` it only prints).  The core-level
 table alone: `build/tools/benchmark-core [--big 0x0]`.
 """
 
