@@ -16,3 +16,6 @@ if bench_app_dep.found() and bench_video_dep.found()
     dependencies : [lspf_dep, libm, bench_app_dep, bench_video_dep],
     c_args : ['-DLSPF_SOURCE_ROOT="@0@"'.format(meson.project_source_root())])
 endif
+
+# A fixed run of raw frames, for instruction counts (docs/benchmarks.md).
+executable('frame-cost', 'frame-cost.c', dependencies : [lspf_dep, libm])
