@@ -18,7 +18,8 @@
 # through meson's exe_wrapper (qemu-ARCH-static -L SYSROOT): binfmt_misc is
 # not needed.  The build goes to build-ARCH (BUILD=... to change).
 #
-# Run as root (or with sudo).  The first run downloads about 225 MB.
+# Run as root (or with sudo).  The first run downloads about 210 MB
+# (0.75-0.95 GB unpacked).
 set -eu
 cd "$(dirname "$0")/.."
 SRC=$PWD
