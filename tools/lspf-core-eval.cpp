@@ -11,7 +11,10 @@
  *         update seed hbins sbins vbins smin vmin gx gy gw gbins gmin
  *         lostspread bgw bglevel dis (distractors) frames verbose upscale
  *         (frames and boxes resized by this factor: a bigger target in a
- *         bigger frame)
+ *         bigger frame) dsp=none|simd|opencl|auto (kernels; default none)
+ *         dump=1 (instead of the table, every frame's state, box,
+ *         confidence, score, spread and contrast at full precision, for
+ *         byte-for-byte comparisons of two builds)
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -133,11 +136,22 @@ iou (const LspfRect & a, const Box & b)
   return un > 0 ? in / un : 0;
 }
 
+static void
+dump_result (const std::string & seq, size_t i, const LspfResult & r)
+{
+  printf ("%s %zu %d %d,%d %dx%d c=%.17g s=%.17g sp=%.17g ct=%.17g "
+      "xy=%.17g,%.17g sc=%.17g it=%d ev=%d g=%d\n", seq.c_str (), i,
+      r.state, r.box.x, r.box.y, r.box.width, r.box.height, r.confidence,
+      r.score, r.spread, r.contrast, r.cx, r.cy, r.scale, r.iterations,
+      r.evaluations, r.global);
+}
+
 int
 main (int argc, char **argv)
 {
   LspfConfig cfg;
-  int max_frames = 1 << 30, verbose = 0;
+  int max_frames = 1 << 30, verbose = 0, dump = 0;
+  LspfDspPath dsp_path = LSPF_DSP_PATH_NONE;
   double upscale = 1.0;
   std::vector < std::string > dirs;
   double sum_auc = 0, sum_p20 = 0;
@@ -185,6 +199,15 @@ main (int argc, char **argv)
     else if (k == "frames") max_frames = (int) v;
     else if (k == "verbose") verbose = (int) v;
     else if (k == "upscale") upscale = v;
+    else if (k == "dump") dump = (int) v;
+    else if (k == "dsp") {
+      int p = lspf_dsp_path_from_name (eq + 1);
+      if (p < 0) {
+        fprintf (stderr, "unknown dsp %s\n", eq + 1);
+        return 2;
+      }
+      dsp_path = (LspfDspPath) p;
+    }
     else {
       fprintf (stderr, "unknown key %s\n", k.c_str ());
       return 2;
@@ -196,8 +219,9 @@ main (int argc, char **argv)
     return 2;
   }
 
-  printf ("%-12s %6s %6s %6s %8s %8s %7s %7s %7s\n", "sequence", "frames",
-      "AUC", "P@20", "absLost", "presLost", "ms/f", "onLost", "offTrk");
+  if (!dump)
+    printf ("%-12s %6s %6s %6s %8s %8s %7s %7s %7s\n", "sequence", "frames",
+        "AUC", "P@20", "absLost", "presLost", "ms/f", "onLost", "offTrk");
   for (const std::string & d:dirs) {
     std::vector < cv::Mat > frames;
     std::vector < Box > gt;
@@ -213,7 +237,15 @@ main (int argc, char **argv)
           b.present };
     }
     size_t n = std::min (frames.size (), gt.size ());
-    LspfTracker *t = lspf_tracker_new (&cfg, NULL);
+    LspfDspPath got;
+    LspfDspOps *ops = lspf_dsp_new (dsp_path, &got, NULL);
+    if (got != dsp_path) {
+      fprintf (stderr, "dsp %s is not available\n",
+          lspf_dsp_path_name (dsp_path));
+      return 2;
+    }
+    LspfTracker *t = lspf_tracker_new (&cfg, ops);
+    std::string seq = d.substr (d.find_last_of ('/') + 1);
     std::vector < double >ious;
     long hits20 = 0, a = 0, al = 0, p = 0, pl = 0, sn = 0, snl = 0, sf = 0,
         sft = 0;
@@ -233,6 +265,8 @@ main (int argc, char **argv)
           (int) lround (gt[0].w), (int) lround (gt[0].h)
         };
         lspf_tracker_set_target (t, &f, &b, &r);
+        if (dump)
+          dump_result (seq, i, r);
         if (verbose)
           fprintf (stderr, "0: target %d,%d %dx%d contrast %.3f\n", r.box.x,
               r.box.y, r.box.width, r.box.height, r.contrast);
@@ -242,6 +276,10 @@ main (int argc, char **argv)
       lspf_tracker_update (t, &f, &r);
       ms += std::chrono::duration < double, std::milli >
           (std::chrono::steady_clock::now () - t0).count ();
+      if (dump) {
+        dump_result (seq, i, r);
+        continue;
+      }
       bool lost = r.state != LSPF_STATE_TRACKING;
       if (!gt[i].present) {
         if (verbose)
@@ -278,6 +316,9 @@ main (int argc, char **argv)
       hits20 += std::hypot (dx, dy) <= 20.0;
     }
     lspf_tracker_free (t);
+    lspf_dsp_free (ops);
+    if (dump)
+      continue;
     double auc = 0;
     for (int k = 0; k <= 20; k++) {
       double th = k * 0.05;
@@ -305,7 +346,7 @@ main (int argc, char **argv)
     off += sf;
     off_tracking += sft;
   }
-  if (!dirs.empty ())
+  if (!dirs.empty () && !dump)
     printf ("%-12s %6s %6.3f %6.3f %8.3f %8.3f %7s %7.3f %7.3f\n", "MEAN", "",
         sum_auc / dirs.size (), sum_p20 / dirs.size (),
         absent ? (double) absent_lost / absent : 0.0,
