@@ -298,6 +298,14 @@ lspf_frame_get_rgb (const LspfFrame * f, int x, int y, uint8_t * r,
 /* ---------------------------------------------------------------------- */
 /* Binning                                                                  */
 
+const LspfName lspf_measure_names[LSPF_MEASURE_COUNT + 1] = {
+  {"bhattacharyya", "Bhattacharyya coefficient"},
+  {"chi-square", "Chi-square distance"},
+  {"correlation", "Correlation"},
+  {"intersection", "Histogram intersection"},
+  {NULL, NULL}
+};
+
 int
 lspf_binning_n_bins (const LspfBinning * b)
 {
@@ -317,11 +325,11 @@ lspf_binning_n_bins (const LspfBinning * b)
 void
 lspf_binning_init_default (LspfBinning * b)
 {
-  b->h_bins = 8;
-  b->s_bins = 4;
-  b->v_bins = 16;
-  b->s_min = 50;
-  b->v_min = 51;
+  b->h_bins = LSPF_DEFAULT_H_BINS;
+  b->s_bins = LSPF_DEFAULT_S_BINS;
+  b->v_bins = LSPF_DEFAULT_V_BINS;
+  b->s_min = LSPF_DEFAULT_S_MIN;
+  b->v_min = LSPF_DEFAULT_V_MIN;
 }
 
 /* ---------------------------------------------------------------------- */

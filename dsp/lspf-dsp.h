@@ -97,6 +97,24 @@ typedef enum
   LSPF_MEASURE_COUNT
 } LspfMeasure;
 
+/**
+ * LspfName:
+ * @nick: the short name: the element's enum value nick, the tools' keys
+ * @desc: a few words for people
+ *
+ * The names of one value of an enumeration.  Lists of them are indexed by
+ * the value and end with a {NULL, NULL} entry; they are the one place the
+ * names are written (element, tools and tests read them).
+ */
+typedef struct
+{
+  const char *nick;
+  const char *desc;
+} LspfName;
+
+/* The names of the measures, by LspfMeasure. */
+extern const LspfName lspf_measure_names[LSPF_MEASURE_COUNT + 1];
+
 /* Largest number of histogram bins (a bin index fits one byte). */
 #define LSPF_MAX_BINS 256
 
@@ -125,10 +143,16 @@ typedef struct
 /* Number of bins of @b, or 0 when @b is out of range. */
 int lspf_binning_n_bins (const LspfBinning * b);
 
-/* Defaults: 8 x 4 hue-saturation bins + 16 value bins, s_min 50, v_min 51
- * (about 20% of full scale; Perez et al. use 10% and 20%); chosen on the
- * shared sequences (docs/accuracy.md): finer value bins and a higher
- * s_min help the many greyish targets, finer saturation bins did not. */
+/* The default binning: 8 x 4 hue-saturation bins + 16 value bins, s_min
+ * 50 and v_min 51 (about 20% of full scale; Perez et al. use 10% and
+ * 20%), chosen by measurement (docs/accuracy.md). */
+#define LSPF_DEFAULT_H_BINS 8
+#define LSPF_DEFAULT_S_BINS 4
+#define LSPF_DEFAULT_V_BINS 16
+#define LSPF_DEFAULT_S_MIN 50
+#define LSPF_DEFAULT_V_MIN 51
+
+/* Fills @b with the default binning. */
 void lspf_binning_init_default (LspfBinning * b);
 
 /**

@@ -15,6 +15,7 @@
 #ifndef LSPF_H
 #define LSPF_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include "lspf-dsp.h"
 
@@ -63,68 +64,10 @@ typedef enum
 
 /**
  * LspfConfig:
- * @n_particles: particles per frame (1..LSPF_MAX_PARTICLES, default 250)
- * @measure: histogram comparison (default Bhattacharyya)
- * @resampling: resampling scheme (default residual)
- * @estimate: what the box is (default the refined best particle)
- * @binning: HSV histogram bins (lspf_binning_init_default)
- * @sigma_pos: spread of the random walk in pixels, per frame (default 8)
- * @velocity_gain: share (0..1) of the estimate's last displacement added
- *   to every particle's prediction; 0 is the paper's pure random walk
- * @sigma_scale: spread of the random walk of the log of the box scale, per
- *   frame; 0 keeps the box at the target's size (the paper)
- * @scale_min, @scale_max: bounds of the scale relative to the target
- * @local_search: refine the best particle by hill climbing (paper step 6)
- * @ls_step: local search step in pixels (1..64, default 2)
- * @ls_max_iter: local search iteration cap (0..1000, default 10: the
- *   search seldom makes more than 2 moves, and the cap bounds the region
- *   converted each frame)
- * @lambda: particle weight = exp (-lambda * (1 - score)) (default 20)
- * @lost_threshold: confidence below which the target is lost (default 0.5)
- * @reacquire_threshold: confidence at or above which a lost target is
- *   found again (default 0.65; values below lost_threshold act as it);
- *   the candidate must also stand out that much from the 8 boxes around
- *   it, so that background matching as well everywhere is not taken
- * @grid_cols, @grid_rows: the box is split into this grid of cells
- *   (1..8 each, default 2 x 2; 1 x 1 is the paper), each with its own
- *   histogram; the score is the mean of the cells' scores, so the layout
- *   of colours counts, not only their mix
- * @grad_weight: share (0..1) of the edge-orientation match in the score
- *   (default 0.5); 0 scores colour only (the paper)
- * @grad_bins: edge orientation bins (1..LSPF_MAX_ORIENT, default 8)
- * @grad_min: luma gradient (|dx| + |dy|, 0..1020, default 16) below which
- *   a pixel counts as flat
- * @model_update: rate (0..1) at which a running average of the boxes
- *   tracked confidently (by the first model) learns the target; the boxes
- *   are then scored against half the first model and half that average,
- *   while the confidence and the state stay the first model's, so that
- *   the model cannot drift onto background.  0 (default) keeps the first
- *   model
- * @background_weight: exponent (0..4, default 0.5; 0: off) of the weights of
- *   the colour bins in the target's model: a bin's weight is the least
- *   share of any bin in the ring around the target at selection over its
- *   own share there, so that colours the surroundings share count less
- *   (background-weighted histograms, Comaniciu et al. 2003)
- * @background_level: background weighting applies only where the 8 boxes
- *   around the target match its plain model at least this well at
- *   selection (0..1, default 0.7; 0: always): a box that holds much
- *   background.  The plain model's background match at selection is 0.56
- *   to 0.60 on book, crossing, girl and panda, whose boxes are mostly
- *   target, and 0.73 to 1 on bag, car, david and pedestrian1
- * @lost_spread: the weighted spread of the particle centres, in target
- *   sizes (sqrt (w h), counted as 2 to 8 times sigma_pos), at which the
- *   confidence falls to 0.5 (0..100, default 0.7;
- *   0 leaves the spread out).  A target in view gathers the weights
- *   within a fraction of its size; background that matches about as well
- *   everywhere leaves them spread out
- * @distractors: how many look-alikes to remember (0..LSPF_MAX_DISTRACTORS,
- *   default 0: none).  Where the target is lost, the box is on
- *   background that matched it; that place is remembered with its own
- *   model for as long as it stays as it was, and a box there that matches
- *   it better than the target scores lower by the difference, so that the
- *   tracker neither stays on it nor takes it again; only a loss after
- *   a steady track counts (docs/algorithm.md, step 7)
- * @seed: random seed: equal frames and seed give equal boxes
+ *
+ * The tracker's settings.  What each field means, its range and its
+ * default are in the table of lspf-params.c (lspf_config_params()), under
+ * the name the element gives it as a property.
  */
 typedef struct
 {
@@ -163,12 +106,72 @@ typedef struct
  * lost at once; 0.22 to 0.46 on the other sequences of ../shared/data. */
 #define LSPF_LOW_CONTRAST 0.15
 
-/* Fills @cfg with the defaults documented above. */
+/* Fills @cfg with the defaults of the parameter table. */
 void lspf_config_init (LspfConfig * cfg);
 
 /* LSPF_OK when every field of @cfg is in range, else LSPF_ERROR_INVALID;
  * @why (may be NULL) receives a static description of the first problem. */
 int lspf_config_validate (const LspfConfig * cfg, const char **why);
+
+/* The names of the resampling schemes and estimates, by value. */
+extern const LspfName lspf_resampling_names[LSPF_RESAMPLE_COUNT + 1];
+extern const LspfName lspf_estimate_names[LSPF_ESTIMATE_COUNT + 1];
+
+/* The index of @nick in @names (a list ending in {NULL, NULL}), or -1. */
+int lspf_name_find (const LspfName * names, const char *nick);
+
+typedef enum
+{
+  LSPF_PARAM_INT = 0,           /* int */
+  LSPF_PARAM_DOUBLE,            /* double */
+  LSPF_PARAM_BOOLEAN,           /* int, 0 or not; any value is valid */
+  LSPF_PARAM_UINT64,            /* uint64_t, the whole range */
+  LSPF_PARAM_ENUM               /* an enum, the values of @names */
+} LspfParamType;
+
+/**
+ * LspfParam:
+ * @name: the element's property name, also the tools' key
+ * @type: the field's type
+ * @offset: the field's offset in LspfConfig
+ * @min, @max: the valid range (both included; unused for booleans and
+ *   uint64)
+ * @def: the default
+ * @names: for enums, the values' names (the range is 0 to the last)
+ * @nick: the property's nick
+ * @blurb: one line: what it is
+ * @doc: the longer description (the property's documentation)
+ * @invalid: what lspf_config_validate() says when the field is out of
+ *   range (NULL for booleans and uint64)
+ * @since: the version that added it
+ *
+ * One row of the table of the tracker's parameters.
+ */
+typedef struct
+{
+  const char *name;
+  LspfParamType type;
+  size_t offset;
+  double min;
+  double max;
+  double def;
+  const LspfName *names;
+  const char *nick;
+  const char *blurb;
+  const char *doc;
+  const char *invalid;
+  const char *since;
+} LspfParam;
+
+/* The rows of the table; @n receives their number. */
+const LspfParam *lspf_config_params (int *n);
+
+/* The row named @name, or NULL. */
+const LspfParam *lspf_config_find_param (const char *name);
+
+/* The field of @p in @cfg (an int, double, int, uint64_t or enum as
+ * @p->type says). */
+#define LSPF_PARAM_FIELD(cfg, p) ((void *) ((char *) (cfg) + (p)->offset))
 
 /**
  * LspfResult:

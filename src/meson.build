@@ -1,5 +1,5 @@
 lspf_sources = files('lspf-tracker.c', 'lspf-rng.c', 'lspf-resample.c',
-  'lspf-local-search.c', 'lspf-config.c')
+  'lspf-local-search.c', 'lspf-config.c', 'lspf-params.c')
 
 lspf_lib = static_library('lspf', lspf_sources,
   dependencies : [lspf_dsp_dep, libm],
