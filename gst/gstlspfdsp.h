@@ -24,6 +24,8 @@ G_BEGIN_DECLS
  * Which kernel implementation the tracker uses.  New implementations get
  * new values after the existing ones, so that saved settings keep their
  * meaning.
+ *
+ * Since: 0.1
  */
 typedef enum
 {

@@ -67,6 +67,7 @@
 
 #include "gstlspftracker.h"
 #include "gstlspfdraw.h"
+#include "gstlspfvideo.h"
 
 GST_DEBUG_CATEGORY (gst_lspf_tracker_debug);
 #define GST_CAT_DEFAULT gst_lspf_tracker_debug
@@ -87,6 +88,8 @@ GST_DEBUG_CATEGORY (gst_lspf_tracker_debug);
 #define DEFAULT_LINE_THICKNESS 2
 #define DEFAULT_POST_MESSAGES GST_LSPF_POST_MESSAGES_EVERY_FRAME
 
+/* The element's own properties; the tracker's parameters follow
+ * PROP_LAST, one per row of the core's table (gstlspfparams.c). */
 enum
 {
   PROP_0,
@@ -96,45 +99,15 @@ enum
   PROP_OBJECT_INITIAL_HEIGHT,
   PROP_TEMPLATE_WIDTH,
   PROP_TEMPLATE_HEIGHT,
-  PROP_NUM_PARTICLES,
-  PROP_DISTANCE,
-  PROP_RESAMPLING,
-  PROP_LOCAL_SEARCH,
   PROP_DSP,
   PROP_DSP_IN_USE,
   PROP_DRAW_RECT,
   PROP_DRAW_PARTICLES,
-  PROP_SEED,
-  PROP_SPREAD,
-  PROP_VELOCITY_GAIN,
-  PROP_SCALE_SPREAD,
-  PROP_SCALE_MIN,
-  PROP_SCALE_MAX,
-  PROP_H_BINS,
-  PROP_S_BINS,
-  PROP_V_BINS,
-  PROP_S_MIN,
-  PROP_V_MIN,
-  PROP_GRID_COLS,
-  PROP_GRID_ROWS,
-  PROP_EDGE_WEIGHT,
-  PROP_EDGE_BINS,
-  PROP_EDGE_MIN,
-  PROP_SEARCH_STEP,
-  PROP_SEARCH_MAX_ITERATIONS,
-  PROP_LIKELIHOOD_LAMBDA,
-  PROP_LOST_THRESHOLD,
-  PROP_REACQUIRE_THRESHOLD,
-  PROP_LOST_SPREAD,
-  PROP_BACKGROUND_WEIGHT,
-  PROP_BACKGROUND_LEVEL,
-  PROP_DISTRACTORS,
-  PROP_MODEL_UPDATE,
-  PROP_ESTIMATE,
   PROP_POST_MESSAGES,
   PROP_BOX_COLOR,
   PROP_LOST_COLOR,
   PROP_LINE_THICKNESS,
+  PROP_LAST
 };
 
 enum
@@ -165,67 +138,6 @@ GST_ELEMENT_REGISTER_DEFINE (lspftracker, "lspftracker", GST_RANK_NONE,
     GST_TYPE_LSPF_TRACKER);
 
 /* ---- enum types ---- */
-
-#define GST_TYPE_LSPF_DISTANCE (gst_lspf_distance_get_type ())
-static GType
-gst_lspf_distance_get_type (void)
-{
-  static GType type = 0;
-  static const GEnumValue values[] = {
-    {GST_LSPF_DISTANCE_BHATTACHARYYA, "Bhattacharyya coefficient",
-        "bhattacharyya"},
-    {GST_LSPF_DISTANCE_CHI_SQUARE, "Chi-square distance", "chi-square"},
-    {GST_LSPF_DISTANCE_CORRELATION, "Correlation", "correlation"},
-    {GST_LSPF_DISTANCE_INTERSECTION, "Histogram intersection",
-        "intersection"},
-    {0, NULL, NULL},
-  };
-
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstLspfDistance", values);
-    g_once_init_leave (&type, t);
-  }
-  return type;
-}
-
-#define GST_TYPE_LSPF_RESAMPLING (gst_lspf_resampling_get_type ())
-static GType
-gst_lspf_resampling_get_type (void)
-{
-  static GType type = 0;
-  static const GEnumValue values[] = {
-    {GST_LSPF_RESAMPLING_RESIDUAL, "Residual resampling", "residual"},
-    {GST_LSPF_RESAMPLING_SYSTEMATIC, "Systematic resampling", "systematic"},
-    {GST_LSPF_RESAMPLING_STRATIFIED, "Stratified resampling", "stratified"},
-    {GST_LSPF_RESAMPLING_MULTINOMIAL, "Multinomial resampling",
-        "multinomial"},
-    {0, NULL, NULL},
-  };
-
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstLspfResampling", values);
-    g_once_init_leave (&type, t);
-  }
-  return type;
-}
-
-#define GST_TYPE_LSPF_ESTIMATE (gst_lspf_estimate_get_type ())
-static GType
-gst_lspf_estimate_get_type (void)
-{
-  static GType type = 0;
-  static const GEnumValue values[] = {
-    {GST_LSPF_ESTIMATE_BEST, "Best particle after local search", "best"},
-    {GST_LSPF_ESTIMATE_MEAN, "Weighted mean of the particles", "mean"},
-    {0, NULL, NULL},
-  };
-
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstLspfEstimate", values);
-    g_once_init_leave (&type, t);
-  }
-  return type;
-}
 
 #define GST_TYPE_LSPF_POST_MESSAGES (gst_lspf_post_messages_get_type ())
 static GType
@@ -391,8 +303,8 @@ gst_lspf_tracker_start (GstBaseTransform * trans)
   GstLspfDsp dsp;
 
   GST_OBJECT_LOCK (self);
-  cfg = self->config;
-  dsp = self->dsp;
+  cfg = self->settings.config;
+  dsp = self->settings.dsp;
   self->config_changed = FALSE;
   self->dsp_changed = FALSE;
   /* Each run starts on the box of the properties, unless a command
@@ -440,9 +352,17 @@ static gboolean
 gst_lspf_tracker_set_info (GstVideoFilter * filter, GstCaps * incaps,
     GstVideoInfo * in_info, GstCaps * outcaps, GstVideoInfo * out_info)
 {
-  /* Nothing to do: the tracker keeps its model over a change of size or
-   * format and clamps its box to the new frames. */
+  GstLspfTracker *self = GST_LSPF_TRACKER (filter);
+
+  /* The tracker keeps its model over a change of size or format and
+   * clamps its box to the new frames: only the layout is needed. */
   GST_DEBUG_OBJECT (filter, "caps %" GST_PTR_FORMAT, incaps);
+  self->format = gst_lspf_video_format (GST_VIDEO_INFO_FORMAT (in_info));
+  if (self->format == LSPF_FORMAT_COUNT) {
+    GST_ERROR_OBJECT (self, "unsupported format %s",
+        gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (in_info)));
+    return FALSE;
+  }
   return TRUE;
 }
 
@@ -455,7 +375,7 @@ gst_lspf_tracker_before_transform (GstBaseTransform * trans, GstBuffer * buf)
   gboolean draws, set_queued, clear_queued, passthrough;
 
   GST_OBJECT_LOCK (self);
-  draws = self->draw_rect || self->draw_particles;
+  draws = self->settings.draw_rect || self->settings.draw_particles;
   set_queued = self->command == GST_LSPF_COMMAND_SET;
   clear_queued = self->command == GST_LSPF_COMMAND_CLEAR;
   GST_OBJECT_UNLOCK (self);
@@ -490,102 +410,6 @@ gst_lspf_tracker_prepare_output_buffer (GstBaseTransform * trans,
 
   return GST_BASE_TRANSFORM_CLASS (parent_class)->prepare_output_buffer (trans,
       inbuf, outbuf);
-}
-
-static LspfFormat
-lspf_format_from_video (GstVideoFormat format)
-{
-  switch (format) {
-    case GST_VIDEO_FORMAT_RGB:
-      return LSPF_FORMAT_RGB;
-    case GST_VIDEO_FORMAT_BGR:
-      return LSPF_FORMAT_BGR;
-    case GST_VIDEO_FORMAT_RGBx:
-      return LSPF_FORMAT_RGBX;
-    case GST_VIDEO_FORMAT_BGRx:
-      return LSPF_FORMAT_BGRX;
-    case GST_VIDEO_FORMAT_xRGB:
-      return LSPF_FORMAT_XRGB;
-    case GST_VIDEO_FORMAT_xBGR:
-      return LSPF_FORMAT_XBGR;
-    case GST_VIDEO_FORMAT_RGBA:
-      return LSPF_FORMAT_RGBA;
-    case GST_VIDEO_FORMAT_BGRA:
-      return LSPF_FORMAT_BGRA;
-    case GST_VIDEO_FORMAT_ARGB:
-      return LSPF_FORMAT_ARGB;
-    case GST_VIDEO_FORMAT_ABGR:
-      return LSPF_FORMAT_ABGR;
-    case GST_VIDEO_FORMAT_I420:
-      return LSPF_FORMAT_I420;
-    case GST_VIDEO_FORMAT_YV12:
-      return LSPF_FORMAT_YV12;
-    case GST_VIDEO_FORMAT_NV12:
-      return LSPF_FORMAT_NV12;
-    case GST_VIDEO_FORMAT_NV21:
-      return LSPF_FORMAT_NV21;
-    case GST_VIDEO_FORMAT_YUY2:
-      return LSPF_FORMAT_YUY2;
-    case GST_VIDEO_FORMAT_UYVY:
-      return LSPF_FORMAT_UYVY;
-    default:
-      return LSPF_FORMAT_COUNT;
-  }
-}
-
-/* A view of @frame: the mapped planes with their strides, no copy.  The
- * plane order of GStreamer and LspfFormat agree (YV12: Y, V, U). */
-static gboolean
-lspf_frame_from_video (LspfFrame * view, const GstVideoFrame * frame)
-{
-  guint i;
-
-  memset (view, 0, sizeof (*view));
-  view->format = lspf_format_from_video (GST_VIDEO_FRAME_FORMAT (frame));
-  view->width = GST_VIDEO_FRAME_WIDTH (frame);
-  view->height = GST_VIDEO_FRAME_HEIGHT (frame);
-  for (i = 0; i < GST_VIDEO_FRAME_N_PLANES (frame) && i < 3; i++) {
-    view->planes[i] = GST_VIDEO_FRAME_PLANE_DATA (frame, i);
-    view->strides[i] = GST_VIDEO_FRAME_PLANE_STRIDE (frame, i);
-  }
-  return lspf_frame_is_valid (view);
-}
-
-/* Whether every row the core reads and the box drawing writes lies in
- * the memory mapped for its plane.  gst_video_frame_map() checks the size
- * of a buffer against its caps, but not the strides and offsets of a
- * GstVideoMeta against the memory holding them. */
-static gboolean
-planes_fit (const GstVideoFrame * frame)
-{
-  const GstVideoFormatInfo *finfo = frame->info.finfo;
-  guint p, c;
-
-  for (p = 0; p < GST_VIDEO_FRAME_N_PLANES (frame); p++) {
-    const GstMapInfo *map = frame->meta ? &frame->map[p] : &frame->map[0];
-    const guint8 *data = GST_VIDEO_FRAME_PLANE_DATA (frame, p);
-    gint stride = GST_VIDEO_FRAME_PLANE_STRIDE (frame, p);
-    gint rows = GST_VIDEO_FORMAT_INFO_SCALE_HEIGHT (finfo, p,
-        GST_VIDEO_FRAME_HEIGHT (frame));
-    guint64 row = 0, end;
-
-    for (c = 0; c < GST_VIDEO_FRAME_N_COMPONENTS (frame); c++) {
-      guint64 cw = GST_VIDEO_FRAME_COMP_WIDTH (frame, c);
-      guint64 ps = GST_VIDEO_FRAME_COMP_PSTRIDE (frame, c);
-
-      if (GST_VIDEO_FORMAT_INFO_PLANE (finfo, c) != p || cw == 0)
-        continue;
-      row = MAX (row, GST_VIDEO_FORMAT_INFO_POFFSET (finfo, c) +
-          (cw - 1) * ps + 1);
-      row = MAX (row, cw * ps);
-    }
-    if (stride <= 0 || rows <= 0 || !map->data || data < map->data)
-      return FALSE;
-    end = (guint64) (data - map->data) + (guint64) stride * (rows - 1) + row;
-    if (end > map->size)
-      return FALSE;
-  }
-  return TRUE;
 }
 
 static const gchar *
@@ -651,15 +475,15 @@ add_meta (GstLspfTracker * self, GstBuffer * buf, const LspfResult * res)
 
 static void
 draw_result (GstLspfTracker * self, GstVideoFrame * frame,
-    const LspfResult * res, gboolean draw_rect, gboolean draw_particles,
-    guint argb, gint thickness)
+    const LspfResult * res, const GstLspfSettings * s)
 {
   GstLspfDrawColor color;
   gboolean lost = res->state == LSPF_STATE_LOST;
 
-  gst_lspf_draw_color_init (&color, &frame->info, argb);
+  gst_lspf_draw_color_init (&color, &frame->info,
+      lost ? s->lost_color : s->box_color);
 
-  if (draw_particles) {
+  if (s->draw_particles) {
     const LspfParticle *p;
     gint i, n = 0;
 
@@ -670,64 +494,44 @@ draw_result (GstLspfTracker * self, GstVideoFrame * frame,
     }
   }
 
-  if (draw_rect) {
+  if (s->draw_rect) {
     gst_lspf_draw_box (frame, &color, res->box.x, res->box.y, res->box.width,
-        res->box.height, thickness, lost);
+        res->box.height, s->line_thickness, lost);
   }
 }
 
-static GstFlowReturn
-gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
-    GstVideoFrame * frame)
+/* The frame boundary: takes what properties, signals and clicks queued,
+ * all at once. */
+static void
+take_settings (GstLspfTracker * self, GstLspfFrameSettings * fs)
 {
-  GstLspfTracker *self = GST_LSPF_TRACKER (filter);
-  GstLspfCommand command;
-  LspfRect box;
-  LspfConfig cfg;
-  LspfResult res;
-  LspfFrame view;
-  gboolean have_cfg = FALSE, new_dsp = FALSE, reacquire, draw_rect;
-  gboolean draw_particles;
-  GstLspfDsp dsp;
-  gboolean just_set = FALSE, post;
-  GstLspfPostMessages post_messages;
-  guint box_color, lost_color;
-  gint thickness, ret;
-
-  if (G_UNLIKELY (!self->tracker))
-    return GST_FLOW_OK;
-
-  /* The frame boundary: take what properties, signals and clicks queued. */
   GST_OBJECT_LOCK (self);
-  command = self->command;
-  box = self->command_box;
+  fs->settings = self->settings;
+  fs->config_changed = self->config_changed;
+  fs->dsp_changed = self->dsp_changed;
+  fs->command = self->command;
+  fs->command_box = self->command_box;
+  fs->reacquire = self->reacquire;
+  self->config_changed = FALSE;
+  self->dsp_changed = FALSE;
   self->command = GST_LSPF_COMMAND_NONE;
-  reacquire = self->reacquire;
   self->reacquire = FALSE;
-  if (self->config_changed) {
-    cfg = self->config;
-    have_cfg = TRUE;
-    self->config_changed = FALSE;
-  }
-  if (self->dsp_changed) {
-    new_dsp = TRUE;
-    self->dsp_changed = FALSE;
-  }
-  dsp = self->dsp;
-  draw_rect = self->draw_rect;
-  draw_particles = self->draw_particles;
-  box_color = self->box_color;
-  lost_color = self->lost_color;
-  thickness = self->line_thickness;
-  post_messages = self->post_messages;
   GST_OBJECT_UNLOCK (self);
+}
 
-  if (have_cfg && lspf_tracker_configure (self->tracker, &cfg) != LSPF_OK)
+/* Gives the tracker what changed: configuration, kernels, reacquisition
+ * and a clear. */
+static void
+apply_settings (GstLspfTracker * self, const GstLspfFrameSettings * fs)
+{
+  if (fs->config_changed
+      && lspf_tracker_configure (self->tracker,
+          &fs->settings.config) != LSPF_OK)
     GST_WARNING_OBJECT (self, "configuration refused by the tracker");
-  if (new_dsp) {
+  if (fs->dsp_changed) {
     /* A table per instance (OpenCL state, caches): make the new one, hand
      * it over, then free the old. */
-    LspfDspOps *ops = gst_lspf_dsp_new (GST_OBJECT (self), dsp);
+    LspfDspOps *ops = gst_lspf_dsp_new (GST_OBJECT (self), fs->settings.dsp);
     if (ops) {
       lspf_tracker_set_ops (self->tracker, ops);
       lspf_dsp_free (self->ops);
@@ -737,62 +541,84 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
       GST_OBJECT_UNLOCK (self);
     }
   }
-  if (reacquire)
+  if (fs->reacquire)
     lspf_tracker_reacquire (self->tracker);
 
-  if (command == GST_LSPF_COMMAND_CLEAR) {
+  if (fs->command == GST_LSPF_COMMAND_CLEAR) {
     GST_DEBUG_OBJECT (self, "target cleared");
     lspf_tracker_reset (self->tracker);
   }
+}
 
-  if (command != GST_LSPF_COMMAND_SET
-      && lspf_tracker_get_state (self->tracker) == LSPF_STATE_IDLE) {
-    self->posted_state = LSPF_STATE_IDLE;
-    return GST_FLOW_OK;
-  }
+/* Takes @box as the tracker's target on @view; FALSE when refused. */
+static gboolean
+set_target (GstLspfTracker * self, const LspfFrame * view,
+    const LspfRect * box, LspfResult * res)
+{
+  gint ret = lspf_tracker_set_target (self->tracker, view, box, res);
 
-  if (!planes_fit (frame)) {
-    /* As the base class does with a buffer too small for its caps: say
-     * so, and pass the frame on untouched. */
-    GST_ELEMENT_WARNING (self, STREAM, FORMAT, (NULL),
-        ("frame %" GST_TIME_FORMAT " has planes outside its memory, "
-            "skipping it", GST_TIME_ARGS (GST_BUFFER_PTS (frame->buffer))));
-    return GST_FLOW_OK;
+  if (ret != LSPF_OK) {
+    GST_WARNING_OBJECT (self, "target %d,%d %dx%d refused: %s", box->x,
+        box->y, box->width, box->height, lspf_error_string (ret));
+    return FALSE;
   }
+  GST_DEBUG_OBJECT (self, "target %d,%d %dx%d, contrast %.3f",
+      res->box.x, res->box.y, res->box.width, res->box.height, res->contrast);
+  /* Tracked all the same: the scene may brighten, and a user may select
+   * again. */
+  if (res->contrast < LSPF_LOW_CONTRAST)
+    GST_ELEMENT_WARNING (self, STREAM, FAILED,
+        ("The selected target can hardly be told from its surroundings"),
+        ("target %d,%d %dx%d: its 8 neighbouring boxes match its model "
+            "within %.3f of itself (a uniform or dark region; %.2f at "
+            "least is good); tracking and the lost state will be "
+            "unreliable", res->box.x,
+            res->box.y, res->box.width, res->box.height, res->contrast,
+            LSPF_LOW_CONTRAST));
+  return TRUE;
+}
 
-  if (!lspf_frame_from_video (&view, frame)) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL),
-        ("unusable frame %dx%d %s", GST_VIDEO_FRAME_WIDTH (frame),
-            GST_VIDEO_FRAME_HEIGHT (frame),
-            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
-    return GST_FLOW_ERROR;
-  }
+/* The result of one frame: message, ROI meta and drawing. */
+static void
+emit_result (GstLspfTracker * self, GstVideoFrame * frame,
+    const LspfResult * res, gboolean just_set, const GstLspfSettings * s)
+{
+  gboolean post;
 
-  if (command == GST_LSPF_COMMAND_SET) {
-    ret = lspf_tracker_set_target (self->tracker, &view, &box, &res);
-    if (ret == LSPF_OK) {
-      GST_DEBUG_OBJECT (self, "target %d,%d %dx%d, contrast %.3f",
-          res.box.x, res.box.y, res.box.width, res.box.height, res.contrast);
-      just_set = TRUE;
-      /* Tracked all the same: the scene may brighten, and a user may
-       * select again. */
-      if (res.contrast < LSPF_LOW_CONTRAST)
-        GST_ELEMENT_WARNING (self, STREAM, FAILED,
-            ("The selected target can hardly be told from its surroundings"),
-            ("target %d,%d %dx%d: its 8 neighbouring boxes match its model "
-                "within %.3f of itself (a uniform or dark region; %.2f at "
-                "least is good); tracking and the lost state will be "
-                "unreliable", res.box.x,
-                res.box.y, res.box.width, res.box.height, res.contrast,
-                LSPF_LOW_CONTRAST));
-    } else {
-      GST_WARNING_OBJECT (self, "target %d,%d %dx%d refused: %s", box.x,
-          box.y, box.width, box.height, lspf_error_string (ret));
-    }
-  }
+  GST_LOG_OBJECT (self, "%s %d,%d %dx%d confidence %.3f",
+      state_name (res->state), res->box.x, res->box.y, res->box.width,
+      res->box.height, res->confidence);
+
+  post = s->post_messages == GST_LSPF_POST_MESSAGES_EVERY_FRAME ||
+      (s->post_messages == GST_LSPF_POST_MESSAGES_STATE_CHANGE &&
+      (just_set || res->state != self->posted_state));
+  if (post)
+    post_result (self, frame->buffer, res);
+  self->posted_state = res->state;
+
+  add_meta (self, frame->buffer, res);
+
+  /* Mapped read-only in passthrough: then nothing is drawn. */
+  if ((s->draw_rect || s->draw_particles)
+      && (frame->map[0].flags & GST_MAP_WRITE))
+    draw_result (self, frame, res, s);
+}
+
+/* Runs the tracker on one frame (setting its target first when a set is
+ * queued) and emits the result. */
+static GstFlowReturn
+track_frame (GstLspfTracker * self, const GstLspfFrameSettings * fs,
+    const LspfFrame * view, GstVideoFrame * frame)
+{
+  LspfResult res;
+  gboolean just_set = FALSE;
+  gint ret;
+
+  if (fs->command == GST_LSPF_COMMAND_SET)
+    just_set = set_target (self, view, &fs->command_box, &res);
 
   if (!just_set) {
-    ret = lspf_tracker_update (self->tracker, &view, &res);
+    ret = lspf_tracker_update (self->tracker, view, &res);
     if (ret == LSPF_ERROR_NO_TARGET) {
       self->posted_state = LSPF_STATE_IDLE;
       return GST_FLOW_OK;
@@ -803,25 +629,48 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
     }
   }
 
-  GST_LOG_OBJECT (self, "%s %d,%d %dx%d confidence %.3f",
-      state_name (res.state), res.box.x, res.box.y, res.box.width,
-      res.box.height, res.confidence);
-
-  post = post_messages == GST_LSPF_POST_MESSAGES_EVERY_FRAME ||
-      (post_messages == GST_LSPF_POST_MESSAGES_STATE_CHANGE &&
-      (just_set || res.state != self->posted_state));
-  if (post)
-    post_result (self, frame->buffer, &res);
-  self->posted_state = res.state;
-
-  add_meta (self, frame->buffer, &res);
-
-  /* Mapped read-only in passthrough: then nothing is drawn. */
-  if ((draw_rect || draw_particles) && (frame->map[0].flags & GST_MAP_WRITE))
-    draw_result (self, frame, &res, draw_rect, draw_particles,
-        res.state == LSPF_STATE_LOST ? lost_color : box_color, thickness);
-
+  emit_result (self, frame, &res, just_set, &fs->settings);
   return GST_FLOW_OK;
+}
+
+static GstFlowReturn
+gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
+    GstVideoFrame * frame)
+{
+  GstLspfTracker *self = GST_LSPF_TRACKER (filter);
+  GstLspfFrameSettings fs;
+  LspfFrame view;
+
+  if (G_UNLIKELY (!self->tracker))
+    return GST_FLOW_OK;
+
+  take_settings (self, &fs);
+  apply_settings (self, &fs);
+
+  if (fs.command != GST_LSPF_COMMAND_SET
+      && lspf_tracker_get_state (self->tracker) == LSPF_STATE_IDLE) {
+    self->posted_state = LSPF_STATE_IDLE;
+    return GST_FLOW_OK;
+  }
+
+  if (!gst_lspf_video_frame_fits (frame)) {
+    /* As the base class does with a buffer too small for its caps: say
+     * so, and pass the frame on untouched. */
+    GST_ELEMENT_WARNING (self, STREAM, FORMAT, (NULL),
+        ("frame %" GST_TIME_FORMAT " has planes outside its memory, "
+            "skipping it", GST_TIME_ARGS (GST_BUFFER_PTS (frame->buffer))));
+    return GST_FLOW_OK;
+  }
+
+  if (!gst_lspf_video_frame_view (&view, self->format, frame)) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL),
+        ("unusable frame %dx%d %s", GST_VIDEO_FRAME_WIDTH (frame),
+            GST_VIDEO_FRAME_HEIGHT (frame),
+            gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
+    return GST_FLOW_ERROR;
+  }
+
+  return track_frame (self, &fs, &view, frame);
 }
 
 /* ---- properties ---- */
@@ -838,7 +687,7 @@ try_config (GstLspfTracker * self, const LspfConfig * cfg, GParamSpec * pspec)
         "previous value", pspec->name, why ? why : "out of range");
     return;
   }
-  self->config = *cfg;
+  self->settings.config = *cfg;
   self->config_changed = TRUE;
 }
 
@@ -847,117 +696,9 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     const GValue * value, GParamSpec * pspec)
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (object);
-  LspfConfig cfg;
-  gboolean is_config = TRUE;
+  GstLspfSettings *s = &self->settings;
 
   GST_OBJECT_LOCK (self);
-  cfg = self->config;
-
-  switch (prop_id) {
-    case PROP_NUM_PARTICLES:
-      cfg.n_particles = g_value_get_int (value);
-      break;
-    case PROP_DISTANCE:
-      cfg.measure = (LspfMeasure) g_value_get_enum (value);
-      break;
-    case PROP_RESAMPLING:
-      cfg.resampling = (LspfResampling) g_value_get_enum (value);
-      break;
-    case PROP_LOCAL_SEARCH:
-      cfg.local_search = g_value_get_boolean (value);
-      break;
-    case PROP_SEED:
-      cfg.seed = g_value_get_uint64 (value);
-      break;
-    case PROP_SPREAD:
-      cfg.sigma_pos = g_value_get_double (value);
-      break;
-    case PROP_VELOCITY_GAIN:
-      cfg.velocity_gain = g_value_get_double (value);
-      break;
-    case PROP_SCALE_SPREAD:
-      cfg.sigma_scale = g_value_get_double (value);
-      break;
-    case PROP_SCALE_MIN:
-      cfg.scale_min = g_value_get_double (value);
-      break;
-    case PROP_SCALE_MAX:
-      cfg.scale_max = g_value_get_double (value);
-      break;
-    case PROP_H_BINS:
-      cfg.binning.h_bins = g_value_get_int (value);
-      break;
-    case PROP_S_BINS:
-      cfg.binning.s_bins = g_value_get_int (value);
-      break;
-    case PROP_V_BINS:
-      cfg.binning.v_bins = g_value_get_int (value);
-      break;
-    case PROP_S_MIN:
-      cfg.binning.s_min = g_value_get_int (value);
-      break;
-    case PROP_V_MIN:
-      cfg.binning.v_min = g_value_get_int (value);
-      break;
-    case PROP_GRID_COLS:
-      cfg.grid_cols = g_value_get_int (value);
-      break;
-    case PROP_GRID_ROWS:
-      cfg.grid_rows = g_value_get_int (value);
-      break;
-    case PROP_EDGE_WEIGHT:
-      cfg.grad_weight = g_value_get_double (value);
-      break;
-    case PROP_EDGE_BINS:
-      cfg.grad_bins = g_value_get_int (value);
-      break;
-    case PROP_EDGE_MIN:
-      cfg.grad_min = g_value_get_int (value);
-      break;
-    case PROP_SEARCH_STEP:
-      cfg.ls_step = g_value_get_int (value);
-      break;
-    case PROP_SEARCH_MAX_ITERATIONS:
-      cfg.ls_max_iter = g_value_get_int (value);
-      break;
-    case PROP_LIKELIHOOD_LAMBDA:
-      cfg.lambda = g_value_get_double (value);
-      break;
-    case PROP_LOST_THRESHOLD:
-      cfg.lost_threshold = g_value_get_double (value);
-      break;
-    case PROP_REACQUIRE_THRESHOLD:
-      cfg.reacquire_threshold = g_value_get_double (value);
-      break;
-    case PROP_LOST_SPREAD:
-      cfg.lost_spread = g_value_get_double (value);
-      break;
-    case PROP_BACKGROUND_WEIGHT:
-      cfg.background_weight = g_value_get_double (value);
-      break;
-    case PROP_BACKGROUND_LEVEL:
-      cfg.background_level = g_value_get_double (value);
-      break;
-    case PROP_DISTRACTORS:
-      cfg.distractors = g_value_get_int (value);
-      break;
-    case PROP_MODEL_UPDATE:
-      cfg.model_update = g_value_get_double (value);
-      break;
-    case PROP_ESTIMATE:
-      cfg.estimate = (LspfEstimate) g_value_get_enum (value);
-      break;
-    default:
-      is_config = FALSE;
-      break;
-  }
-
-  if (is_config) {
-    try_config (self, &cfg, pspec);
-    GST_OBJECT_UNLOCK (self);
-    return;
-  }
-
   switch (prop_id) {
     case PROP_OBJECT_INITIAL_X:
       self->initial.x = g_value_get_int (value);
@@ -978,32 +719,39 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
       self->template_height = g_value_get_int (value);
       break;
     case PROP_DSP:
-      self->dsp = g_value_get_enum (value);
+      s->dsp = g_value_get_enum (value);
       /* What it will be until the streaming thread makes the table. */
-      self->dsp_name = gst_lspf_dsp_predict (self->dsp);
+      self->dsp_name = gst_lspf_dsp_predict (s->dsp);
       self->dsp_changed = TRUE;
       break;
     case PROP_DRAW_RECT:
-      self->draw_rect = g_value_get_boolean (value);
+      s->draw_rect = g_value_get_boolean (value);
       break;
     case PROP_DRAW_PARTICLES:
-      self->draw_particles = g_value_get_boolean (value);
+      s->draw_particles = g_value_get_boolean (value);
       break;
     case PROP_POST_MESSAGES:
-      self->post_messages = g_value_get_enum (value);
+      s->post_messages = g_value_get_enum (value);
       break;
     case PROP_BOX_COLOR:
-      self->box_color = g_value_get_uint (value);
+      s->box_color = g_value_get_uint (value);
       break;
     case PROP_LOST_COLOR:
-      self->lost_color = g_value_get_uint (value);
+      s->lost_color = g_value_get_uint (value);
       break;
     case PROP_LINE_THICKNESS:
-      self->line_thickness = g_value_get_int (value);
+      s->line_thickness = g_value_get_int (value);
       break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    default:{
+      LspfConfig cfg = s->config;
+
+      if (prop_id >= PROP_LAST
+          && gst_lspf_params_set (&cfg, prop_id - PROP_LAST, value))
+        try_config (self, &cfg, pspec);
+      else
+        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
+    }
   }
 
   /* A complete box (re)targets from the next frame. */
@@ -1019,7 +767,7 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
     GValue * value, GParamSpec * pspec)
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (object);
-  const LspfConfig *cfg = &self->config;
+  const GstLspfSettings *s = &self->settings;
 
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
@@ -1041,125 +789,34 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
     case PROP_TEMPLATE_HEIGHT:
       g_value_set_int (value, self->template_height);
       break;
-    case PROP_NUM_PARTICLES:
-      g_value_set_int (value, cfg->n_particles);
-      break;
-    case PROP_DISTANCE:
-      g_value_set_enum (value, cfg->measure);
-      break;
-    case PROP_RESAMPLING:
-      g_value_set_enum (value, cfg->resampling);
-      break;
-    case PROP_LOCAL_SEARCH:
-      g_value_set_boolean (value, cfg->local_search);
-      break;
     case PROP_DSP:
-      g_value_set_enum (value, self->dsp);
+      g_value_set_enum (value, s->dsp);
       break;
     case PROP_DSP_IN_USE:
       g_value_set_string (value, self->dsp_name);
       break;
     case PROP_DRAW_RECT:
-      g_value_set_boolean (value, self->draw_rect);
+      g_value_set_boolean (value, s->draw_rect);
       break;
     case PROP_DRAW_PARTICLES:
-      g_value_set_boolean (value, self->draw_particles);
-      break;
-    case PROP_SEED:
-      g_value_set_uint64 (value, cfg->seed);
-      break;
-    case PROP_SPREAD:
-      g_value_set_double (value, cfg->sigma_pos);
-      break;
-    case PROP_VELOCITY_GAIN:
-      g_value_set_double (value, cfg->velocity_gain);
-      break;
-    case PROP_SCALE_SPREAD:
-      g_value_set_double (value, cfg->sigma_scale);
-      break;
-    case PROP_SCALE_MIN:
-      g_value_set_double (value, cfg->scale_min);
-      break;
-    case PROP_SCALE_MAX:
-      g_value_set_double (value, cfg->scale_max);
-      break;
-    case PROP_H_BINS:
-      g_value_set_int (value, cfg->binning.h_bins);
-      break;
-    case PROP_S_BINS:
-      g_value_set_int (value, cfg->binning.s_bins);
-      break;
-    case PROP_V_BINS:
-      g_value_set_int (value, cfg->binning.v_bins);
-      break;
-    case PROP_S_MIN:
-      g_value_set_int (value, cfg->binning.s_min);
-      break;
-    case PROP_V_MIN:
-      g_value_set_int (value, cfg->binning.v_min);
-      break;
-    case PROP_GRID_COLS:
-      g_value_set_int (value, cfg->grid_cols);
-      break;
-    case PROP_GRID_ROWS:
-      g_value_set_int (value, cfg->grid_rows);
-      break;
-    case PROP_EDGE_WEIGHT:
-      g_value_set_double (value, cfg->grad_weight);
-      break;
-    case PROP_EDGE_BINS:
-      g_value_set_int (value, cfg->grad_bins);
-      break;
-    case PROP_EDGE_MIN:
-      g_value_set_int (value, cfg->grad_min);
-      break;
-    case PROP_SEARCH_STEP:
-      g_value_set_int (value, cfg->ls_step);
-      break;
-    case PROP_SEARCH_MAX_ITERATIONS:
-      g_value_set_int (value, cfg->ls_max_iter);
-      break;
-    case PROP_LIKELIHOOD_LAMBDA:
-      g_value_set_double (value, cfg->lambda);
-      break;
-    case PROP_LOST_THRESHOLD:
-      g_value_set_double (value, cfg->lost_threshold);
-      break;
-    case PROP_REACQUIRE_THRESHOLD:
-      g_value_set_double (value, cfg->reacquire_threshold);
-      break;
-    case PROP_LOST_SPREAD:
-      g_value_set_double (value, cfg->lost_spread);
-      break;
-    case PROP_BACKGROUND_WEIGHT:
-      g_value_set_double (value, cfg->background_weight);
-      break;
-    case PROP_BACKGROUND_LEVEL:
-      g_value_set_double (value, cfg->background_level);
-      break;
-    case PROP_DISTRACTORS:
-      g_value_set_int (value, cfg->distractors);
-      break;
-    case PROP_MODEL_UPDATE:
-      g_value_set_double (value, cfg->model_update);
-      break;
-    case PROP_ESTIMATE:
-      g_value_set_enum (value, cfg->estimate);
+      g_value_set_boolean (value, s->draw_particles);
       break;
     case PROP_POST_MESSAGES:
-      g_value_set_enum (value, self->post_messages);
+      g_value_set_enum (value, s->post_messages);
       break;
     case PROP_BOX_COLOR:
-      g_value_set_uint (value, self->box_color);
+      g_value_set_uint (value, s->box_color);
       break;
     case PROP_LOST_COLOR:
-      g_value_set_uint (value, self->lost_color);
+      g_value_set_uint (value, s->lost_color);
       break;
     case PROP_LINE_THICKNESS:
-      g_value_set_int (value, self->line_thickness);
+      g_value_set_int (value, s->line_thickness);
       break;
     default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      if (prop_id < PROP_LAST
+          || !gst_lspf_params_get (&s->config, prop_id - PROP_LAST, value))
+        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
   }
   GST_OBJECT_UNLOCK (self);
@@ -1179,15 +836,6 @@ install_int (GObjectClass * klass, guint id, const gchar * name,
 }
 
 static void
-install_double (GObjectClass * klass, guint id, const gchar * name,
-    const gchar * nick, const gchar * blurb, gdouble min, gdouble max,
-    gdouble def)
-{
-  g_object_class_install_property (klass, id, g_param_spec_double (name, nick,
-          blurb, min, max, def, PROP_FLAGS));
-}
-
-static void
 gst_lspf_tracker_finalize (GObject * object)
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (object);
@@ -1197,25 +845,10 @@ gst_lspf_tracker_finalize (GObject * object)
   G_OBJECT_CLASS (parent_class)->finalize (object);
 }
 
+/* The box to track and the box a click selects. */
 static void
-gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
+install_target_properties (GObjectClass * gobject_class)
 {
-  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
-  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
-  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
-  GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
-  LspfConfig d;
-
-  GST_DEBUG_CATEGORY_INIT (gst_lspf_tracker_debug, "lspftracker", 0,
-      "Local-search particle filter tracker");
-
-  /* The core's defaults are the element's. */
-  lspf_config_init (&d);
-
-  gobject_class->set_property = gst_lspf_tracker_set_property;
-  gobject_class->get_property = gst_lspf_tracker_get_property;
-  gobject_class->finalize = gst_lspf_tracker_finalize;
-
   /**
    * GstLspfTracker:object-initial-x:
    *
@@ -1223,6 +856,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * from the next frame once object-initial-width and
    * object-initial-height are both greater than 0; setting any of the four
    * while playing re-targets, and every start tracks it anew.
+   *
+   * Since: 0.1
    */
   install_int (gobject_class, PROP_OBJECT_INITIAL_X, "object-initial-x",
       "Initial X", "Left edge of the box to track, in pixels",
@@ -1231,6 +866,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:object-initial-y:
    *
    * Top edge of the box to track, in frame pixels.
+   *
+   * Since: 0.1
    */
   install_int (gobject_class, PROP_OBJECT_INITIAL_Y, "object-initial-y",
       "Initial Y", "Top edge of the box to track, in pixels",
@@ -1239,6 +876,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:object-initial-width:
    *
    * Width of the box to track; 0 for no box.
+   *
+   * Since: 0.1
    */
   install_int (gobject_class, PROP_OBJECT_INITIAL_WIDTH,
       "object-initial-width", "Initial width",
@@ -1247,6 +886,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:object-initial-height:
    *
    * Height of the box to track; 0 for no box.
+   *
+   * Since: 0.1
    */
   install_int (gobject_class, PROP_OBJECT_INITIAL_HEIGHT,
       "object-initial-height", "Initial height",
@@ -1255,6 +896,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:template-width:
    *
    * Width of the box that a click selects, centred on the click.
+   *
+   * Since: 0.1
    */
   install_int (gobject_class, PROP_TEMPLATE_WIDTH, "template-width",
       "Template width", "Width of the box a click selects, in pixels",
@@ -1263,46 +906,18 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:template-height:
    *
    * Height of the box that a click selects, centred on the click.
+   *
+   * Since: 0.1
    */
   install_int (gobject_class, PROP_TEMPLATE_HEIGHT, "template-height",
       "Template height", "Height of the box a click selects, in pixels",
       1, G_MAXINT, DEFAULT_TEMPLATE_HEIGHT);
-  /**
-   * GstLspfTracker:num-particles:
-   *
-   * Particles spread per frame.  More are slower and steadier.
-   */
-  install_int (gobject_class, PROP_NUM_PARTICLES, "num-particles",
-      "Particles", "Particles per frame", 1, LSPF_MAX_PARTICLES,
-      d.n_particles);
-  /**
-   * GstLspfTracker:distance:
-   *
-   * How the colour histograms of particle and target are compared.
-   */
-  g_object_class_install_property (gobject_class, PROP_DISTANCE,
-      g_param_spec_enum ("distance", "Distance",
-          "Histogram comparison", GST_TYPE_LSPF_DISTANCE, d.measure,
-          PROP_FLAGS));
-  /**
-   * GstLspfTracker:resampling:
-   *
-   * How the particles of the next frame are drawn from this frame's.
-   */
-  g_object_class_install_property (gobject_class, PROP_RESAMPLING,
-      g_param_spec_enum ("resampling", "Resampling",
-          "Resampling scheme", GST_TYPE_LSPF_RESAMPLING, d.resampling,
-          PROP_FLAGS));
-  /**
-   * GstLspfTracker:local-search:
-   *
-   * Refine the best particle by hill climbing over its neighbours (the
-   * "local search" of LSPF); off, it is a plain particle filter.
-   */
-  g_object_class_install_property (gobject_class, PROP_LOCAL_SEARCH,
-      g_param_spec_boolean ("local-search", "Local search",
-          "Refine the best particle by hill climbing", d.local_search,
-          PROP_FLAGS));
+}
+
+/* The kernels, and what the element draws and posts. */
+static void
+install_output_properties (GObjectClass * gobject_class)
+{
   /**
    * GstLspfTracker:dsp:
    *
@@ -1311,6 +926,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * reference), simd, opencl, or auto, the best available.  A path this
    * machine lacks falls back with a warning; #GstLspfTracker:dsp-in-use
    * says what is used.  Every path gives the same boxes.
+   *
+   * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_DSP,
       g_param_spec_enum ("dsp", "DSP", "Kernel implementation",
@@ -1321,6 +938,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * The name of the kernel implementation that #GstLspfTracker:dsp
    * resolves to on this machine after any fallback: "none", "simd",
    * "opencl" (or "opencl-float" on a device without double precision).
+   *
+   * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_DSP_IN_USE,
       g_param_spec_string ("dsp-in-use", "DSP in use",
@@ -1330,6 +949,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:draw-rect:
    *
    * Draw the box into the frames.
+   *
+   * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_DRAW_RECT,
       g_param_spec_boolean ("draw-rect", "Draw rectangle",
@@ -1339,269 +960,19 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:draw-particles:
    *
    * Draw each particle's centre as a dot.
+   *
+   * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_DRAW_PARTICLES,
       g_param_spec_boolean ("draw-particles", "Draw particles",
           "Draw the particles' centres as dots", DEFAULT_DRAW_PARTICLES,
           PROP_FLAGS));
   /**
-   * GstLspfTracker:seed:
-   *
-   * Random seed: the same frames, settings and seed give the same boxes.
-   */
-  g_object_class_install_property (gobject_class, PROP_SEED,
-      g_param_spec_uint64 ("seed", "Seed", "Random seed", 0, G_MAXUINT64,
-          d.seed, PROP_FLAGS));
-  /**
-   * GstLspfTracker:spread:
-   *
-   * Standard deviation of the particles' random walk, in pixels per frame.
-   */
-  install_double (gobject_class, PROP_SPREAD, "spread", "Spread",
-      "Standard deviation of the particles' random walk, pixels per frame",
-      0.0, 10000.0, d.sigma_pos);
-  /**
-   * GstLspfTracker:velocity-gain:
-   *
-   * Share of the estimate's last displacement added to each particle's
-   * prediction; 0 is a pure random walk.
-   */
-  install_double (gobject_class, PROP_VELOCITY_GAIN, "velocity-gain",
-      "Velocity gain", "Share of the last displacement added to the "
-      "prediction (0: random walk)", 0.0, 1.0, d.velocity_gain);
-  /**
-   * GstLspfTracker:scale-spread:
-   *
-   * Standard deviation of the random walk of the log of the box scale, per
-   * frame; 0 keeps the box at the target's size.
-   */
-  install_double (gobject_class, PROP_SCALE_SPREAD, "scale-spread",
-      "Scale spread", "Standard deviation of the log scale's random walk "
-      "(0: fixed size)", 0.0, 1.0, d.sigma_scale);
-  /**
-   * GstLspfTracker:scale-min:
-   *
-   * Smallest box scale, relative to the target's size.
-   */
-  install_double (gobject_class, PROP_SCALE_MIN, "scale-min", "Scale min",
-      "Smallest scale relative to the target", 0.01, 1.0, d.scale_min);
-  /**
-   * GstLspfTracker:scale-max:
-   *
-   * Largest box scale, relative to the target's size.
-   */
-  install_double (gobject_class, PROP_SCALE_MAX, "scale-max", "Scale max",
-      "Largest scale relative to the target", 1.0, 100.0, d.scale_max);
-  /**
-   * GstLspfTracker:h-bins:
-   *
-   * Hue bins of the colour histogram.  h-bins * s-bins + v-bins may not
-   * exceed 256: a setting that would is refused with a warning.
-   */
-  install_int (gobject_class, PROP_H_BINS, "h-bins", "Hue bins",
-      "Hue bins (h-bins * s-bins + v-bins <= 256)", 1, 32,
-      d.binning.h_bins);
-  /**
-   * GstLspfTracker:s-bins:
-   *
-   * Saturation bins of the colour histogram.
-   */
-  install_int (gobject_class, PROP_S_BINS, "s-bins", "Saturation bins",
-      "Saturation bins (h-bins * s-bins + v-bins <= 256)", 1, 16,
-      d.binning.s_bins);
-  /**
-   * GstLspfTracker:v-bins:
-   *
-   * Value bins, for grey and dark pixels.
-   */
-  install_int (gobject_class, PROP_V_BINS, "v-bins", "Value bins",
-      "Value bins for grey and dark pixels", 1, 16, d.binning.v_bins);
-  /**
-   * GstLspfTracker:s-min:
-   *
-   * Pixels with a saturation below this have no reliable hue and go to a
-   * value bin.
-   */
-  install_int (gobject_class, PROP_S_MIN, "s-min", "Saturation minimum",
-      "Below this saturation a pixel counts as grey", 0, 255,
-      d.binning.s_min);
-  /**
-   * GstLspfTracker:v-min:
-   *
-   * Pixels with a value below this have no reliable hue and go to a value
-   * bin.
-   */
-  install_int (gobject_class, PROP_V_MIN, "v-min", "Value minimum",
-      "Below this value a pixel counts as dark", 0, 255, d.binning.v_min);
-  /**
-   * GstLspfTracker:grid-cols:
-   *
-   * Columns of the grid of cells the box is split into, each cell with its
-   * own histogram, so that where the colours are counts too.
-   */
-  install_int (gobject_class, PROP_GRID_COLS, "grid-cols", "Grid columns",
-      "Columns of cells with their own histogram", 1, 8, d.grid_cols);
-  /**
-   * GstLspfTracker:grid-rows:
-   *
-   * Rows of the grid of cells the box is split into.
-   */
-  install_int (gobject_class, PROP_GRID_ROWS, "grid-rows", "Grid rows",
-      "Rows of cells with their own histogram", 1, 8, d.grid_rows);
-  /**
-   * GstLspfTracker:edge-weight:
-   *
-   * Share of the edge-orientation histogram match in each cell's score,
-   * beside the colour match: edges tell a grey target from a grey
-   * background.  0 scores colour only, as the paper does.
-   *
-   * Since: 0.1
-   */
-  install_double (gobject_class, PROP_EDGE_WEIGHT, "edge-weight",
-      "Edge weight", "Share of the edge-orientation match in the score "
-      "(0: colour only)", 0.0, 1.0, d.grad_weight);
-  /**
-   * GstLspfTracker:edge-bins:
-   *
-   * Orientation bins of the edge histogram (plus one bin for flat pixels).
-   */
-  install_int (gobject_class, PROP_EDGE_BINS, "edge-bins", "Edge bins",
-      "Orientation bins of the edge histogram", 1, LSPF_MAX_ORIENT,
-      d.grad_bins);
-  /**
-   * GstLspfTracker:edge-min:
-   *
-   * Luma gradient (|dx| + |dy| of central differences) below which a pixel
-   * counts as flat rather than as an edge.
-   */
-  install_int (gobject_class, PROP_EDGE_MIN, "edge-min", "Edge minimum",
-      "Gradient below which a pixel is flat", 0, 1020, d.grad_min);
-  /**
-   * GstLspfTracker:search-step:
-   *
-   * Distance in pixels from a box to the neighbours the local search tries.
-   */
-  install_int (gobject_class, PROP_SEARCH_STEP, "search-step",
-      "Search step", "Local search step, in pixels", 1, 64, d.ls_step);
-  /**
-   * GstLspfTracker:search-max-iterations:
-   *
-   * Most moves of the local search per frame.
-   */
-  install_int (gobject_class, PROP_SEARCH_MAX_ITERATIONS,
-      "search-max-iterations", "Search iterations",
-      "Most local search moves per frame", 0, 1000, d.ls_max_iter);
-  /**
-   * GstLspfTracker:likelihood-lambda:
-   *
-   * Sharpness of the particle weights: weight = exp (-lambda * (1 - score)).
-   */
-  install_double (gobject_class, PROP_LIKELIHOOD_LAMBDA,
-      "likelihood-lambda", "Likelihood lambda",
-      "Particle weight = exp (-lambda * (1 - score))", 0.0, 1000.0,
-      d.lambda);
-  /**
-   * GstLspfTracker:lost-threshold:
-   *
-   * Confidence below which the target counts as lost and is searched for
-   * in the whole frame.
-   */
-  install_double (gobject_class, PROP_LOST_THRESHOLD, "lost-threshold",
-      "Lost threshold", "Confidence below which the target is lost",
-      0.0, 1.0, d.lost_threshold);
-  /**
-   * GstLspfTracker:reacquire-threshold:
-   *
-   * Confidence at or above which a lost target is found again (values
-   * below lost-threshold act as it).  The candidate must also stand out
-   * that much from the boxes around it.
-   */
-  install_double (gobject_class, PROP_REACQUIRE_THRESHOLD,
-      "reacquire-threshold", "Reacquire threshold",
-      "Confidence at which a lost target is found again", 0.0, 1.0,
-      d.reacquire_threshold);
-  /**
-   * GstLspfTracker:lost-spread:
-   *
-   * Weighted spread of the particles, in target sizes, at which the
-   * confidence falls to 0.5: a target in view gathers the weights within
-   * a fraction of its size, while background that matches about as well
-   * everywhere (a grey car's road) leaves them spread out.  0 judges by
-   * the match score alone.
-   */
-  install_double (gobject_class, PROP_LOST_SPREAD, "lost-spread",
-      "Lost spread", "Spread of the particle weights, in target sizes, at "
-      "which the confidence is 0.5 (0: score only)", 0.0, 100.0,
-      d.lost_spread);
-  /**
-   * GstLspfTracker:background-weight:
-   *
-   * Exponent of the weights of the colour bins in the target's model:
-   * colours that the ring around the target shares at selection count
-   * less (background-weighted histograms).  0 weighs every bin alike.
-   * Boxes follow a target that fills little of its box better (a bag on
-   * the ground); it applies only where the box holds much background
-   * (#GstLspfTracker:background-level), because elsewhere it makes a
-   * target's absence harder to tell (docs/accuracy.md).
-   */
-  install_double (gobject_class, PROP_BACKGROUND_WEIGHT, "background-weight",
-      "Background weight", "Exponent by which colours of the target's "
-      "surroundings count less in its model (0: off)", 0.0, 4.0,
-      d.background_weight);
-  /**
-   * GstLspfTracker:background-level:
-   *
-   * Background weighting applies only where the 8 boxes around the
-   * target match its plain colour model at least this well at selection:
-   * a box that holds much background (0.73 on a bag on the ground, 0.56
-   * to 0.60 on targets that fill their box).  0 weighs always.
-   */
-  install_double (gobject_class, PROP_BACKGROUND_LEVEL, "background-level",
-      "Background level", "Background weighting only where the "
-      "surroundings match the plain model at least this well (0: always)",
-      0.0, 1.0, d.background_level);
-  /**
-   * GstLspfTracker:distractors:
-   *
-   * How many look-alikes to remember.  When the target is lost after a
-   * steady track, the box is on whatever drew it off the target (a dark
-   * stump beside a panda); that place is remembered with its own model
-   * while it looks as it did, and a box there that matches it better than
-   * the target scores lower by the difference, so that the tracker neither
-   * stays on it nor takes it again.  0 remembers none.  It finds panda
-   * again past a stump that looks like it, but a target that stops where
-   * it was wrongly lost is held down until it moves (docs/accuracy.md).
-   */
-  install_int (gobject_class, PROP_DISTRACTORS, "distractors",
-      "Distractors", "Look-alike places to remember where the target was "
-      "lost (0: none)", 0, LSPF_MAX_DISTRACTORS, d.distractors);
-  /**
-   * GstLspfTracker:model-update:
-   *
-   * Rate at which the target's model learns the boxes tracked
-   * confidently: the boxes are placed by half the first model and half
-   * this running average, while the confidence and the lost state stay
-   * the first model's, so that the model cannot drift onto background.
-   * It follows a changing target better (mean success AUC 0.447 -> 0.463
-   * at 0.05 on docs/accuracy.md's sequences) but says "lost" more often
-   * on a target that no longer looks as it did when selected; 0 keeps
-   * the first model.
-   */
-  install_double (gobject_class, PROP_MODEL_UPDATE, "model-update",
-      "Model update", "Rate at which the target model follows the box "
-      "(0: fixed)", 0.0, 1.0, d.model_update);
-  /**
-   * GstLspfTracker:estimate:
-   *
-   * What the reported box is.
-   */
-  g_object_class_install_property (gobject_class, PROP_ESTIMATE,
-      g_param_spec_enum ("estimate", "Estimate", "What the reported box is",
-          GST_TYPE_LSPF_ESTIMATE, d.estimate, PROP_FLAGS));
-  /**
    * GstLspfTracker:post-messages:
    *
    * When to post the `lspftracker` element message.
+   *
+   * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_POST_MESSAGES,
       g_param_spec_enum ("post-messages", "Post messages",
@@ -1612,6 +983,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    *
    * Colour of the box while tracking, as 0xAARRGGBB.  Alpha is written to
    * formats that have an alpha channel, not blended.
+   *
+   * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_BOX_COLOR,
       g_param_spec_uint ("box-color", "Box color",
@@ -1622,6 +995,8 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    *
    * Colour of the box, drawn dashed, while the target is lost
    * (0xAARRGGBB).
+   *
+   * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_LOST_COLOR,
       g_param_spec_uint ("lost-color", "Lost color",
@@ -1631,11 +1006,17 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * GstLspfTracker:line-thickness:
    *
    * Width of the box's lines in pixels, drawn inside the box.
+   *
+   * Since: 0.1
    */
   install_int (gobject_class, PROP_LINE_THICKNESS, "line-thickness",
       "Line thickness", "Width of the box's lines, in pixels", 1, 100,
       DEFAULT_LINE_THICKNESS);
+}
 
+static void
+install_signals (GObjectClass * gobject_class)
+{
   /**
    * GstLspfTracker::set-target:
    * @tracker: the element
@@ -1645,10 +1026,12 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * @height: height; 0 or less: the template box centred on (@x, @y)
    *
    * Tracks the box from the next frame.
+   *
+   * Since: 0.1
    */
   gst_lspf_tracker_signals[SIGNAL_SET_TARGET] =
-      g_signal_new_class_handler ("set-target", G_TYPE_FROM_CLASS (klass),
-      G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      g_signal_new_class_handler ("set-target",
+      G_TYPE_FROM_CLASS (gobject_class), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
       G_CALLBACK (gst_lspf_tracker_set_target_action), NULL, NULL, NULL,
       G_TYPE_NONE, 4, G_TYPE_INT, G_TYPE_INT, G_TYPE_INT, G_TYPE_INT);
   /**
@@ -1656,12 +1039,36 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
    * @tracker: the element
    *
    * Stops tracking from the next frame.
+   *
+   * Since: 0.1
    */
   gst_lspf_tracker_signals[SIGNAL_CLEAR_TARGET] =
-      g_signal_new_class_handler ("clear-target", G_TYPE_FROM_CLASS (klass),
-      G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      g_signal_new_class_handler ("clear-target",
+      G_TYPE_FROM_CLASS (gobject_class), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
       G_CALLBACK (gst_lspf_tracker_clear_target_action), NULL, NULL, NULL,
       G_TYPE_NONE, 0);
+}
+
+static void
+gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *trans_class = GST_BASE_TRANSFORM_CLASS (klass);
+  GstVideoFilterClass *filter_class = GST_VIDEO_FILTER_CLASS (klass);
+
+  GST_DEBUG_CATEGORY_INIT (gst_lspf_tracker_debug, "lspftracker", 0,
+      "Local-search particle filter tracker");
+
+  gobject_class->set_property = gst_lspf_tracker_set_property;
+  gobject_class->get_property = gst_lspf_tracker_get_property;
+  gobject_class->finalize = gst_lspf_tracker_finalize;
+
+  install_target_properties (gobject_class);
+  install_output_properties (gobject_class);
+  /* The tracker's parameters, from the core's table. */
+  gst_lspf_params_install (gobject_class, PROP_LAST);
+  install_signals (gobject_class);
 
   gst_element_class_set_static_metadata (element_class,
       "Local-search particle filter tracker", "Filter/Analyzer/Video",
@@ -1682,9 +1089,6 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
   filter_class->transform_frame_ip =
       GST_DEBUG_FUNCPTR (gst_lspf_tracker_transform_frame_ip);
 
-  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_DISTANCE, 0);
-  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_RESAMPLING, 0);
-  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_ESTIMATE, 0);
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_POST_MESSAGES, 0);
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_DSP, 0);
 }
@@ -1692,17 +1096,17 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
 static void
 gst_lspf_tracker_init (GstLspfTracker * self)
 {
-  lspf_config_init (&self->config);
-  self->dsp = DEFAULT_DSP;
-  self->dsp_name = gst_lspf_dsp_predict (self->dsp);
+  lspf_config_init (&self->settings.config);
+  self->settings.dsp = DEFAULT_DSP;
+  self->dsp_name = gst_lspf_dsp_predict (self->settings.dsp);
   self->template_width = DEFAULT_TEMPLATE_WIDTH;
   self->template_height = DEFAULT_TEMPLATE_HEIGHT;
-  self->draw_rect = DEFAULT_DRAW_RECT;
-  self->draw_particles = DEFAULT_DRAW_PARTICLES;
-  self->box_color = DEFAULT_BOX_COLOR;
-  self->lost_color = DEFAULT_LOST_COLOR;
-  self->line_thickness = DEFAULT_LINE_THICKNESS;
-  self->post_messages = DEFAULT_POST_MESSAGES;
+  self->settings.draw_rect = DEFAULT_DRAW_RECT;
+  self->settings.draw_particles = DEFAULT_DRAW_PARTICLES;
+  self->settings.box_color = DEFAULT_BOX_COLOR;
+  self->settings.lost_color = DEFAULT_LOST_COLOR;
+  self->settings.line_thickness = DEFAULT_LINE_THICKNESS;
+  self->settings.post_messages = DEFAULT_POST_MESSAGES;
   self->posted_state = LSPF_STATE_IDLE;
 
   /* Until a target is set there is nothing to draw. */

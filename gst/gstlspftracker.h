@@ -11,6 +11,7 @@
 
 #include "lspf.h"
 #include "gstlspfdsp.h"
+#include "gstlspfparams.h"
 
 G_BEGIN_DECLS
 
@@ -26,6 +27,8 @@ G_DECLARE_FINAL_TYPE (GstLspfTracker, gst_lspf_tracker, GST, LSPF_TRACKER,
  * @GST_LSPF_DISTANCE_INTERSECTION: histogram intersection
  *
  * How two colour histograms are compared (equal to #LspfMeasure).
+ *
+ * Since: 0.1
  */
 typedef enum
 {
@@ -43,6 +46,8 @@ typedef enum
  * @GST_LSPF_RESAMPLING_MULTINOMIAL: multinomial resampling
  *
  * How particles are drawn for the next frame (equal to #LspfResampling).
+ *
+ * Since: 0.1
  */
 typedef enum
 {
@@ -58,6 +63,8 @@ typedef enum
  * @GST_LSPF_ESTIMATE_MEAN: the weighted mean of the particles
  *
  * What the reported box is (equal to #LspfEstimate).
+ *
+ * Since: 0.1
  */
 typedef enum
 {
@@ -73,6 +80,8 @@ typedef enum
  * @GST_LSPF_POST_MESSAGES_NEVER: no messages
  *
  * When lspftracker posts its element messages.
+ *
+ * Since: 0.1
  */
 typedef enum
 {
@@ -90,25 +99,44 @@ typedef enum
   GST_LSPF_COMMAND_CLEAR,
 } GstLspfCommand;
 
-struct _GstLspfTracker
+/* The properties that act on frames: a frame takes them all at once,
+ * under the object lock, at its boundary. */
+typedef struct
 {
-  GstVideoFilter parent;
-
-  /* Properties and queued commands, under GST_OBJECT_LOCK. */
   LspfConfig config;
-  gboolean config_changed;
   GstLspfDsp dsp;
-  const gchar *dsp_name;
-  gboolean dsp_changed;
-  LspfRect initial;
-  gint template_width;
-  gint template_height;
   gboolean draw_rect;
   gboolean draw_particles;
   guint box_color;
   guint lost_color;
   gint line_thickness;
   GstLspfPostMessages post_messages;
+} GstLspfSettings;
+
+/* What a frame takes at its boundary: the settings, what changed since
+ * the last frame and the queued command. */
+typedef struct
+{
+  GstLspfSettings settings;
+  gboolean config_changed;
+  gboolean dsp_changed;
+  GstLspfCommand command;
+  LspfRect command_box;
+  gboolean reacquire;
+} GstLspfFrameSettings;
+
+struct _GstLspfTracker
+{
+  GstVideoFilter parent;
+
+  /* Properties and queued commands, under GST_OBJECT_LOCK. */
+  GstLspfSettings settings;
+  gboolean config_changed;
+  gboolean dsp_changed;
+  const gchar *dsp_name;
+  LspfRect initial;
+  gint template_width;
+  gint template_height;
 
   GstLspfCommand command;
   LspfRect command_box;
@@ -120,6 +148,7 @@ struct _GstLspfTracker
   gdouble press_y;
 
   /* Streaming thread only. */
+  LspfFormat format;            /* of the caps, from set_info */
   LspfTracker *tracker;
   LspfDspOps *ops;              /* the tracker's kernels, its own */
   gboolean active;

@@ -7,6 +7,8 @@ gstlspf_sources = files(
   'gstlspftracker.c',
   'gstlspfdsp.c',
   'gstlspfdraw.c',
+  'gstlspfparams.c',
+  'gstlspfvideo.c',
 )
 
 gstlspf = shared_module('gstlspf', gstlspf_sources,
