@@ -68,6 +68,7 @@
 #include "gstlspftracker.h"
 #include "gstlspfdraw.h"
 #include "gstlspfvideo.h"
+#include "gstlspftrackerprops.h"
 
 GST_DEBUG_CATEGORY (gst_lspf_tracker_debug);
 #define GST_CAT_DEFAULT gst_lspf_tracker_debug
@@ -78,37 +79,6 @@ GST_DEBUG_CATEGORY (gst_lspf_tracker_debug);
  * them fit a gint. */
 #define NAV_COORD_MAX (G_MAXINT / 4.0)
 
-#define DEFAULT_TEMPLATE_WIDTH 40
-#define DEFAULT_TEMPLATE_HEIGHT 80
-#define DEFAULT_DSP GST_LSPF_DSP_AUTO
-#define DEFAULT_DRAW_RECT TRUE
-#define DEFAULT_DRAW_PARTICLES FALSE
-#define DEFAULT_BOX_COLOR 0xff00ff00
-#define DEFAULT_LOST_COLOR 0xffff0000
-#define DEFAULT_LINE_THICKNESS 2
-#define DEFAULT_POST_MESSAGES GST_LSPF_POST_MESSAGES_EVERY_FRAME
-
-/* The element's own properties; the tracker's parameters follow
- * PROP_LAST, one per row of the core's table (gstlspfparams.c). */
-enum
-{
-  PROP_0,
-  PROP_OBJECT_INITIAL_X,
-  PROP_OBJECT_INITIAL_Y,
-  PROP_OBJECT_INITIAL_WIDTH,
-  PROP_OBJECT_INITIAL_HEIGHT,
-  PROP_TEMPLATE_WIDTH,
-  PROP_TEMPLATE_HEIGHT,
-  PROP_DSP,
-  PROP_DSP_IN_USE,
-  PROP_DRAW_RECT,
-  PROP_DRAW_PARTICLES,
-  PROP_POST_MESSAGES,
-  PROP_BOX_COLOR,
-  PROP_LOST_COLOR,
-  PROP_LINE_THICKNESS,
-  PROP_LAST
-};
 
 enum
 {
@@ -139,33 +109,12 @@ GST_ELEMENT_REGISTER_DEFINE (lspftracker, "lspftracker", GST_RANK_NONE,
 
 /* ---- enum types ---- */
 
-#define GST_TYPE_LSPF_POST_MESSAGES (gst_lspf_post_messages_get_type ())
-static GType
-gst_lspf_post_messages_get_type (void)
-{
-  static GType type = 0;
-  static const GEnumValue values[] = {
-    {GST_LSPF_POST_MESSAGES_EVERY_FRAME, "Every frame with a target",
-        "every-frame"},
-    {GST_LSPF_POST_MESSAGES_STATE_CHANGE,
-        "When a target is set, lost or found again", "state-change"},
-    {GST_LSPF_POST_MESSAGES_NEVER, "Never", "never"},
-    {0, NULL, NULL},
-  };
-
-  if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstLspfPostMessages", values);
-    g_once_init_leave (&type, t);
-  }
-  return type;
-}
-
 /* ---- commands ---- */
 
 /* Call with the object lock held.  The last command before a frame wins:
  * a later set replaces an earlier one, a clear cancels it. */
-static void
-queue_command (GstLspfTracker * self, GstLspfCommand command,
+void
+gst_lspf_tracker_queue_command (GstLspfTracker * self, GstLspfCommand command,
     const LspfRect * box)
 {
   self->command = command;
@@ -191,7 +140,7 @@ queue_template_box (GstLspfTracker * self, gdouble cx, gdouble cy)
       G_MAXINT);
   box.y = (gint) CLAMP (round (cy - box.height / 2.0), G_MININT,
       G_MAXINT);
-  queue_command (self, GST_LSPF_COMMAND_SET, &box);
+  gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &box);
 }
 
 static void
@@ -203,7 +152,7 @@ gst_lspf_tracker_set_target_action (GstLspfTracker * self, gint x, gint y,
     queue_template_box (self, x, y);
   } else {
     LspfRect box = { x, y, width, height };
-    queue_command (self, GST_LSPF_COMMAND_SET, &box);
+    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &box);
   }
   GST_OBJECT_UNLOCK (self);
 }
@@ -212,7 +161,7 @@ static void
 gst_lspf_tracker_clear_target_action (GstLspfTracker * self)
 {
   GST_OBJECT_LOCK (self);
-  queue_command (self, GST_LSPF_COMMAND_CLEAR, NULL);
+  gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_CLEAR, NULL);
   GST_OBJECT_UNLOCK (self);
 }
 
@@ -246,7 +195,7 @@ handle_navigation (GstLspfTracker * self, GstEvent * event)
     }
   } else if (button == 3) {
     self->pressed = FALSE;
-    queue_command (self, GST_LSPF_COMMAND_CLEAR, NULL);
+    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_CLEAR, NULL);
   } else if (button == 1 && self->pressed) {
     self->pressed = FALSE;
     if (hypot (x - self->press_x, y - self->press_y) < CLICK_DISTANCE) {
@@ -260,7 +209,7 @@ handle_navigation (GstLspfTracker * self, GstEvent * event)
       box.y = y0;
       box.width = (gint) ceil (MAX (x, self->press_x)) - x0;
       box.height = (gint) ceil (MAX (y, self->press_y)) - y0;
-      queue_command (self, GST_LSPF_COMMAND_SET, &box);
+      gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &box);
     }
   }
   GST_OBJECT_UNLOCK (self);
@@ -311,7 +260,7 @@ gst_lspf_tracker_start (GstBaseTransform * trans)
    * queued before the start says otherwise. */
   if (self->command == GST_LSPF_COMMAND_NONE && self->initial.width > 0
       && self->initial.height > 0)
-    queue_command (self, GST_LSPF_COMMAND_SET, &self->initial);
+    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &self->initial);
   GST_OBJECT_UNLOCK (self);
 
   self->ops = gst_lspf_dsp_new (GST_OBJECT (self), dsp);
@@ -673,167 +622,7 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
   return track_frame (self, &fs, &view, frame);
 }
 
-/* ---- properties ---- */
-
-/* Call with the object lock held.  Takes @cfg when the core accepts it;
- * else warns and keeps the previous value. */
-static void
-try_config (GstLspfTracker * self, const LspfConfig * cfg, GParamSpec * pspec)
-{
-  const char *why = NULL;
-
-  if (lspf_config_validate (cfg, &why) != LSPF_OK) {
-    GST_WARNING_OBJECT (self, "%s: invalid setting (%s), keeping the "
-        "previous value", pspec->name, why ? why : "out of range");
-    return;
-  }
-  self->settings.config = *cfg;
-  self->config_changed = TRUE;
-}
-
-static void
-gst_lspf_tracker_set_property (GObject * object, guint prop_id,
-    const GValue * value, GParamSpec * pspec)
-{
-  GstLspfTracker *self = GST_LSPF_TRACKER (object);
-  GstLspfSettings *s = &self->settings;
-
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_OBJECT_INITIAL_X:
-      self->initial.x = g_value_get_int (value);
-      break;
-    case PROP_OBJECT_INITIAL_Y:
-      self->initial.y = g_value_get_int (value);
-      break;
-    case PROP_OBJECT_INITIAL_WIDTH:
-      self->initial.width = g_value_get_int (value);
-      break;
-    case PROP_OBJECT_INITIAL_HEIGHT:
-      self->initial.height = g_value_get_int (value);
-      break;
-    case PROP_TEMPLATE_WIDTH:
-      self->template_width = g_value_get_int (value);
-      break;
-    case PROP_TEMPLATE_HEIGHT:
-      self->template_height = g_value_get_int (value);
-      break;
-    case PROP_DSP:
-      s->dsp = g_value_get_enum (value);
-      /* What it will be until the streaming thread makes the table. */
-      self->dsp_name = gst_lspf_dsp_predict (s->dsp);
-      self->dsp_changed = TRUE;
-      break;
-    case PROP_DRAW_RECT:
-      s->draw_rect = g_value_get_boolean (value);
-      break;
-    case PROP_DRAW_PARTICLES:
-      s->draw_particles = g_value_get_boolean (value);
-      break;
-    case PROP_POST_MESSAGES:
-      s->post_messages = g_value_get_enum (value);
-      break;
-    case PROP_BOX_COLOR:
-      s->box_color = g_value_get_uint (value);
-      break;
-    case PROP_LOST_COLOR:
-      s->lost_color = g_value_get_uint (value);
-      break;
-    case PROP_LINE_THICKNESS:
-      s->line_thickness = g_value_get_int (value);
-      break;
-    default:{
-      LspfConfig cfg = s->config;
-
-      if (prop_id >= PROP_LAST
-          && gst_lspf_params_set (&cfg, prop_id - PROP_LAST, value))
-        try_config (self, &cfg, pspec);
-      else
-        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-    }
-  }
-
-  /* A complete box (re)targets from the next frame. */
-  if (prop_id >= PROP_OBJECT_INITIAL_X && prop_id <= PROP_OBJECT_INITIAL_HEIGHT
-      && self->initial.width > 0 && self->initial.height > 0)
-    queue_command (self, GST_LSPF_COMMAND_SET, &self->initial);
-
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
-gst_lspf_tracker_get_property (GObject * object, guint prop_id,
-    GValue * value, GParamSpec * pspec)
-{
-  GstLspfTracker *self = GST_LSPF_TRACKER (object);
-  const GstLspfSettings *s = &self->settings;
-
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_OBJECT_INITIAL_X:
-      g_value_set_int (value, self->initial.x);
-      break;
-    case PROP_OBJECT_INITIAL_Y:
-      g_value_set_int (value, self->initial.y);
-      break;
-    case PROP_OBJECT_INITIAL_WIDTH:
-      g_value_set_int (value, self->initial.width);
-      break;
-    case PROP_OBJECT_INITIAL_HEIGHT:
-      g_value_set_int (value, self->initial.height);
-      break;
-    case PROP_TEMPLATE_WIDTH:
-      g_value_set_int (value, self->template_width);
-      break;
-    case PROP_TEMPLATE_HEIGHT:
-      g_value_set_int (value, self->template_height);
-      break;
-    case PROP_DSP:
-      g_value_set_enum (value, s->dsp);
-      break;
-    case PROP_DSP_IN_USE:
-      g_value_set_string (value, self->dsp_name);
-      break;
-    case PROP_DRAW_RECT:
-      g_value_set_boolean (value, s->draw_rect);
-      break;
-    case PROP_DRAW_PARTICLES:
-      g_value_set_boolean (value, s->draw_particles);
-      break;
-    case PROP_POST_MESSAGES:
-      g_value_set_enum (value, s->post_messages);
-      break;
-    case PROP_BOX_COLOR:
-      g_value_set_uint (value, s->box_color);
-      break;
-    case PROP_LOST_COLOR:
-      g_value_set_uint (value, s->lost_color);
-      break;
-    case PROP_LINE_THICKNESS:
-      g_value_set_int (value, s->line_thickness);
-      break;
-    default:
-      if (prop_id < PROP_LAST
-          || !gst_lspf_params_get (&s->config, prop_id - PROP_LAST, value))
-        G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
 /* ---- class ---- */
-
-#define PROP_FLAGS (G_PARAM_READWRITE | GST_PARAM_MUTABLE_PLAYING | \
-    G_PARAM_STATIC_STRINGS)
-
-static void
-install_int (GObjectClass * klass, guint id, const gchar * name,
-    const gchar * nick, const gchar * blurb, gint min, gint max, gint def)
-{
-  g_object_class_install_property (klass, id, g_param_spec_int (name, nick,
-          blurb, min, max, def, PROP_FLAGS));
-}
 
 static void
 gst_lspf_tracker_finalize (GObject * object)
@@ -846,174 +635,6 @@ gst_lspf_tracker_finalize (GObject * object)
 }
 
 /* The box to track and the box a click selects. */
-static void
-install_target_properties (GObjectClass * gobject_class)
-{
-  /**
-   * GstLspfTracker:object-initial-x:
-   *
-   * Left edge of the box to track, in frame pixels.  The box is tracked
-   * from the next frame once object-initial-width and
-   * object-initial-height are both greater than 0; setting any of the four
-   * while playing re-targets, and every start tracks it anew.
-   *
-   * Since: 0.1
-   */
-  install_int (gobject_class, PROP_OBJECT_INITIAL_X, "object-initial-x",
-      "Initial X", "Left edge of the box to track, in pixels",
-      0, G_MAXINT, 0);
-  /**
-   * GstLspfTracker:object-initial-y:
-   *
-   * Top edge of the box to track, in frame pixels.
-   *
-   * Since: 0.1
-   */
-  install_int (gobject_class, PROP_OBJECT_INITIAL_Y, "object-initial-y",
-      "Initial Y", "Top edge of the box to track, in pixels",
-      0, G_MAXINT, 0);
-  /**
-   * GstLspfTracker:object-initial-width:
-   *
-   * Width of the box to track; 0 for no box.
-   *
-   * Since: 0.1
-   */
-  install_int (gobject_class, PROP_OBJECT_INITIAL_WIDTH,
-      "object-initial-width", "Initial width",
-      "Width of the box to track, in pixels (0: none)", 0, G_MAXINT, 0);
-  /**
-   * GstLspfTracker:object-initial-height:
-   *
-   * Height of the box to track; 0 for no box.
-   *
-   * Since: 0.1
-   */
-  install_int (gobject_class, PROP_OBJECT_INITIAL_HEIGHT,
-      "object-initial-height", "Initial height",
-      "Height of the box to track, in pixels (0: none)", 0, G_MAXINT, 0);
-  /**
-   * GstLspfTracker:template-width:
-   *
-   * Width of the box that a click selects, centred on the click.
-   *
-   * Since: 0.1
-   */
-  install_int (gobject_class, PROP_TEMPLATE_WIDTH, "template-width",
-      "Template width", "Width of the box a click selects, in pixels",
-      1, G_MAXINT, DEFAULT_TEMPLATE_WIDTH);
-  /**
-   * GstLspfTracker:template-height:
-   *
-   * Height of the box that a click selects, centred on the click.
-   *
-   * Since: 0.1
-   */
-  install_int (gobject_class, PROP_TEMPLATE_HEIGHT, "template-height",
-      "Template height", "Height of the box a click selects, in pixels",
-      1, G_MAXINT, DEFAULT_TEMPLATE_HEIGHT);
-}
-
-/* The kernels, and what the element draws and posts. */
-static void
-install_output_properties (GObjectClass * gobject_class)
-{
-  /**
-   * GstLspfTracker:dsp:
-   *
-   * Which kernel implementation converts to HSV, counts the histograms
-   * and compares them (what the paper put on the DSP): none (the
-   * reference), simd, opencl, or auto, the best available.  A path this
-   * machine lacks falls back with a warning; #GstLspfTracker:dsp-in-use
-   * says what is used.  Every path gives the same boxes.
-   *
-   * Since: 0.1
-   */
-  g_object_class_install_property (gobject_class, PROP_DSP,
-      g_param_spec_enum ("dsp", "DSP", "Kernel implementation",
-          GST_TYPE_LSPF_DSP, DEFAULT_DSP, PROP_FLAGS));
-  /**
-   * GstLspfTracker:dsp-in-use:
-   *
-   * The name of the kernel implementation that #GstLspfTracker:dsp
-   * resolves to on this machine after any fallback: "none", "simd",
-   * "opencl" (or "opencl-float" on a device without double precision).
-   *
-   * Since: 0.1
-   */
-  g_object_class_install_property (gobject_class, PROP_DSP_IN_USE,
-      g_param_spec_string ("dsp-in-use", "DSP in use",
-          "Kernel implementation in use", "none",
-          G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
-  /**
-   * GstLspfTracker:draw-rect:
-   *
-   * Draw the box into the frames.
-   *
-   * Since: 0.1
-   */
-  g_object_class_install_property (gobject_class, PROP_DRAW_RECT,
-      g_param_spec_boolean ("draw-rect", "Draw rectangle",
-          "Draw the tracked box into the frames", DEFAULT_DRAW_RECT,
-          PROP_FLAGS));
-  /**
-   * GstLspfTracker:draw-particles:
-   *
-   * Draw each particle's centre as a dot.
-   *
-   * Since: 0.1
-   */
-  g_object_class_install_property (gobject_class, PROP_DRAW_PARTICLES,
-      g_param_spec_boolean ("draw-particles", "Draw particles",
-          "Draw the particles' centres as dots", DEFAULT_DRAW_PARTICLES,
-          PROP_FLAGS));
-  /**
-   * GstLspfTracker:post-messages:
-   *
-   * When to post the `lspftracker` element message.
-   *
-   * Since: 0.1
-   */
-  g_object_class_install_property (gobject_class, PROP_POST_MESSAGES,
-      g_param_spec_enum ("post-messages", "Post messages",
-          "When to post lspftracker element messages",
-          GST_TYPE_LSPF_POST_MESSAGES, DEFAULT_POST_MESSAGES, PROP_FLAGS));
-  /**
-   * GstLspfTracker:box-color:
-   *
-   * Colour of the box while tracking, as 0xAARRGGBB.  Alpha is written to
-   * formats that have an alpha channel, not blended.
-   *
-   * Since: 0.1
-   */
-  g_object_class_install_property (gobject_class, PROP_BOX_COLOR,
-      g_param_spec_uint ("box-color", "Box color",
-          "Colour of the box while tracking (0xAARRGGBB)", 0, G_MAXUINT32,
-          DEFAULT_BOX_COLOR, PROP_FLAGS));
-  /**
-   * GstLspfTracker:lost-color:
-   *
-   * Colour of the box, drawn dashed, while the target is lost
-   * (0xAARRGGBB).
-   *
-   * Since: 0.1
-   */
-  g_object_class_install_property (gobject_class, PROP_LOST_COLOR,
-      g_param_spec_uint ("lost-color", "Lost color",
-          "Colour of the dashed box while the target is lost (0xAARRGGBB)",
-          0, G_MAXUINT32, DEFAULT_LOST_COLOR, PROP_FLAGS));
-  /**
-   * GstLspfTracker:line-thickness:
-   *
-   * Width of the box's lines in pixels, drawn inside the box.
-   *
-   * Since: 0.1
-   */
-  install_int (gobject_class, PROP_LINE_THICKNESS, "line-thickness",
-      "Line thickness", "Width of the box's lines, in pixels", 1, 100,
-      DEFAULT_LINE_THICKNESS);
-}
-
 static void
 install_signals (GObjectClass * gobject_class)
 {
@@ -1064,10 +685,7 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
   gobject_class->get_property = gst_lspf_tracker_get_property;
   gobject_class->finalize = gst_lspf_tracker_finalize;
 
-  install_target_properties (gobject_class);
-  install_output_properties (gobject_class);
-  /* The tracker's parameters, from the core's table. */
-  gst_lspf_params_install (gobject_class, PROP_LAST);
+  gst_lspf_tracker_install_properties (gobject_class);
   install_signals (gobject_class);
 
   gst_element_class_set_static_metadata (element_class,
@@ -1089,8 +707,6 @@ gst_lspf_tracker_class_init (GstLspfTrackerClass * klass)
   filter_class->transform_frame_ip =
       GST_DEBUG_FUNCPTR (gst_lspf_tracker_transform_frame_ip);
 
-  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_POST_MESSAGES, 0);
-  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_DSP, 0);
 }
 
 static void

@@ -5,6 +5,7 @@ gstvideo_dep = dependency('gstreamer-video-1.0', version : '>= 1.20')
 gstlspf_sources = files(
   'gstlspf.c',
   'gstlspftracker.c',
+  'gstlspftrackerprops.c',
   'gstlspfdsp.c',
   'gstlspfdraw.c',
   'gstlspfparams.c',
