@@ -40,3 +40,18 @@ foreach t : element_tests
     suite : 'element',
     timeout : t[2] + 30)
 endforeach
+
+# The properties against the core's parameter table and docs/element.md.
+props_env = environment()
+props_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'lspftracker-properties.registry')
+props_env.set('GST_PLUGIN_PATH', gstlspf_dir)
+props_env.set('GST_PLUGIN_SYSTEM_PATH_1_0', '')
+props_env.set('LSPF_SOURCE_ROOT', meson.project_source_root())
+test('lspftracker-properties',
+  executable('test-lspftracker-properties',
+    'elements' / 'lspftracker-properties.c',
+    dependencies : check_deps + [lspf_dep]),
+  env : props_env,
+  depends : gstlspf,
+  suite : 'element',
+  timeout : 60)
