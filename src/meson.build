@@ -1,4 +1,5 @@
-lspf_sources = files('lspf-tracker.c', 'lspf-rng.c', 'lspf-resample.c',
+lspf_sources = files('lspf-tracker.c', 'lspf-score.c',
+  'lspf-distractor.c', 'lspf-rng.c', 'lspf-resample.c',
   'lspf-local-search.c', 'lspf-config.c', 'lspf-params.c')
 
 lspf_lib = static_library('lspf', lspf_sources,

@@ -1,0 +1,488 @@
+/* gst-lspf: maps, histograms, scores and models of the tracker
+ *
+ * A box is scored on maps of bins made once per frame for the region the
+ * particles cover: its grid cells' histograms against the target's cell
+ * models, colour blended with edges (docs/algorithm.md, step 3).  The
+ * models are made at selection (lspf_model_target) and may follow the
+ * box (lspf_update_models).
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include "lspf-tracker-priv.h"
+
+/* Maps of @bytes for colour and edges, and edge scratch for rows of
+ * @width pixels. */
+static int
+ensure_map (LspfTracker * t, size_t bytes, int width)
+{
+  size_t sb = 3 * ((size_t) width + 2);
+
+  if (bytes > t->map_cap) {
+    uint8_t *m = malloc (bytes), *g = malloc (bytes);
+    if (!m || !g) {
+      free (m);
+      free (g);
+      return LSPF_ERROR_NO_MEMORY;
+    }
+    free (t->map);
+    free (t->gmap);
+    t->map = m;
+    t->gmap = g;
+    t->map_cap = bytes;
+  }
+  if (sb > t->scratch_cap) {
+    uint8_t *sc = malloc (sb);
+    if (!sc)
+      return LSPF_ERROR_NO_MEMORY;
+    free (t->scratch);
+    t->scratch = sc;
+    t->scratch_cap = sb;
+  }
+  return LSPF_OK;
+}
+
+/* Bins of @region of @frame into t->map. */
+int
+lspf_make_map (LspfTracker * t, const LspfFrame * frame,
+    const LspfRect * region)
+{
+  int ret = ensure_map (t, (size_t) region->width * region->height,
+      region->width);
+
+  if (ret != LSPF_OK)
+    return ret;
+  t->region = *region;
+  t->ops->bin_map (t->ops, frame, region, &t->cfg.binning, t->map,
+      region->width);
+  if (t->g_bins && t->ops->grad_map)
+    t->ops->grad_map (t->ops, frame, region, t->cfg.grad_bins,
+        t->cfg.grad_min, t->gmap, region->width, t->scratch);
+  else if (t->g_bins)
+    lspf_grad_map_ref (frame, region, t->cfg.grad_bins, t->cfg.grad_min,
+        t->gmap, region->width, t->scratch);
+  return LSPF_OK;
+}
+
+/* Splits each of the @n @boxes into the grid's cells, cell-major. */
+static void
+split_cells (LspfTracker * t, const LspfRect * boxes, int n, LspfRect * cells)
+{
+  int gx = t->gx, gy = t->gy, i, cx, cy;
+
+  for (cy = 0; cy < gy; cy++) {
+    for (cx = 0; cx < gx; cx++) {
+      LspfRect *out = cells + (size_t) (cy * gx + cx) * n;
+      for (i = 0; i < n; i++) {
+        const LspfRect *b = &boxes[i];
+        int x0 = b->x + (int) ((int64_t) b->width * cx / gx);
+        int x1 = b->x + (int) ((int64_t) b->width * (cx + 1) / gx);
+        int y0 = b->y + (int) ((int64_t) b->height * cy / gy);
+        int y1 = b->y + (int) ((int64_t) b->height * (cy + 1) / gy);
+        out[i].x = x0;
+        out[i].y = y0;
+        out[i].width = x1 - x0;
+        out[i].height = y1 - y0;
+      }
+    }
+  }
+}
+
+/* Offsets of cell slot @base in the histogram, total and score buffers
+ * for feature @g (0 colour, 1 edges). */
+static uint32_t *
+feat_hists (LspfTracker * t, int g, size_t slot)
+{
+  size_t nc = (size_t) t->n_cap * t->cell_cap;
+  return g ? t->hists + nc * t->hist_bins + slot * (LSPF_MAX_ORIENT + 1)
+      : t->hists + slot * t->hist_bins;
+}
+
+static size_t
+feat_slot (LspfTracker * t, int g, size_t slot)
+{
+  return g ? (size_t) t->n_cap * t->cell_cap + slot : slot;
+}
+
+/* Histograms of feature @g of the cells of @n boxes on the current maps,
+ * into the buffers at particle slot @base (0 for the particles, n_cap - 1
+ * for a single box).  Feature g's histograms are bins(g) apart. */
+static void
+cell_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base,
+    int g)
+{
+  int k = t->n_cells, nb = g ? t->g_bins : t->n_bins;
+  size_t off = (size_t) base * k;
+  uint32_t *h = feat_hists (t, g, off);
+
+  /* The edge call (g = 1) reuses the cells its colour call split. */
+  if (g == 0)
+    split_cells (t, boxes, n, t->cells + off);
+  t->ops->histograms (t->ops, g ? t->gmap : t->map, t->region.width,
+      &t->region, t->cells + off, n * k, nb, h,
+      t->totals + feat_slot (t, g, off));
+}
+
+/* Scores of the @n boxes at slot @base, whose cell histograms are made,
+ * against the cell models @ref (colour) and @gref (edges): the mean over
+ * the grid's cells of each cell's colour match, blended with the mean of
+ * the edge matches by grad_weight. */
+void
+lspf_match_boxes (LspfTracker * t, const LspfRefHist * ref,
+    const LspfRefHist * gref, int n, int base, double *scores)
+{
+  int k = t->n_cells, c, i, g, n_feat = t->g_bins ? 2 : 1;
+  size_t off = (size_t) base * k;
+  double wg = t->g_bins ? t->cfg.grad_weight : 0.0;
+
+  for (g = 0; g < n_feat; g++) {
+    int nb = g ? t->g_bins : t->n_bins;
+    for (c = 0; c < k; c++) {
+      size_t o = off + (size_t) c * n;
+      t->ops->scores (t->ops, t->cfg.measure, g ? &gref[c] : &ref[c],
+          feat_hists (t, g, off) + (size_t) c * n * nb,
+          t->totals + feat_slot (t, g, o), n,
+          t->cell_scores + feat_slot (t, g, o));
+    }
+  }
+  for (i = 0; i < n; i++) {
+    double sum = 0.0, gsum = 0.0;
+    for (c = 0; c < k; c++) {
+      sum += t->cell_scores[off + (size_t) c * n + i];
+      if (wg > 0.0)
+        gsum += t->cell_scores[feat_slot (t, 1, off + (size_t) c * n + i)];
+    }
+    scores[i] = (1.0 - wg) * (sum / k) + wg * (gsum / k);
+  }
+}
+
+/* Cell histograms of feature 0 and, when used, 1 of @n boxes. */
+void
+lspf_box_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base)
+{
+  int g;
+
+  for (g = 0; g < (t->g_bins ? 2 : 1); g++)
+    cell_histograms (t, boxes, n, base, g);
+}
+
+/* Scores of @n boxes on the current maps against the target's model set
+ * @set (see model_set()). */
+void
+lspf_score_boxes (LspfTracker * t, const LspfRect * boxes, int n, int base,
+    int set, double *scores)
+{
+  lspf_box_histograms (t, boxes, n, base);
+  lspf_match_boxes (t, model_set (t, 0, set), model_set (t, 1, set), n, base,
+      scores);
+  t->evals += n;
+}
+
+/* Widens the maps to t->wide when the part of @box in the frame is not
+ * all mapped (see lspf_tracker_update). */
+void
+lspf_ensure_mapped (LspfTracker * t, const LspfRect * box)
+{
+  LspfRect in;
+  const LspfRect *r = &t->region;
+
+  if (!t->frame || !rect_clip (box, t->frame->width, t->frame->height, &in))
+    return;
+  if (in.x >= r->x && in.y >= r->y && in.x + in.width <= r->x + r->width
+      && in.y + in.height <= r->y + r->height)
+    return;
+  if (t->wide.width > r->width || t->wide.height > r->height)
+    lspf_make_map (t, t->frame, &t->wide);
+}
+
+/* The score of @box against model set @set. */
+double
+lspf_score_box_in (LspfTracker * t, const LspfRect * box, int set)
+{
+  double s;
+
+  lspf_ensure_mapped (t, box);
+  lspf_score_boxes (t, box, 1, t->n_cap - 1, set, &s);
+  return s;
+}
+
+static double
+score_box (LspfTracker * t, const LspfRect * box)
+{
+  return lspf_score_box_in (t, box, 0);
+}
+
+/* The set that says whether the target is there: the first one.  A model
+ * that followed the box could follow it onto background as well. */
+int
+lspf_judge_set (const LspfTracker * t)
+{
+  return t->adapted ? LSPF_SET_FIRST : 0;
+}
+
+/* score_box() less what a distractor there takes away. */
+double
+lspf_weigh_box (LspfTracker * t, const LspfRect * box)
+{
+  double s = score_box (t, box);
+
+  lspf_suppress_distractors (t, box, 1, t->n_cap - 1, &s);
+  return s;
+}
+
+/* Local search landscape: the score of the box with top-left (x, y). */
+double
+lspf_ls_score (int x, int y, void *user_data)
+{
+  LspfTracker *t = user_data;
+  LspfRect r = { x, y, t->ls_w, t->ls_h };
+
+  return lspf_weigh_box (t, &r);
+}
+
+/* The mean score of the 8 boxes next to @box (those with pixels in the
+ * map): how well background matches the model.  Scores of the same
+ * target differ much between targets (a grey car on a grey road scores
+ * background at 0.7, a red ball on green at 0.1); the confidence is the
+ * score placed between this level and the target's score of itself (1,
+ * less with background weighting), so that one lost threshold serves
+ * every target. */
+double
+lspf_background_score (LspfTracker * t, const LspfRect * box, int set)
+{
+  static const int dx[8] = { 0, 1, 1, 1, 0, -1, -1, -1 };
+  static const int dy[8] = { -1, -1, 0, 1, 1, 1, 0, -1 };
+  double sum = 0.0;
+  int k, n = 0;
+
+  for (k = 0; k < 8; k++) {
+    LspfRect nb = *box, in;
+    nb.x += dx[k] * box->width;
+    nb.y += dy[k] * box->height;
+    if (!rect_clip (&nb, t->region.x + t->region.width,
+            t->region.y + t->region.height, &in)
+        || in.x < t->region.x || in.y < t->region.y
+        || (int64_t) in.width * in.height * 2 <
+        (int64_t) box->width * box->height)
+      continue;                 /* less than half of it in the frame */
+    sum += lspf_score_box_in (t, &in, set);
+    n++;
+  }
+  return n ? sum / n : 0.0;
+}
+
+/* @score placed between a background level @bg and the target's own
+ * score: see lspf_background_score(). */
+double
+lspf_confidence_over (const LspfTracker * t, double score, double bg)
+{
+  double span = t->top_score - bg;
+
+  if (span < LSPF_MIN_SPAN)
+    span = LSPF_MIN_SPAN;
+  return clampd ((score - bg) / span, 0.0, 1.0);
+}
+
+/* The weighted spread of the particle centres around their weighted
+ * mean, in sizes of @box (the best one).  The floor of two steps of the
+ * random walk keeps a target of a few pixels from reading as spread out
+ * by the walk alone; the ceiling of eight keeps a big target's loss from
+ * waiting on a cloud that diffuses only a step a frame. */
+double
+lspf_particle_spread (const LspfTracker * t, const LspfRect * box)
+{
+  double mx = 0.0, my = 0.0, var = 0.0, size;
+  int i, n = t->cfg.n_particles;
+
+  for (i = 0; i < n; i++) {
+    mx += t->weights[i] * t->parts[i].x;
+    my += t->weights[i] * t->parts[i].y;
+  }
+  for (i = 0; i < n; i++) {
+    double dx = t->parts[i].x - mx, dy = t->parts[i].y - my;
+    var += t->weights[i] * (dx * dx + dy * dy);
+  }
+  size = sqrt ((double) box->width * box->height);
+  if (size < 2.0 * t->cfg.sigma_pos)
+    size = 2.0 * t->cfg.sigma_pos;
+  if (size > 8.0 * t->cfg.sigma_pos)
+    size = 8.0 * t->cfg.sigma_pos;
+  return size > 0.0 ? sqrt (var) / size : 0.0;
+}
+
+/* Confidence of a spread: 1 up to half the limit, 0.5 at the limit, 0 at
+ * one and a half. */
+double
+lspf_spread_confidence (const LspfTracker * t, double spread)
+{
+  if (t->cfg.lost_spread <= 0.0)
+    return 1.0;
+  return clampd (1.5 - spread / t->cfg.lost_spread, 0.0, 1.0);
+}
+
+/* The sum of the cell histograms of feature @g of the box at slot @base:
+ * the whole box's histogram. */
+static void
+box_total (LspfTracker * t, int g, int base, uint32_t * all)
+{
+  int nb = g ? t->g_bins : t->n_bins, b, c;
+  const uint32_t *h0 = feat_hists (t, g, (size_t) base * t->n_cells);
+
+  memset (all, 0, sizeof (uint32_t) * nb);
+  for (c = 0; c < t->n_cells; c++)
+    for (b = 0; b < nb; b++)
+      all[b] += h0[(size_t) c * nb + b];
+}
+
+/* Sets the cell models @ref of feature @g from the box at slot @base
+ * (histograms made), its bins weighted by @v unless NULL.  A cell too
+ * small to hold a pixel (a box narrower than the grid) takes the whole
+ * box's histogram. */
+int
+lspf_set_models (LspfTracker * t, int g, int base, const double *v,
+    LspfRefHist * ref)
+{
+  int nb = g ? t->g_bins : t->n_bins, b, c;
+  size_t off = (size_t) base * t->n_cells;
+  const uint32_t *h0 = feat_hists (t, g, off);
+  uint32_t all[LSPF_MAX_BINS], wc[LSPF_MAX_BINS];
+
+  box_total (t, g, base, all);
+  for (c = 0; c < t->n_cells; c++) {
+    const uint32_t *src = t->totals[feat_slot (t, g, off + c)] ?
+        h0 + (size_t) c * nb : all;
+    if (v) {
+      uint64_t sum = 0;
+      for (b = 0; b < nb; b++) {
+        wc[b] = (uint32_t) (src[b] * v[b] * 4096.0 + 0.5);
+        sum += wc[b];
+      }
+      if (sum)
+        src = wc;
+    }
+    if (lspf_ref_hist_set (&ref[c], src, nb) != 0)
+      return LSPF_ERROR_EMPTY_BOX;
+  }
+  return LSPF_OK;
+}
+
+/* Models the target as the cell histograms of @box (inside the frame). */
+int
+lspf_model_target (LspfTracker * t, const LspfFrame * frame,
+    const LspfRect * box)
+{
+  int ret, g, base;
+  double bgw;
+  uint32_t ring[LSPF_MAX_BINS];
+
+  /* The map covers the box's 8 neighbours too, for bg_score. */
+  LspfRect around = { box->x - box->width, box->y - box->height,
+    3 * box->width, 3 * box->height
+  }, region;
+
+  t->g_bins = t->cfg.grad_weight > 0.0 ? t->cfg.grad_bins + 1 : 0;
+  /* A target narrower than the grid gets fewer cells: every cell must
+   * hold a pixel. */
+  t->gx = t->cfg.grid_cols < box->width ? t->cfg.grid_cols : box->width;
+  t->gy = t->cfg.grid_rows < box->height ? t->cfg.grid_rows : box->height;
+  t->n_cells = t->gx * t->gy;
+  if (!rect_clip (&around, frame->width, frame->height, &region))
+    region = *box;
+  ret = lspf_make_map (t, frame, &region);
+  if (ret != LSPF_OK)
+    return ret;
+  base = t->n_cap - 1;
+  for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
+    cell_histograms (t, box, 1, base, g);
+    ret = lspf_set_models (t, g, base, NULL, g ? t->gref : t->ref);
+    if (ret != LSPF_OK)
+      return ret;
+  }
+  t->bg_score = lspf_background_score (t, box, 0);
+  /* Background weighting (Comaniciu et al. 2003): bins common in the
+   * ring around the target count less in its colour model, by (least
+   * ring share / this bin's ring share) ^ background_weight; only where
+   * the surroundings match the plain model at least background_level:
+   * the box holds much background, whose colours then outweigh the
+   * target's (a bag on the ground). */
+  bgw = t->cfg.background_weight;
+  if (bgw > 0.0 && t->bg_score >= t->cfg.background_level) {
+    uint32_t all[LSPF_MAX_BINS], least = 0;
+    uint64_t tot = 0;
+    double v[LSPF_MAX_BINS];
+    int b;
+
+    cell_histograms (t, &region, 1, base, 0);
+    box_total (t, 0, base, ring);
+    /* The box's cells again: lspf_set_models() weighs them. */
+    cell_histograms (t, box, 1, base, 0);
+    box_total (t, 0, base, all);
+    for (b = 0; b < t->n_bins; b++) {
+      ring[b] -= all[b];
+      tot += ring[b];
+      if (ring[b] && (!least || ring[b] < least))
+        least = ring[b];
+    }
+    if (tot) {
+      for (b = 0; b < t->n_bins; b++)
+        v[b] = ring[b] ? pow ((double) least / ring[b], bgw) : 1.0;
+      ret = lspf_set_models (t, 0, base, v, t->ref);
+      if (ret != LSPF_OK)
+        return ret;
+      t->bg_score = lspf_background_score (t, box, 0);
+    }
+  }
+  t->top_score = score_box (t, box);
+  for (g = 0; g < 2; g++) {
+    memcpy (model_set (t, g, LSPF_SET_FIRST), model_set (t, g, 0),
+        sizeof (LspfRefHist) * t->n_cells);
+    memcpy (model_set (t, g, LSPF_SET_RUNNING), model_set (t, g, 0),
+        sizeof (LspfRefHist) * t->n_cells);
+  }
+  t->adapted = 0;
+  return LSPF_OK;
+}
+
+/* Sets @out to (1 - @share) @a + @share @b. */
+static void
+blend_model (LspfRefHist * out, const LspfRefHist * a, const LspfRefHist * b,
+    double share, int n_bins)
+{
+  /* Rebuilt from scaled counts: lspf_ref_hist_set normalises, so counts
+   * in units of 2^-20 of the histogram mass keep 6 digits. */
+  uint32_t blended[LSPF_MAX_BINS];
+  int i;
+
+  for (i = 0; i < n_bins; i++)
+    blended[i] = (uint32_t) (((1.0 - share) * a->p[i] + share * b->p[i]) *
+        1048576.0 + 0.5);
+  lspf_ref_hist_set (out, blended, n_bins);
+}
+
+/* The model update, on a confidently tracked box @box: its cell
+ * histograms join the running average at model_update, and the scoring
+ * models become the first ones blended with it (LSPF_UPDATE_SHARE). */
+void
+lspf_update_models (LspfTracker * t, const LspfRect * box)
+{
+  int base = t->n_cap - 1, k, g;
+  size_t off = (size_t) base * t->n_cells;
+
+  for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
+    int nb = g ? t->g_bins : t->n_bins;
+    LspfRefHist *run = model_set (t, g, LSPF_SET_RUNNING);
+    const LspfRefHist *first = model_set (t, g, LSPF_SET_FIRST);
+    cell_histograms (t, box, 1, base, g);
+    for (k = 0; k < t->n_cells; k++) {
+      const uint32_t *c = feat_hists (t, g, off) + (size_t) k * nb;
+      uint32_t total = t->totals[feat_slot (t, g, off + k)];
+      LspfRefHist now;
+
+      if (total == 0 || lspf_ref_hist_set (&now, c, nb) != 0)
+        continue;
+      blend_model (&run[k], &run[k], &now, t->cfg.model_update, nb);
+      blend_model (&model_set (t, g, 0)[k], &first[k], &run[k],
+          LSPF_UPDATE_SHARE, nb);
+    }
+  }
+  t->adapted = 1;
+}
