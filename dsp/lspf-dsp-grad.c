@@ -9,12 +9,6 @@
  */
 #include "lspf-dsp.h"
 
-static inline int
-is_rgb (LspfFormat f)
-{
-  return f <= LSPF_FORMAT_ABGR;
-}
-
 /* Luma of the pixels x0 .. x0+w-1 of row y into @out (BT.601 limited
  * range, as the YUV formats carry it; from RGB by the integer formula
  * (66 R + 129 G + 25 B + 128) >> 8, + 16). */

@@ -15,16 +15,30 @@
 extern "C" {
 #endif
 
+/* @x clamped to [0,1]; NaN gives 0. */
+static inline double
+lspf_clamp01 (double x)
+{
+  return x >= 0.0 ? (x <= 1.0 ? x : 1.0) : 0.0;
+}
+
+/* The score in [0,1] of counts @c (@ref->n_bins of them, @total > 0
+ * pixels) against @ref, by one measure's formula. */
+typedef double (*LspfMeasureFunc) (const LspfRefHist * ref,
+    const uint32_t * c, double total);
+
+/* The formula of each measure, by LspfMeasure (lspf-dsp-measure.c). */
+extern const LspfMeasureFunc lspf_measure_funcs[LSPF_MEASURE_COUNT];
+
 /* Fills @ops with the simd kernels; 0, or -1 with a static reason. */
 int lspf_dsp_simd_init (LspfDspOps * ops, const char **why);
 void lspf_dsp_simd_fini (LspfDspOps * ops);
 
-/* TRUE when OpenCL has a device matching @device (see lspf_dsp_new). */
-int lspf_dsp_opencl_probe (const char *device, const char **why);
-/* Fills @ops with the OpenCL kernels on the device @device names;
- * 0, or -1 with a static reason. */
-int lspf_dsp_opencl_init (LspfDspOps * ops, const char *device,
-    const char **why);
+/* TRUE when OpenCL has the device lspf_dsp_new() would choose. */
+int lspf_dsp_opencl_probe (const char **why);
+/* Fills @ops with the OpenCL kernels on that device; 0, or -1 with a
+ * static reason. */
+int lspf_dsp_opencl_init (LspfDspOps * ops, const char **why);
 void lspf_dsp_opencl_fini (LspfDspOps * ops);
 
 #ifdef __cplusplus

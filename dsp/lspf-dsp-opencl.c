@@ -213,6 +213,10 @@ buf_free (Buf * b)
   b->size = 0;
 }
 
+/* The measures the kernel source's scores() has, LspfMeasure 0 to 3;
+ * others are scored on the host. */
+#define OCL_MEASURES 4
+
 /* ---- device choice ---- */
 
 typedef struct
@@ -221,19 +225,18 @@ typedef struct
   cl_device_id device;
 } DevPick;
 
-/* The device @want names (index over all platforms' devices, or a
- * substring of the device or platform name); NULL: the first GPU, else
- * the first device.  0, or -1 with a reason. */
+/* The device LSPF_OPENCL_DEVICE names (index over all platforms'
+ * devices, or a substring of the device or platform name); unset: the
+ * first GPU, else the first device.  0, or -1 with a reason. */
 static int
-pick_device (const char *want, DevPick * pick, const char **why)
+pick_device (DevPick * pick, const char **why)
 {
   cl_platform_id plats[16];
   cl_uint np = 0;
   int index = 0, want_index = -1, found = 0, found_gpu = 0;
+  const char *want = getenv ("LSPF_OPENCL_DEVICE");
   char *end;
 
-  if (!want || !*want)
-    want = getenv ("LSPF_OPENCL_DEVICE");
   if (want && !*want)
     want = NULL;
   if (want) {
@@ -284,11 +287,11 @@ pick_device (const char *want, DevPick * pick, const char **why)
 }
 
 int
-lspf_dsp_opencl_probe (const char *device, const char **why)
+lspf_dsp_opencl_probe (const char **why)
 {
   DevPick pick;
 
-  return pick_device (device, &pick, why) == 0;
+  return pick_device (&pick, why) == 0;
 }
 
 /* ---- kernels ---- */
@@ -545,6 +548,13 @@ ocl_scores (const LspfDspOps * ops, LspfMeasure measure,
       scores[k] = 0.0;
     return;
   }
+  if (measure >= OCL_MEASURES) {
+    /* A measure the kernel source does not have yet: its C form. */
+    for (int k = 0; k < n; k++)
+      scores[k] = lspf_measure_score (measure, ref, hists + (size_t) k * nb,
+          totals[k]);
+    return;
+  }
   for (int i = 0; i < 256; i++) {
     if (o->fp64) {
       rb.d[i] = ref->p[i];
@@ -627,7 +637,7 @@ ocl_release (Ocl * o)
 }
 
 int
-lspf_dsp_opencl_init (LspfDspOps * ops, const char *device, const char **why)
+lspf_dsp_opencl_init (LspfDspOps * ops, const char **why)
 {
   DevPick pick;
   Ocl *o;
@@ -636,7 +646,7 @@ lspf_dsp_opencl_init (LspfDspOps * ops, const char *device, const char **why)
   char ext[4096] = "";
   size_t max_wg = 64;
 
-  if (pick_device (device, &pick, why) != 0)
+  if (pick_device (&pick, why) != 0)
     return -1;
   o = calloc (1, sizeof (Ocl));
   if (!o) {

@@ -27,8 +27,12 @@ typedef struct
   LspfDspPath path;
 } LspfDspInstance;
 
-static const char *const path_names[LSPF_DSP_PATH_COUNT] = {
-  "none", "simd", "opencl", "auto"
+const LspfName lspf_dsp_path_names[LSPF_DSP_PATH_COUNT + 1] = {
+  {"none", "Portable C reference kernels"},
+  {"simd", "Optimised CPU kernels (OpenCV, vector code)"},
+  {"opencl", "OpenCL 1.2 offload"},
+  {"auto", "Fastest implementation available"},
+  {NULL, NULL}
 };
 
 const char *
@@ -36,7 +40,7 @@ lspf_dsp_path_name (LspfDspPath path)
 {
   if ((int) path < 0 || path >= LSPF_DSP_PATH_COUNT)
     return NULL;
-  return path_names[path];
+  return lspf_dsp_path_names[path].nick;
 }
 
 int
@@ -47,13 +51,38 @@ lspf_dsp_path_from_name (const char *name)
   if (name == NULL)
     return -1;
   for (i = 0; i < LSPF_DSP_PATH_COUNT; i++)
-    if (strcmp (name, path_names[i]) == 0)
+    if (strcmp (name, lspf_dsp_path_names[i].nick) == 0)
       return i;
   return -1;
 }
 
+/* The one place of the fallback order: what lspf_dsp_new() tries for
+ * @path, best first, into @order; returns how many.  AUTO prefers simd
+ * to OpenCL: on the CPUs measured (docs/benchmarks.md) the per-call
+ * latency of an OpenCL queue costs more than it saves at the region
+ * sizes a tracker converts.  A requested path falls back to simd, then
+ * to none. */
 static int
-available (LspfDspPath path, const char *device, const char **why)
+candidates (LspfDspPath path, LspfDspPath order[3])
+{
+  int n = 0;
+
+  if (path == LSPF_DSP_PATH_AUTO) {
+    order[n++] = LSPF_DSP_PATH_SIMD;
+    order[n++] = LSPF_DSP_PATH_OPENCL;
+    order[n++] = LSPF_DSP_PATH_NONE;
+    return n;
+  }
+  order[n++] = path;
+  if (path != LSPF_DSP_PATH_SIMD)
+    order[n++] = LSPF_DSP_PATH_SIMD;
+  if (path != LSPF_DSP_PATH_NONE)
+    order[n++] = LSPF_DSP_PATH_NONE;
+  return n;
+}
+
+static int
+available (LspfDspPath path, const char **why)
 {
   switch (path) {
     case LSPF_DSP_PATH_NONE:
@@ -68,7 +97,7 @@ available (LspfDspPath path, const char *device, const char **why)
       return 1;
     case LSPF_DSP_PATH_OPENCL:
 #if LSPF_HAVE_OPENCL
-      return lspf_dsp_opencl_probe (device, why);
+      return lspf_dsp_opencl_probe (why);
 #else
       *why = "opencl: not built (meson option opencl disabled or no "
           "OpenCL headers/loader)";
@@ -84,17 +113,28 @@ int
 lspf_dsp_path_available (LspfDspPath path, const char **why)
 {
   const char *dummy = NULL;
-  int ok = available (path, NULL, why ? why : &dummy);
+  int ok = available (path, why ? why : &dummy);
 
   if (ok && why)
     *why = NULL;
   return ok;
 }
 
+LspfDspPath
+lspf_dsp_path_resolve (LspfDspPath path)
+{
+  LspfDspPath order[3];
+  int i, n = candidates (path, order);
+
+  for (i = 0; i < n - 1; i++)
+    if (lspf_dsp_path_available (order[i], NULL))
+      return order[i];
+  return order[n - 1];
+}
+
 /* Fills @inst for @path; 0, or -1 with a reason. */
 static int
-init_path (LspfDspInstance * inst, LspfDspPath path, const char *device,
-    const char **why)
+init_path (LspfDspInstance * inst, LspfDspPath path, const char **why)
 {
   memset (&inst->ops, 0, sizeof (inst->ops));
   inst->path = path;
@@ -108,55 +148,31 @@ init_path (LspfDspInstance * inst, LspfDspPath path, const char *device,
 #endif
 #if LSPF_HAVE_OPENCL
     case LSPF_DSP_PATH_OPENCL:
-      return lspf_dsp_opencl_init (&inst->ops, device, why);
+      return lspf_dsp_opencl_init (&inst->ops, why);
 #endif
     default:
-      available (path, device, why);
+      available (path, why);
       return -1;
   }
 }
 
 LspfDspOps *
-lspf_dsp_new_full (LspfDspPath path, const char *opencl_device,
-    LspfDspPath * resolved, const char **why_fallback)
+lspf_dsp_new (LspfDspPath path, LspfDspPath * resolved,
+    const char **why_fallback)
 {
-  /* What to try, best first: the request, then the fallbacks.  AUTO
-   * prefers simd to OpenCL: on the CPUs measured (docs/benchmarks.md) the
-   * per-call latency of an OpenCL queue costs more than it saves at the
-   * region sizes a tracker converts. */
-  static const LspfDspPath auto_order[] = {
-    LSPF_DSP_PATH_SIMD, LSPF_DSP_PATH_OPENCL, LSPF_DSP_PATH_NONE
-  };
-  static const LspfDspPath fallback_order[] = {
-    LSPF_DSP_PATH_SIMD, LSPF_DSP_PATH_NONE
-  };
   LspfDspInstance *inst = calloc (1, sizeof (LspfDspInstance));
+  LspfDspPath order[3];
   const char *why = NULL, *first_why = NULL;
-  size_t i;
+  int i, n = candidates (path, order);
 
   if (!inst)
     return NULL;
-  if (opencl_device && !opencl_device[0])
-    opencl_device = NULL;
-
-  if (path == LSPF_DSP_PATH_AUTO) {
-    for (i = 0; i < sizeof (auto_order) / sizeof (auto_order[0]); i++) {
-      why = NULL;
-      if (init_path (inst, auto_order[i], opencl_device, &why) == 0)
-        break;
-      if (!first_why)
-        first_why = why;
-    }
-  } else if (init_path (inst, path, opencl_device, &why) != 0) {
-    first_why = why ? why : "unknown dsp path";
-    for (i = 0; i < sizeof (fallback_order) / sizeof (fallback_order[0]);
-        i++) {
-      if (fallback_order[i] == path)
-        continue;
-      why = NULL;
-      if (init_path (inst, fallback_order[i], opencl_device, &why) == 0)
-        break;
-    }
+  for (i = 0; i < n; i++) {
+    why = NULL;
+    if (init_path (inst, order[i], &why) == 0)
+      break;
+    if (!first_why)
+      first_why = why ? why : "unknown dsp path";
   }
 
   if (resolved)
@@ -164,19 +180,6 @@ lspf_dsp_new_full (LspfDspPath path, const char *opencl_device,
   if (why_fallback)
     *why_fallback = first_why;
   return &inst->ops;
-}
-
-LspfDspOps *
-lspf_dsp_new (LspfDspPath path, LspfDspPath * resolved,
-    const char **why_fallback)
-{
-  return lspf_dsp_new_full (path, NULL, resolved, why_fallback);
-}
-
-LspfDspPath
-lspf_dsp_get_path (const LspfDspOps * ops)
-{
-  return ((const LspfDspInstance *) ops)->path;
 }
 
 void

@@ -343,6 +343,9 @@ typedef enum
   LSPF_DSP_PATH_COUNT
 } LspfDspPath;
 
+/* The names of the paths, by LspfDspPath. */
+extern const LspfName lspf_dsp_path_names[LSPF_DSP_PATH_COUNT + 1];
+
 /* "none", "simd", "opencl" or "auto"; NULL for an unknown value. */
 const char *lspf_dsp_path_name (LspfDspPath path);
 
@@ -375,17 +378,13 @@ int lspf_dsp_path_available (LspfDspPath path, const char **why);
 LspfDspOps *lspf_dsp_new (LspfDspPath path, LspfDspPath * resolved,
     const char **why_fallback);
 
-/* As lspf_dsp_new, with the OpenCL device given by @opencl_device (index
- * or name substring, as LSPF_OPENCL_DEVICE; NULL or "" reads that
- * variable), e.g. from an element property. */
-LspfDspOps *lspf_dsp_new_full (LspfDspPath path, const char *opencl_device,
-    LspfDspPath * resolved, const char **why_fallback);
+/* The path lspf_dsp_new (@path) would give now, by the availability of
+ * each path (lspf_dsp_path_available()), for naming it before a table
+ * exists; never AUTO. */
+LspfDspPath lspf_dsp_path_resolve (LspfDspPath path);
 
 /* Frees a table from lspf_dsp_new(); NULL is ignored. */
 void lspf_dsp_free (LspfDspOps * ops);
-
-/* The path a table from lspf_dsp_new() implements. */
-LspfDspPath lspf_dsp_get_path (const LspfDspOps * ops);
 
 #ifdef __cplusplus
 }

@@ -1,4 +1,5 @@
-dsp_sources = files('lspf-dsp-ref.c', 'lspf-dsp-grad.c', 'lspf-dsp-select.c')
+dsp_sources = files('lspf-dsp-pixel.c', 'lspf-dsp-measure.c', 'lspf-dsp-grad.c',
+  'lspf-dsp-ref.c', 'lspf-dsp-select.c')
 dsp_deps = [libm]
 dsp_c_args = ['-DLSPF_COMPILATION']
 
@@ -10,7 +11,7 @@ if simd_opt.enabled() and not opencv_dep.found()
 endif
 have_simd = simd_opt.allowed() and opencv_dep.found()
 if have_simd
-  dsp_sources += files('lspf-dsp-simd.cpp')
+  dsp_sources += files('lspf-dsp-simd.cpp', 'lspf-dsp-simd-hist.cpp')
   dsp_deps += opencv_dep
 endif
 dsp_c_args += '-DLSPF_HAVE_SIMD=@0@'.format(have_simd ? 1 : 0)

@@ -10,25 +10,40 @@
 #endif
 
 #include "gstlspfdsp.h"
+#include "gstlspfparams.h"
 
 GST_DEBUG_CATEGORY_EXTERN (gst_lspf_tracker_debug);
 #define GST_CAT_DEFAULT gst_lspf_tracker_debug
+
+/* The element's values, in their order, and the path each names. */
+static const struct
+{
+  GstLspfDsp dsp;
+  LspfDspPath path;
+} dsp_paths[] = {
+  {GST_LSPF_DSP_NONE, LSPF_DSP_PATH_NONE},
+  {GST_LSPF_DSP_AUTO, LSPF_DSP_PATH_AUTO},
+  {GST_LSPF_DSP_SIMD, LSPF_DSP_PATH_SIMD},
+  {GST_LSPF_DSP_OPENCL, LSPF_DSP_PATH_OPENCL},
+};
 
 GType
 gst_lspf_dsp_get_type (void)
 {
   static GType type = 0;
-  static const GEnumValue values[] = {
-    {GST_LSPF_DSP_NONE, "Portable C reference kernels", "none"},
-    {GST_LSPF_DSP_AUTO, "Fastest implementation available", "auto"},
-    {GST_LSPF_DSP_SIMD, "Optimised CPU kernels (OpenCV, vector code)",
-        "simd"},
-    {GST_LSPF_DSP_OPENCL, "OpenCL 1.2 offload", "opencl"},
-    {0, NULL, NULL},
-  };
 
   if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstLspfDsp", values);
+    /* The names are the core's, in the element's order of values. */
+    static LspfName names[G_N_ELEMENTS (dsp_paths) + 1];
+    static gint values[G_N_ELEMENTS (dsp_paths)];
+    GType t;
+    guint i;
+
+    for (i = 0; i < G_N_ELEMENTS (dsp_paths); i++) {
+      names[i] = lspf_dsp_path_names[dsp_paths[i].path];
+      values[i] = dsp_paths[i].dsp;
+    }
+    t = gst_lspf_enum_register ("GstLspfDsp", names, values);
     g_once_init_leave (&type, t);
   }
   return type;
@@ -37,17 +52,12 @@ gst_lspf_dsp_get_type (void)
 static LspfDspPath
 to_path (GstLspfDsp dsp)
 {
-  switch (dsp) {
-    case GST_LSPF_DSP_NONE:
-      return LSPF_DSP_PATH_NONE;
-    case GST_LSPF_DSP_SIMD:
-      return LSPF_DSP_PATH_SIMD;
-    case GST_LSPF_DSP_OPENCL:
-      return LSPF_DSP_PATH_OPENCL;
-    case GST_LSPF_DSP_AUTO:
-    default:
-      return LSPF_DSP_PATH_AUTO;
-  }
+  guint i;
+
+  for (i = 0; i < G_N_ELEMENTS (dsp_paths); i++)
+    if (dsp_paths[i].dsp == dsp)
+      return dsp_paths[i].path;
+  return LSPF_DSP_PATH_AUTO;
 }
 
 /**
@@ -90,18 +100,5 @@ gst_lspf_dsp_new (GstObject * element, GstLspfDsp dsp)
 const gchar *
 gst_lspf_dsp_predict (GstLspfDsp dsp)
 {
-  LspfDspPath want = to_path (dsp);
-
-  if (want == LSPF_DSP_PATH_AUTO) {
-    if (lspf_dsp_path_available (LSPF_DSP_PATH_SIMD, NULL))
-      return lspf_dsp_path_name (LSPF_DSP_PATH_SIMD);
-    if (lspf_dsp_path_available (LSPF_DSP_PATH_OPENCL, NULL))
-      return lspf_dsp_path_name (LSPF_DSP_PATH_OPENCL);
-    return lspf_dsp_path_name (LSPF_DSP_PATH_NONE);
-  }
-  if (lspf_dsp_path_available (want, NULL))
-    return lspf_dsp_path_name (want);
-  if (lspf_dsp_path_available (LSPF_DSP_PATH_SIMD, NULL))
-    return lspf_dsp_path_name (LSPF_DSP_PATH_SIMD);
-  return lspf_dsp_path_name (LSPF_DSP_PATH_NONE);
+  return lspf_dsp_path_name (lspf_dsp_path_resolve (to_path (dsp)));
 }

@@ -1,0 +1,541 @@
+/* gst-lspf: the "simd" kernels' histograms of many boxes
+ *
+ * Boxes sorted by rows; a histogram per map column over the rows of the
+ * current box ("column strips") is moved row by row from box to box, and
+ * a box's histogram is the vector sum of its columns' strips, slid column
+ * by column along a row of boxes of equal size.  One box (the local
+ * search) is derived from the nearest box counted before on the same map
+ * by adding and removing the strips that differ.  Equal to the reference
+ * counts (lspf-dsp-ref.c), tested so.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include "lspf-dsp-simd.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/hal/intrin.hpp>
+
+namespace lspf_simd
+{
+
+/* ------------------------------------------------------------------ */
+/* Histograms                                                           */
+
+/* Clips @b to @region, into map coordinates; false when empty. */
+inline bool
+clip_box (const LspfRect * b, const LspfRect * region, Box * out)
+{
+  long long x0 = b->x, y0 = b->y;
+  long long x1 = x0 + b->width, y1 = y0 + b->height;
+  long long rx1 = (long long) region->x + region->width;
+  long long ry1 = (long long) region->y + region->height;
+
+  if (b->width <= 0 || b->height <= 0)
+    return false;
+  x0 = std::max (x0, (long long) region->x);
+  y0 = std::max (y0, (long long) region->y);
+  x1 = std::min (x1, rx1);
+  y1 = std::min (y1, ry1);
+  if (x1 <= x0 || y1 <= y0)
+    return false;
+  out->x0 = (int) (x0 - region->x);
+  out->y0 = (int) (y0 - region->y);
+  out->x1 = (int) (x1 - region->x);
+  out->y1 = (int) (y1 - region->y);
+  return true;
+}
+
+/* Adds (sign 1) or removes (sign -1) the map rectangle to @h, counted
+ * modulo 2^32 (the end result is a true count, so it is exact). */
+inline void
+count_rect (const uint8_t * map, int stride, int x0, int y0, int x1, int y1,
+    uint32_t * h, uint32_t sign)
+{
+  for (int y = y0; y < y1; y++) {
+    const uint8_t *row = map + (size_t) y * stride;
+    for (int x = x0; x < x1; x++)
+      h[row[x]] += sign;
+  }
+}
+
+/* Direct count into a 256-entry histogram, four interleaved copies to
+ * break the store-to-load chains of runs of equal bins. */
+void
+count_direct (Simd * st, const uint8_t * map, int stride, const Box & b,
+    uint32_t * h256, int n_bins = 256)
+{
+  grow (st->tmp32, 4 * 256);
+  uint32_t *t = st->tmp32.data ();
+  int w = b.x1 - b.x0;
+
+  /* only the first @n_bins of h256 are meant (map values >= n_bins, a
+   * caller's bug, land in counts nobody reads) */
+  if (n_bins >= 256)
+    std::memset (t, 0, 4 * 256 * sizeof (uint32_t));
+  else
+    for (int k = 0; k < 4; k++)
+      std::memset (t + 256 * k, 0, n_bins * sizeof (uint32_t));
+  for (int y = b.y0; y < b.y1; y++) {
+    const uint8_t *row = map + (size_t) y * stride + b.x0;
+    int x = 0;
+    for (; x + 4 <= w; x += 4) {
+      t[row[x]]++;
+      t[256 + row[x + 1]]++;
+      t[512 + row[x + 2]]++;
+      t[768 + row[x + 3]]++;
+    }
+    for (; x < w; x++)
+      t[row[x]]++;
+  }
+  for (int i = 0; i < n_bins && i < 256; i++)
+    h256[i] = t[i] + t[256 + i] + t[512 + i] + t[768 + i];
+}
+
+/* The column strips: cols[(x - span0) * cstride + bin] counts the bins of
+ * map column x over the window rows [wy0, wy1). */
+struct Strips
+{
+  uint16_t *cols;
+  int cstride, span0, span1;
+  int wy0, wy1;
+  const uint8_t *map;
+  int stride;
+
+  void row (int y, int sign)
+  {
+    const uint8_t *r = map + (size_t) y * stride;
+    uint16_t *c = cols - (size_t) span0 * cstride;
+    if (sign > 0)
+      for (int x = span0; x < span1; x++)
+        c[(size_t) x * cstride + r[x]]++;
+    else
+      for (int x = span0; x < span1; x++)
+        c[(size_t) x * cstride + r[x]]--;
+  }
+
+  void move (int y0, int y1)
+  {
+    if (!(y0 < wy1 && wy0 < y1)) {
+      /* disjoint: start from an empty window */
+      std::memset (cols, 0, (size_t) (span1 - span0) * cstride *
+          sizeof (uint16_t));
+      wy0 = wy1 = y0;
+    }
+    while (wy0 > y0)
+      row (--wy0, 1);
+    while (wy1 < y1)
+      row (wy1++, 1);
+    while (wy0 < y0)
+      row (wy0++, -1);
+    while (wy1 > y1)
+      row (--wy1, -1);
+  }
+};
+
+/* acc (cstride u16) += / -= column x's strip, modulo 2^16 (the plain
+ * vector operators saturate). */
+inline void
+add_col (uint16_t * acc, const uint16_t * col, int cstride)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 8 <= cstride; i += 8)
+    cv::v_store (acc + i, cv::v_add_wrap (cv::v_load (acc + i),
+            cv::v_load (col + i)));
+#endif
+  for (; i < cstride; i++)
+    acc[i] = (uint16_t) (acc[i] + col[i]);
+}
+
+inline void
+sub_col (uint16_t * acc, const uint16_t * col, int cstride)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 8 <= cstride; i += 8)
+    cv::v_store (acc + i, cv::v_sub_wrap (cv::v_load (acc + i),
+            cv::v_load (col + i)));
+#endif
+  for (; i < cstride; i++)
+    acc[i] = (uint16_t) (acc[i] - col[i]);
+}
+
+/* acc32 += acc16, widened. */
+inline void
+flush16 (uint32_t * acc32, uint16_t * acc16, int cstride)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 8 <= cstride; i += 8) {
+    cv::v_uint32x4 a, b;
+    cv::v_expand (cv::v_load (acc16 + i), a, b);
+    cv::v_store (acc32 + i, cv::v_load (acc32 + i) + a);
+    cv::v_store (acc32 + i + 4, cv::v_load (acc32 + i + 4) + b);
+  }
+#endif
+  for (; i < cstride; i++)
+    acc32[i] += acc16[i];
+  std::memset (acc16, 0, cstride * sizeof (uint16_t));
+}
+
+/* The map was written by this table's last bin_map and is read with the
+ * same geometry: then histograms counted on it since stay valid (the
+ * tracker never writes its map but through bin_map). */
+inline bool
+map_known (const Simd * st, const uint8_t * map, int stride,
+    const LspfRect * region)
+{
+  return st->last_map == map && st->last_map_stride == stride
+      && std::memcmp (&st->last_region, region, sizeof (LspfRect)) == 0;
+}
+
+/* Starts a new set of @n remembered histograms for the current map. */
+void
+reset_seen (Simd * st, int n_bins, int n)
+{
+  st->seen_generation = st->generation;
+  st->seen_bins = n_bins;
+  grow (st->seen_boxes, (size_t) n);
+  grow (st->seen_hists, (size_t) n * n_bins);
+  st->n_seen = n;
+  for (int i = 0; i < n; i++)
+    st->seen_boxes[i].width = 0;
+}
+
+inline void
+remember (Simd * st, int slot, const Box & b, const uint32_t * h,
+    int n_bins)
+{
+  LspfRect c = { b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0 };
+
+  st->seen_boxes[slot] = c;
+  std::memcpy (st->seen_hists.data () + (size_t) slot * n_bins, h,
+      n_bins * sizeof (uint32_t));
+}
+
+/* Pixels to count to derive @b from remembered box @k (same size, they
+ * must overlap), or -1. */
+inline long long
+diff_cost (const Simd * st, int k, const Box & b)
+{
+  const LspfRect &s = st->seen_boxes[k];
+  int w = b.x1 - b.x0, h = b.y1 - b.y0;
+
+  if (s.width != w || s.height != h)
+    return -1;
+  long long dx = std::abs (s.x - b.x0), dy = std::abs (s.y - b.y0);
+  if (dx >= w || dy >= h)
+    return -1;
+  /* the symmetric difference */
+  return 2 * (dx * h + dy * w - dx * dy);
+}
+
+/* One box (local search): derived from the remembered box whose
+ * difference is cheapest to count, else counted directly.  Slot 0 holds
+ * the last single box, from which the next search step usually is one
+ * step away; the others hold the last batch's boxes. */
+void
+histogram_one (Simd * st, const uint8_t * map, int stride,
+    const LspfRect * region, const LspfRect * box, int n_bins,
+    uint32_t * hist, uint32_t * total)
+{
+  uint32_t h256[256];
+  Box b;
+
+  std::memset (hist, 0, n_bins * sizeof (uint32_t));
+  *total = 0;
+  if (!clip_box (box, region, &b))
+    return;
+
+  bool known = map_known (st, map, stride, region);
+  if (known && (st->seen_generation != st->generation
+          || st->seen_bins != n_bins || st->n_seen < 1))
+    reset_seen (st, n_bins, 1);
+
+  int w = b.x1 - b.x0, h = b.y1 - b.y0;
+  long long area = (long long) w * h, best_cost = area;
+  int best = -1;
+
+  if (known) {
+    long long c0 = diff_cost (st, 0, b);
+    if (c0 >= 0 && c0 < best_cost) {
+      best = 0;
+      best_cost = c0;
+    }
+    /* a scan of the batch only when the last box is not a near one */
+    if (best_cost * 4 > area)
+      for (int k = 1; k < st->n_seen; k++) {
+        long long c = diff_cost (st, k, b);
+        if (c >= 0 && c < best_cost) {
+          best = k;
+          best_cost = c;
+        }
+      }
+  }
+
+  if (best >= 0) {
+    const LspfRect &s = st->seen_boxes[best];
+    int sx0 = s.x, sy0 = s.y, sx1 = s.x + w, sy1 = s.y + h;
+    int ix0 = std::max (sx0, b.x0), ix1 = std::min (sx1, b.x1);
+    int iy0 = std::max (sy0, b.y0), iy1 = std::min (sy1, b.y1);
+    const uint32_t minus = (uint32_t) -1;
+
+    /* modulo 2^32, exact since the result is a true count: the rows that
+     * only one box covers (its full width), then the columns that only
+     * one box covers within the shared rows */
+    std::memset (h256, 0, sizeof (h256));
+    std::memcpy (h256, st->seen_hists.data () + (size_t) best * n_bins,
+        n_bins * sizeof (uint32_t));
+    count_rect (map, stride, sx0, sy0, sx1, iy0, h256, minus);
+    count_rect (map, stride, sx0, iy1, sx1, sy1, h256, minus);
+    count_rect (map, stride, b.x0, b.y0, b.x1, iy0, h256, 1);
+    count_rect (map, stride, b.x0, iy1, b.x1, b.y1, h256, 1);
+    count_rect (map, stride, sx0, iy0, ix0, iy1, h256, minus);
+    count_rect (map, stride, ix1, iy0, sx1, iy1, h256, minus);
+    count_rect (map, stride, b.x0, iy0, ix0, iy1, h256, 1);
+    count_rect (map, stride, ix1, iy0, b.x1, iy1, h256, 1);
+  } else {
+    count_direct (st, map, stride, b, h256);
+  }
+  std::memcpy (hist, h256, n_bins * sizeof (uint32_t));
+  *total = (uint32_t) area;
+  if (known)
+    remember (st, 0, b, h256, n_bins);
+}
+
+/* A few boxes (the cells of one box of the local search): counted
+ * directly, as the strips' set-up would cost more than it saves. */
+void
+count_batch_direct (Simd * st, const uint8_t * map, int stride,
+    const LspfRect * region, const LspfRect * boxes, int n, int n_bins,
+    uint32_t * hists, uint32_t * totals, bool known)
+{
+  uint32_t h256[256];
+
+  for (int k = 0; k < n; k++) {
+    Box b;
+    if (!clip_box (&boxes[k], region, &b))
+      continue;
+    count_direct (st, map, stride, b, h256, n_bins);
+    std::memcpy (hists + (size_t) k * n_bins, h256,
+        n_bins * sizeof (uint32_t));
+    totals[k] = (uint32_t) ((long long) (b.x1 - b.x0) * (b.y1 - b.y0));
+    if (known)
+      remember (st, k + 1, b, h256, n_bins);
+  }
+}
+
+/* Clips and sorts the non-empty boxes into st->boxes by rows, then
+ * columns; the same boxes as the last call's (the other feature's map)
+ * are not sorted again.  Returns how many, and their span of columns. */
+int
+sort_boxes (Simd * st, const LspfRect * region, const LspfRect * boxes,
+    int n, int *span0_out, int *span1_out)
+{
+  int m = 0, span0 = region->width, span1 = 0;
+
+  if (st->n_sorted == n && std::memcmp (&st->sorted_region, region,
+          sizeof (LspfRect)) == 0 && std::memcmp (st->sorted_for.data (),
+          boxes, (size_t) n * sizeof (LspfRect)) == 0) {
+    *span0_out = st->span0_sorted;
+    *span1_out = st->span1_sorted;
+    return st->m_sorted;
+  }
+  grow (st->boxes, (size_t) n);
+  grow (st->keys, (size_t) n);
+  grow (st->sorted_for, (size_t) n);
+  st->n_sorted = -1;
+  for (int k = 0; k < n; k++) {
+    Box b;
+    if (!clip_box (&boxes[k], region, &b))
+      continue;
+    b.idx = k;
+    st->boxes[m] = b;
+    /* y0, y1, width, x0 (map coordinates, below 2^16 here) and the
+     * position: one integer comparison a step */
+    st->keys[m] = (uint64_t) b.y0 << 52 | (uint64_t) b.y1 << 40
+        | (uint64_t) (b.x1 - b.x0) << 28 | (uint64_t) b.x0 << 16
+        | (uint64_t) m;
+    m++;
+    span0 = std::min (span0, b.x0);
+    span1 = std::max (span1, b.x1);
+  }
+  if (m == 0)
+    return 0;
+  if (region->width < 4096 && region->height < 4096 && m <= 65536) {
+    std::sort (st->keys.begin (), st->keys.begin () + m);
+    grow (st->tmp_boxes, (size_t) m);
+    for (int k = 0; k < m; k++)
+      st->tmp_boxes[k] = st->boxes[st->keys[k] & 0xffff];
+    std::copy (st->tmp_boxes.begin (), st->tmp_boxes.begin () + m,
+        st->boxes.begin ());
+  } else {
+    std::sort (st->boxes.begin (), st->boxes.begin () + m,
+        [](const Box & a, const Box & b) {
+          if (a.y0 != b.y0)
+            return a.y0 < b.y0;
+          if (a.y1 != b.y1)
+            return a.y1 < b.y1;
+          if (a.x1 - a.x0 != b.x1 - b.x0)
+            return a.x1 - a.x0 < b.x1 - b.x0;
+          return a.x0 < b.x0;
+        });
+  }
+  std::memcpy (st->sorted_for.data (), boxes, (size_t) n *
+      sizeof (LspfRect));
+  st->sorted_region = *region;
+  st->n_sorted = n;
+  st->m_sorted = m;
+  st->span0_sorted = span0;
+  st->span1_sorted = span1;
+  *span0_out = span0;
+  *span1_out = span1;
+  return m;
+}
+
+/* Strips or direct counts, for the whole call: building the window and
+ * moving it row by row costs span increments a row, paid once for all
+ * boxes; direct counting costs each box its area. */
+bool
+strips_pay (const Simd * st, int m, int span, int cstride)
+{
+  long long direct_cost = 0, strip_cost = 0;
+  int wy0 = 0, wy1 = 0;
+
+  for (int k = 0; k < m; k++) {
+    const Box &b = st->boxes[k];
+    int w = b.x1 - b.x0;
+    direct_cost += (long long) w * (b.y1 - b.y0);
+    if (b.y0 < wy1 && wy0 < b.y1)
+      strip_cost += (long long) (std::abs (b.y0 - wy0) +
+          std::abs (b.y1 - wy1)) * span;
+    else
+      strip_cost += (long long) (b.y1 - b.y0) * span;
+    wy0 = b.y0;
+    wy1 = b.y1;
+    /* a strip sum: about a vector op per 8 bins of a column */
+    strip_cost += (long long) w * (cstride / 8) * 2;
+  }
+  return strip_cost < direct_cost;
+}
+
+/* The histogram of @b from the strips @s, into @hist; @prev is the box
+ * @acc16 holds (or NULL), from which @b may slide.  Returns the box
+ * @acc16 holds afterwards. */
+const Box *
+strip_histogram (Strips & s, uint16_t * acc16, uint32_t * acc32,
+    const Box & b, const Box * prev, int n_bins, uint32_t * hist)
+{
+  int w = b.x1 - b.x0, h = b.y1 - b.y0, cstride = s.cstride;
+  int span0 = s.span0;
+  long long area = (long long) w * h;
+  bool same_rows = s.wy0 == b.y0 && s.wy1 == b.y1;
+
+  s.move (b.y0, b.y1);
+  if (area < 65536 && prev && same_rows && prev->x1 - prev->x0 == w
+      && 2 * (b.x0 - prev->x0) < w) {
+    /* slide along the row: modulo 2^16, exact as the true count fits 16
+     * bits */
+    for (int x = prev->x0; x < b.x0; x++) {
+      sub_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
+      add_col (acc16, s.cols + (size_t) (x + w - span0) * cstride, cstride);
+    }
+    for (int i = 0; i < n_bins; i++)
+      hist[i] = acc16[i];
+    return &b;
+  }
+  if (area < 65536) {
+    std::memset (acc16, 0, cstride * sizeof (uint16_t));
+    for (int x = b.x0; x < b.x1; x++)
+      add_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
+    for (int i = 0; i < n_bins; i++)
+      hist[i] = acc16[i];
+    return &b;
+  }
+  /* 16-bit partial sums of as many columns as cannot overflow */
+  int per = std::max (1, 65535 / h);
+  std::memset (acc16, 0, cstride * sizeof (uint16_t));
+  std::memset (acc32, 0, cstride * sizeof (uint32_t));
+  for (int x = b.x0, c = 0; x < b.x1; x++) {
+    add_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
+    if (++c == per) {
+      flush16 (acc32, acc16, cstride);
+      c = 0;
+    }
+  }
+  flush16 (acc32, acc16, cstride);
+  std::memcpy (hist, acc32, n_bins * sizeof (uint32_t));
+  return nullptr;
+}
+
+void
+simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
+    const LspfRect * region, const LspfRect * boxes, int n, int n_bins,
+    uint32_t * hists, uint32_t * totals)
+{
+  Simd *st = get (ops);
+
+  if (n_bins < 1 || n < 1)
+    return;
+  if (n == 1) {
+    histogram_one (st, map, stride, region, boxes, n_bins, hists, totals);
+    return;
+  }
+
+  bool known = map_known (st, map, stride, region);
+  if (known)
+    reset_seen (st, n_bins, n + 1);
+
+  std::memset (hists, 0, (size_t) n * n_bins * sizeof (uint32_t));
+  std::memset (totals, 0, (size_t) n * sizeof (uint32_t));
+
+  if (n <= SMALL_BATCH) {
+    count_batch_direct (st, map, stride, region, boxes, n, n_bins, hists,
+        totals, known);
+    return;
+  }
+
+  int span0, span1;
+  int m = sort_boxes (st, region, boxes, n, &span0, &span1);
+  if (m == 0)
+    return;
+
+  /* 16-bit strips, padded to whole vectors, and room past the last one
+   * for map values >= n_bins (a caller bug, but no overrun) */
+  int cstride = (n_bins + 7) & ~7;
+  int span = span1 - span0;
+  grow (st->cols, (size_t) span * cstride + 256);
+  std::memset (st->cols.data (), 0,
+      ((size_t) span * cstride + 256) * sizeof (uint16_t));
+  grow (st->acc16, (size_t) cstride);
+  grow (st->acc32, (size_t) cstride);
+  Strips s = { st->cols.data (), cstride, span0, span1, 0, 0, map, stride };
+  uint16_t *acc16 = st->acc16.data ();
+  uint32_t *acc32 = st->acc32.data ();
+  uint32_t h256[256];
+  const Box *prev = nullptr;    /* the box acc16 holds, for sliding */
+  bool use_strips = strips_pay (st, m, span, cstride);
+
+  for (int k = 0; k < m; k++) {
+    const Box &b = st->boxes[k];
+    int h = b.y1 - b.y0;
+    uint32_t *hist = hists + (size_t) b.idx * n_bins;
+
+    /* strips are 16-bit: a column of 65536 rows would wrap */
+    if (!use_strips || h >= 65536) {
+      count_direct (st, map, stride, b, h256, n_bins);
+      std::memcpy (hist, h256, n_bins * sizeof (uint32_t));
+      prev = nullptr;
+    } else {
+      prev = strip_histogram (s, acc16, acc32, b, prev, n_bins, hist);
+    }
+    totals[b.idx] = (uint32_t) ((long long) (b.x1 - b.x0) * h);
+    if (known)
+      remember (st, k + 1, b, hist, n_bins);
+  }
+}
+
+}                               /* namespace lspf_simd */
