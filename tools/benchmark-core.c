@@ -180,10 +180,6 @@ timed_init (TimedOps * t, const LspfDspOps * inner)
   t->ops.scores = timed_scores;
 }
 
-static const char *measure_names[] = {
-  "Bhattacharyya", "Chi-square", "Correlation", "Intersection"
-};
-
 static int want_path[LSPF_DSP_PATH_COUNT] = { 1, 1, 1, 0 };
 static int tables = 1;
 
@@ -299,8 +295,8 @@ run_size (const char *label, const LspfClip * clip, const LspfRect * box,
         if (p == LSPF_DSP_PATH_NONE)
           base = t.ms;
         printf ("| %s | %s | %s | %.3f | %.0f | %.3f | %.0f | %.2fx |\n",
-            measure_names[m], ls ? "on" : "off", lspf_dsp_path_name (p),
-            t.ms, 1000.0 / t.ms, t.cpu_ms, t.evals, base / t.ms);
+            lspf_measure_names[m].nick, ls ? "on" : "off",
+            lspf_dsp_path_name (p), t.ms, 1000.0 / t.ms, t.cpu_ms, t.evals, base / t.ms);
         fflush (stdout);
       }
     }

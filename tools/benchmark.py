@@ -27,7 +27,6 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from eval import machine  # noqa: E402
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
-MEASURES = ["bhattacharyya", "chi-square", "correlation", "intersection"]
 CV_ALGOS = ["MOSSE", "KCF", "CSRT", "MedianFlow"]
 
 
@@ -92,12 +91,17 @@ def time_element(frames, w, h, element):
     return times[1:], in_use
 
 
-def dsp_values():
+def enum_values(prop):
+    """The value nicks of one of lspftracker's enum properties."""
     f = Gst.ElementFactory.make("lspftracker")
     if f is None:
         return None
-    klass = f.find_property("dsp").enum_class
+    klass = f.find_property(prop).enum_class
     return [v.value_nick for _, v in sorted(klass.__enum_values__.items())]
+
+
+def dsp_values():
+    return enum_values("dsp")
 
 
 def run_size(label, frames, w, h, box, scale, rows):
@@ -111,7 +115,7 @@ def run_size(label, frames, w, h, box, scale, rows):
     init = (f"object-initial-x={x} object-initial-y={y} "
             f"object-initial-width={bw} object-initial-height={bh}")
     results = {}
-    for m in MEASURES:
+    for m in enum_values("distance") or []:
         for ls in ("false", "true"):
             for d in paths:
                 el = (f"lspftracker {init} num-particles=250 distance={m} "

@@ -67,9 +67,8 @@ test_exp (void)
   CHECK (lspf_exp_neg (NAN) == 0.0, "exp(NaN)");
 }
 
-static const char *scheme_names[] = {
-  "residual", "systematic", "stratified", "multinomial"
-};
+/* The schemes' names, from the core's one list. */
+#define scheme_names(s) (lspf_resampling_names[s].nick)
 
 static void
 test_resample (void)
@@ -117,8 +116,8 @@ test_resample (void)
                 c[i], (int) (M * w[i]));
       }
     }
-    CHECK (in_range, "%s: index out of range", scheme_names[s]);
-    CHECK (sorted, "%s: indices not ascending", scheme_names[s]);
+    CHECK (in_range, "%s: index out of range", scheme_names (s));
+    CHECK (sorted, "%s: indices not ascending", scheme_names (s));
     /* Unbiased: the mean count of particle i is M w_i.  The standard
      * error over RUNS draws is below sqrt(M w_i / RUNS); 5 of them. */
     for (i = 0; i < N; i++) {
@@ -130,7 +129,7 @@ test_resample (void)
       }
     }
     CHECK (worst <= 1.0, "%s biased at particle %d: mean %g, expected %g",
-        scheme_names[s], worst_i, counts[worst_i] / RUNS, M * w[worst_i]);
+        scheme_names (s), worst_i, counts[worst_i] / RUNS, M * w[worst_i]);
   }
 
   /* Residual copies are exact when every N w_i is an integer: no
@@ -154,9 +153,9 @@ test_resample (void)
     lspf_resample (s, w, N, big, 200, &rng, work);
     for (k = 0; k < 200; k++)
       ok &= big[k] >= 0 && big[k] < N;
-    CHECK (ok, "%s: 200 draws from 50 left a slot unset", scheme_names[s]);
+    CHECK (ok, "%s: 200 draws from 50 left a slot unset", scheme_names (s));
     lspf_resample (s, w, N, big, 1, &rng, work);
-    CHECK (big[0] >= 0 && big[0] < N, "%s: one draw", scheme_names[s]);
+    CHECK (big[0] >= 0 && big[0] < N, "%s: one draw", scheme_names (s));
   }
 
   /* One particle with all the weight gets every copy. */
@@ -167,7 +166,7 @@ test_resample (void)
     lspf_resample (s, dw, 5, o, 5, &rng, work);
     for (k = 0; k < 5; k++)
       ok &= o[k] == 2;
-    CHECK (ok, "%s: degenerate weights", scheme_names[s]);
+    CHECK (ok, "%s: degenerate weights", scheme_names (s));
   }
 }
 
@@ -313,6 +312,100 @@ test_config (void)
       "error strings");
 }
 
+/* Sets the field of @p in @c to @v. */
+static void
+param_set (LspfConfig * c, const LspfParam * p, double v)
+{
+  void *f = LSPF_PARAM_FIELD (c, p);
+
+  if (p->type == LSPF_PARAM_DOUBLE)
+    *(double *) f = v;
+  else
+    *(int *) f = (int) v;
+}
+
+/* Every row: its default is lspf_config_init's, its ends are valid and
+ * just past them is refused with the row's message. */
+static void
+test_param_table (void)
+{
+  int i, n;
+  const LspfParam *p = lspf_config_params (&n);
+  LspfConfig d;
+
+  lspf_config_init (&d);
+  for (i = 0; i < n; i++) {
+    LspfConfig c = d;
+    const char *why = NULL;
+    double step = p[i].type == LSPF_PARAM_DOUBLE ? 1e-9 : 1.0;
+
+    CHECK (lspf_config_find_param (p[i].name) == &p[i], "%s: find",
+        p[i].name);
+    if (p[i].type == LSPF_PARAM_UINT64) {
+      CHECK (*(uint64_t *) LSPF_PARAM_FIELD (&d, &p[i]) ==
+          (uint64_t) p[i].def, "%s: default", p[i].name);
+      continue;
+    }
+    if (p[i].type == LSPF_PARAM_DOUBLE)
+      CHECK (*(double *) LSPF_PARAM_FIELD (&d, &p[i]) == p[i].def,
+          "%s: default", p[i].name);
+    else
+      CHECK (*(int *) LSPF_PARAM_FIELD (&d, &p[i]) == (int) p[i].def,
+          "%s: default", p[i].name);
+    if (p[i].type == LSPF_PARAM_BOOLEAN)
+      continue;
+    param_set (&c, &p[i], p[i].min);
+    CHECK (lspf_config_validate (&c, &why) == LSPF_OK, "%s = min: %s",
+        p[i].name, why);
+    param_set (&c, &p[i], p[i].max);
+    CHECK (lspf_config_validate (&c, &why) == LSPF_OK, "%s = max: %s",
+        p[i].name, why);
+    param_set (&c, &p[i], p[i].min - step);
+    CHECK (lspf_config_validate (&c, &why) == LSPF_ERROR_INVALID
+        && why == p[i].invalid, "%s below its range", p[i].name);
+    param_set (&c, &p[i], p[i].max + step);
+    CHECK (lspf_config_validate (&c, &why) == LSPF_ERROR_INVALID
+        && why == p[i].invalid, "%s above its range", p[i].name);
+    if (p[i].type == LSPF_PARAM_ENUM) {
+      int k = 0;
+      while (p[i].names[k].nick)
+        k++;
+      CHECK (k == (int) p[i].max + 1, "%s: %d names for %g values",
+          p[i].name, k, p[i].max + 1);
+    }
+  }
+  CHECK (lspf_config_find_param ("no-such-parameter") == NULL, "unknown");
+}
+
+/* Each list names every value of its enum, once, and ends there. */
+static void
+check_names (const char *what, const LspfName * names, int count)
+{
+  int i, j;
+
+  for (i = 0; i < count; i++) {
+    CHECK (names[i].nick && names[i].desc, "%s %d has no name", what, i);
+    if (!names[i].nick)
+      return;
+    CHECK (lspf_name_find (names, names[i].nick) == i, "%s %s twice", what,
+        names[i].nick);
+    for (j = 0; j < i; j++)
+      CHECK (strcmp (names[i].desc, names[j].desc) != 0, "%s: %s twice",
+          what, names[i].desc);
+  }
+  CHECK (names[count].nick == NULL, "%s: more names than values", what);
+  CHECK (lspf_name_find (names, "no-such-name") == -1, "%s: unknown", what);
+}
+
+static void
+test_names (void)
+{
+  check_names ("measure", lspf_measure_names, LSPF_MEASURE_COUNT);
+  check_names ("resampling", lspf_resampling_names, LSPF_RESAMPLE_COUNT);
+  check_names ("estimate", lspf_estimate_names, LSPF_ESTIMATE_COUNT);
+  check_names ("dsp path", lspf_dsp_path_names, LSPF_DSP_PATH_COUNT);
+}
+
 int
 main (void)
 {
@@ -321,5 +414,7 @@ main (void)
   test_resample ();
   test_local_search ();
   test_config ();
+  test_param_table ();
+  test_names ();
   return test_summary ("building-blocks");
 }

@@ -98,9 +98,6 @@ test_follow (void)
 {
   LspfConfig c;
   int m, lost;
-  static const char *names[] = { "bhattacharyya", "chi-square",
-    "correlation", "intersection"
-  };
 
   lspf_config_init (&c);
   c.seed = 1;
@@ -109,8 +106,10 @@ test_follow (void)
     c.measure = m;
     c.local_search = 1;
     worst = run_loop (&c, 150, NULL, &lost);
-    CHECK (worst <= 4.0, "%s: centre error up to %.1f px", names[m], worst);
-    CHECK (lost == 0, "%s: lost on %d frames", names[m], lost);
+    CHECK (worst <= 4.0, "%s: centre error up to %.1f px",
+        lspf_measure_names[m].nick, worst);
+    CHECK (lost == 0, "%s: lost on %d frames",
+        lspf_measure_names[m].nick, lost);
   }
   /* Without local search, the paper's Table 2: still on target, coarser. */
   c.measure = LSPF_MEASURE_BHATTACHARYYA;

@@ -3,6 +3,7 @@
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
 #include "lspf-dsp.h"
+#include "lspf-dsp-impl.h"
 #include "test-util.h"
 
 #include <math.h>
@@ -309,9 +310,6 @@ score_of (LspfMeasure m, const uint32_t * ref_counts, const uint32_t * c,
 static void
 test_measures (void)
 {
-  static const char *names[] = { "bhattacharyya", "chi-square",
-    "correlation", "intersection"
-  };
   uint32_t a[4] = { 1, 1, 0, 2 }, b[4] = { 2, 0, 1, 1 }, c[4] = { 1, 0, 1, 2 };
   uint32_t a3[4] = { 3, 3, 0, 6 }, uni[4] = { 1, 1, 1, 1 };
   uint32_t uni3[4] = { 3, 3, 3, 3 }, one[4] = { 1, 0, 0, 0 };
@@ -333,18 +331,23 @@ test_measures (void)
 
   for (m = 0; m < LSPF_MEASURE_COUNT; m++) {
     sc = score_of (m, a, a, 4);
-    CHECK (fabs (sc - 1.0) < EPS, "%s identical: %.17g", names[m], sc);
+    CHECK (fabs (sc - 1.0) < EPS, "%s identical: %.17g",
+        lspf_measure_names[m].nick, sc);
     sc = score_of (m, a, a3, 4);
-    CHECK (fabs (sc - 1.0) < EPS, "%s scaled: %.17g", names[m], sc);
+    CHECK (fabs (sc - 1.0) < EPS, "%s scaled: %.17g",
+        lspf_measure_names[m].nick, sc);
     sc = score_of (m, d1, d2, 2);
-    CHECK (fabs (sc) < EPS, "%s disjoint: %.17g", names[m], sc);
+    CHECK (fabs (sc) < EPS, "%s disjoint: %.17g",
+        lspf_measure_names[m].nick, sc);
     /* an empty candidate scores 0 */
     lspf_ref_hist_set (&ref, a, 4);
     sc = lspf_measure_score (m, &ref, zero, 0);
-    CHECK (sc == 0.0, "%s empty: %g", names[m], sc);
+    CHECK (sc == 0.0, "%s empty: %g", lspf_measure_names[m].nick, sc);
   }
   CHECK (lspf_measure_score (LSPF_MEASURE_COUNT, &ref, a, 4) == 0.0,
       "unknown measure");
+  for (m = 0; m < LSPF_MEASURE_COUNT; m++)
+    CHECK (lspf_measure_funcs[m] != NULL, "measure %d has no formula", m);
 
   /* p = (.25, .25, 0, .5), q = (.5, 0, .25, .25):
    * BC = sqrt (.125) + sqrt (.125) = 1/sqrt 2 */
@@ -405,8 +408,8 @@ test_measures (void)
 
         if (!(scores[k] >= 0.0 && scores[k] <= 1.0)
             || scores[k] != one_score)
-          MISMATCH (bad, "%s box %d: %.17g vs %.17g", names[m], k,
-              scores[k], one_score);
+          MISMATCH (bad, "%s box %d: %.17g vs %.17g",
+              lspf_measure_names[m].nick, k, scores[k], one_score);
       }
     }
     CHECK (bad == 0, "%d random scores wrong", bad);
