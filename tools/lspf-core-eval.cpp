@@ -6,15 +6,17 @@
  * through real pipelines and against the peers, is tools/lspf-eval.py.
  *
  *   lspf-core-eval [key=value ...] SEQUENCE_DIR ...
- *   keys: particles measure(0-3) resampling(0-3) estimate(0-1) sigma
- *         velocity sigma_scale ls(0/1) step iters lambda lost reacquire
- *         update seed hbins sbins vbins smin vmin gx gy gw gbins gmin
- *         lostspread bgw bglevel dis (distractors) frames verbose upscale
- *         (frames and boxes resized by this factor: a bigger target in a
- *         bigger frame) dsp=none|simd|opencl|auto (kernels; default none)
- *         dump=1 (instead of the table, every frame's state, box,
- *         confidence, score, spread and contrast at full precision, for
- *         byte-for-byte comparisons of two builds)
+ *   lspf-core-eval --help
+ *
+ * Keys: every tracker parameter under its lspftracker property name
+ * (num-particles=500 distance=chi-square edge-weight=0; --help lists them
+ * from the core's table, with ranges and defaults), the short names of
+ * older versions (particles, measure, sigma, ...: see aliases below), and
+ * frames=N, verbose=1, upscale=F (frames and boxes resized by this factor:
+ * a bigger target in a bigger frame), dsp=none|simd|opencl|auto (kernels;
+ * default none), dump=1 (instead of the table, every frame's state, box,
+ * confidence, score, spread and contrast at full precision, for
+ * byte-for-byte comparisons of two builds).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -136,6 +138,104 @@ iou (const LspfRect & a, const Box & b)
   return un > 0 ? in / un : 0;
 }
 
+/* The short keys of earlier versions, still read. */
+static const struct
+{
+  const char *key, *name;
+} aliases[] = {
+  {"particles", "num-particles"}, {"measure", "distance"},
+  {"sigma", "spread"}, {"velocity", "velocity-gain"},
+  {"sigma_scale", "scale-spread"}, {"ls", "local-search"},
+  {"step", "search-step"}, {"iters", "search-max-iterations"},
+  {"lambda", "likelihood-lambda"}, {"lost", "lost-threshold"},
+  {"reacquire", "reacquire-threshold"}, {"update", "model-update"},
+  {"hbins", "h-bins"}, {"sbins", "s-bins"}, {"vbins", "v-bins"},
+  {"smin", "s-min"}, {"vmin", "v-min"}, {"gx", "grid-cols"},
+  {"gy", "grid-rows"}, {"gw", "edge-weight"}, {"gbins", "edge-bins"},
+  {"gmin", "edge-min"}, {"lostspread", "lost-spread"},
+  {"bgw", "background-weight"}, {"bglevel", "background-level"},
+  {"dis", "distractors"},
+};
+
+static const LspfParam *
+find_param (const std::string & key)
+{
+  for (const auto & a:aliases)
+    if (key == a.key)
+      return lspf_config_find_param (a.name);
+  return lspf_config_find_param (key.c_str ());
+}
+
+/* Sets @p in @cfg from @text: a number, or for enums a value's name and
+ * for booleans true/false.  False when @text is none of these. */
+static bool
+set_param (LspfConfig * cfg, const LspfParam * p, const char *text)
+{
+  void *f = LSPF_PARAM_FIELD (cfg, p);
+  char *end;
+  double v;
+
+  if (p->type == LSPF_PARAM_ENUM && lspf_name_find (p->names, text) >= 0) {
+    *(int *) f = lspf_name_find (p->names, text);
+    return true;
+  }
+  if (p->type == LSPF_PARAM_BOOLEAN && (!strcmp (text, "true")
+          || !strcmp (text, "false"))) {
+    *(int *) f = !strcmp (text, "true");
+    return true;
+  }
+  if (p->type == LSPF_PARAM_UINT64) {
+    *(uint64_t *) f = strtoull (text, &end, 10);
+    return *text && !*end;
+  }
+  v = strtod (text, &end);
+  if (!*text || *end)
+    return false;
+  if (p->type == LSPF_PARAM_DOUBLE)
+    *(double *) f = v;
+  else
+    *(int *) f = (int) v;
+  return true;
+}
+
+static void
+print_help (void)
+{
+  int n;
+  const LspfParam *p = lspf_config_params (&n);
+
+  printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
+      "  frames=N  verbose=1  upscale=F  dsp=none|simd|opencl|auto  dump=1\n"
+      "\nTracker parameters (lspftracker's properties):\n");
+  for (int i = 0; i < n; i++) {
+    std::string range;
+    char b[128];
+
+    if (p[i].type == LSPF_PARAM_ENUM) {
+      for (int k = 0; p[i].names[k].nick; k++)
+        range += std::string (k ? "|" : "") + p[i].names[k].nick;
+      snprintf (b, sizeof (b), " (default %s)",
+          p[i].names[(int) p[i].def].nick);
+    } else if (p[i].type == LSPF_PARAM_BOOLEAN) {
+      range = "true|false";
+      snprintf (b, sizeof (b), " (default %s)", p[i].def ? "true" : "false");
+    } else if (p[i].type == LSPF_PARAM_UINT64) {
+      range = "0..2^64-1";
+      snprintf (b, sizeof (b), " (default %.0f)", p[i].def);
+    } else {
+      snprintf (b, sizeof (b), "%g..%g", p[i].min, p[i].max);
+      range = b;
+      snprintf (b, sizeof (b), " (default %g)", p[i].def);
+    }
+    printf ("  %s=%s%s\n      %s\n", p[i].name, range.c_str (), b,
+        p[i].blurb);
+  }
+  printf ("\nOlder short keys:");
+  for (const auto & a:aliases)
+    printf (" %s=%s", a.key, a.name);
+  printf ("\n");
+}
+
 static void
 dump_result (const std::string & seq, size_t i, const LspfResult & r)
 {
@@ -160,6 +260,10 @@ main (int argc, char **argv)
 
   lspf_config_init (&cfg);
   for (int i = 1; i < argc; i++) {
+    if (!strcmp (argv[i], "--help") || !strcmp (argv[i], "-h")) {
+      print_help ();
+      return 0;
+    }
     const char *eq = strchr (argv[i], '=');
     if (!eq) {
       dirs.push_back (argv[i]);
@@ -167,36 +271,13 @@ main (int argc, char **argv)
     }
     std::string k (argv[i], eq - argv[i]);
     double v = atof (eq + 1);
-    if (k == "particles") cfg.n_particles = (int) v;
-    else if (k == "measure") cfg.measure = (LspfMeasure) (int) v;
-    else if (k == "resampling") cfg.resampling = (LspfResampling) (int) v;
-    else if (k == "estimate") cfg.estimate = (LspfEstimate) (int) v;
-    else if (k == "sigma") cfg.sigma_pos = v;
-    else if (k == "velocity") cfg.velocity_gain = v;
-    else if (k == "sigma_scale") cfg.sigma_scale = v;
-    else if (k == "ls") cfg.local_search = (int) v;
-    else if (k == "step") cfg.ls_step = (int) v;
-    else if (k == "iters") cfg.ls_max_iter = (int) v;
-    else if (k == "lambda") cfg.lambda = v;
-    else if (k == "lost") cfg.lost_threshold = v;
-    else if (k == "reacquire") cfg.reacquire_threshold = v;
-    else if (k == "update") cfg.model_update = v;
-    else if (k == "seed") cfg.seed = (uint64_t) v;
-    else if (k == "hbins") cfg.binning.h_bins = (int) v;
-    else if (k == "sbins") cfg.binning.s_bins = (int) v;
-    else if (k == "vbins") cfg.binning.v_bins = (int) v;
-    else if (k == "smin") cfg.binning.s_min = (int) v;
-    else if (k == "vmin") cfg.binning.v_min = (int) v;
-    else if (k == "gx") cfg.grid_cols = (int) v;
-    else if (k == "gw") cfg.grad_weight = v;
-    else if (k == "gbins") cfg.grad_bins = (int) v;
-    else if (k == "gmin") cfg.grad_min = (int) v;
-    else if (k == "gy") cfg.grid_rows = (int) v;
-    else if (k == "lostspread") cfg.lost_spread = v;
-    else if (k == "bgw") cfg.background_weight = v;
-    else if (k == "dis") cfg.distractors = (int) v;
-    else if (k == "bglevel") cfg.background_level = v;
-    else if (k == "frames") max_frames = (int) v;
+    const LspfParam *prm = find_param (k);
+    if (prm) {
+      if (!set_param (&cfg, prm, eq + 1)) {
+        fprintf (stderr, "bad value %s for %s\n", eq + 1, prm->name);
+        return 2;
+      }
+    } else if (k == "frames") max_frames = (int) v;
     else if (k == "verbose") verbose = (int) v;
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
@@ -207,9 +288,8 @@ main (int argc, char **argv)
         return 2;
       }
       dsp_path = (LspfDspPath) p;
-    }
-    else {
-      fprintf (stderr, "unknown key %s\n", k.c_str ());
+    } else {
+      fprintf (stderr, "unknown key %s (see --help)\n", k.c_str ());
       return 2;
     }
   }
