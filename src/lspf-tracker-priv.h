@@ -92,8 +92,8 @@ struct _LspfTracker
 
 /* The running average's share in the scoring model when it is updated:
  * the rest stays the first model, so that the model follows a target
- * whose look changes but cannot drift away from it (0.3 and 0.7 measured
- * lower, docs/accuracy.md). */
+ * whose look changes but cannot drift away from it (chosen by
+ * measurement: docs/accuracy.md, the model update). */
 #define LSPF_UPDATE_SHARE 0.5
 
 /* A distractor's own box matches its model at least this well while the
@@ -102,9 +102,8 @@ struct _LspfTracker
 #define LSPF_DISTRACTOR_KEEP 0.8
 
 /* Frames of tracking before a loss that makes a distractor: 4 s at 25
- * frames a second.  After 30 frames, losses of a target that changes
- * (book, crossing, girl) make distractors of the target and cost them;
- * 100 and 200 measure the same (docs/accuracy.md). */
+ * frames a second.  Sooner, the losses of a target that changes make
+ * distractors of the target itself (docs/accuracy.md, distractors). */
 #define LSPF_DISTRACTOR_RUN 100
 
 /* ---- helpers ---- */

@@ -102,8 +102,8 @@ typedef struct
 
 #define LSPF_MAX_PARTICLES 100000
 #define LSPF_MAX_DISTRACTORS 8
-/* See LspfResult.contrast: 0.09 on david's face in the dark, which is
- * lost at once; 0.22 to 0.46 on the other sequences of ../shared/data. */
+/* See LspfResult.contrast; docs/element.md gives the contrast of the
+ * shipped sequences' targets. */
 #define LSPF_LOW_CONTRAST 0.15
 
 /* Fills @cfg with the defaults of the parameter table. */

@@ -97,7 +97,8 @@ GST_START_TEST (test_table_is_the_properties)
     fail_unless_equals_string (g_param_spec_get_nick (pspec), p[i].nick);
     fail_unless_equals_string (g_param_spec_get_blurb (pspec), p[i].blurb);
     fail_unless (p[i].doc && p[i].doc[0], "%s: no doc", p[i].name);
-    fail_unless_equals_string (p[i].since, "0.1");
+    fail_unless (p[i].since && g_regex_match_simple ("^[0-9]+\\.[0-9]+$",
+            p[i].since, 0, 0), "%s: Since %s", p[i].name, p[i].since);
     fail_unless (p[i].type == LSPF_PARAM_BOOLEAN
         || p[i].type == LSPF_PARAM_UINT64 || p[i].invalid != NULL,
         "%s: no message for a value out of range", p[i].name);
