@@ -135,32 +135,33 @@ struct Strips
   }
 };
 
-/* acc (cstride u16) += / -= column x's strip, modulo 2^16 (the plain
- * vector operators saturate). */
-inline void
-add_col (uint16_t * acc, const uint16_t * col, int cstride)
+/* acc (cstride u16) += (Sign 1) or -= (Sign -1) column x's strip,
+ * modulo 2^16 (the plain vector operators saturate). */
+template<int Sign> inline void
+acc_col (uint16_t * acc, const uint16_t * col, int cstride)
 {
   int i = 0;
 #if CV_SIMD128
-  for (; i + 8 <= cstride; i += 8)
-    cv::v_store (acc + i, cv::v_add_wrap (cv::v_load (acc + i),
-            cv::v_load (col + i)));
+  for (; i + 8 <= cstride; i += 8) {
+    cv::v_uint16x8 a = cv::v_load (acc + i), c = cv::v_load (col + i);
+    cv::v_store (acc + i, Sign > 0 ? cv::v_add_wrap (a, c) :
+        cv::v_sub_wrap (a, c));
+  }
 #endif
   for (; i < cstride; i++)
-    acc[i] = (uint16_t) (acc[i] + col[i]);
+    acc[i] = (uint16_t) (Sign > 0 ? acc[i] + col[i] : acc[i] - col[i]);
+}
+
+inline void
+add_col (uint16_t * acc, const uint16_t * col, int cstride)
+{
+  acc_col<1> (acc, col, cstride);
 }
 
 inline void
 sub_col (uint16_t * acc, const uint16_t * col, int cstride)
 {
-  int i = 0;
-#if CV_SIMD128
-  for (; i + 8 <= cstride; i += 8)
-    cv::v_store (acc + i, cv::v_sub_wrap (cv::v_load (acc + i),
-            cv::v_load (col + i)));
-#endif
-  for (; i < cstride; i++)
-    acc[i] = (uint16_t) (acc[i] - col[i]);
+  acc_col<-1> (acc, col, cstride);
 }
 
 /* acc32 += acc16, widened. */

@@ -136,6 +136,16 @@ gst_lspf_params_install (GObjectClass * klass, guint first_prop_id)
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_ESTIMATE, 0);
 }
 
+/* Row @index of the table, or NULL. */
+static const LspfParam *
+row (guint index)
+{
+  gint n;
+  const LspfParam *p = lspf_config_params (&n);
+
+  return index < (guint) n ? &p[index] : NULL;
+}
+
 /**
  * gst_lspf_params_set:
  * @cfg: the configuration to change
@@ -147,31 +157,23 @@ gst_lspf_params_install (GObjectClass * klass, guint first_prop_id)
 gboolean
 gst_lspf_params_set (LspfConfig * cfg, guint index, const GValue * value)
 {
-  const LspfParam *p;
-  gint n;
-  void *field;
+  const LspfParam *p = row (index);
+  void *f;
 
-  p = lspf_config_params (&n);
-  if (index >= (guint) n)
+  if (!p)
     return FALSE;
-  p += index;
-  field = LSPF_PARAM_FIELD (cfg, p);
-  switch (p->type) {
-    case LSPF_PARAM_INT:
-      *(int *) field = g_value_get_int (value);
-      break;
-    case LSPF_PARAM_DOUBLE:
-      *(double *) field = g_value_get_double (value);
-      break;
-    case LSPF_PARAM_BOOLEAN:
-      *(int *) field = g_value_get_boolean (value);
-      break;
-    case LSPF_PARAM_UINT64:
-      *(uint64_t *) field = g_value_get_uint64 (value);
-      break;
-    case LSPF_PARAM_ENUM:
-      *(int *) field = g_value_get_enum (value);
-      break;
+  f = LSPF_PARAM_FIELD (cfg, p);
+  if (p->type == LSPF_PARAM_DOUBLE) {
+    *(double *) f = g_value_get_double (value);
+  } else if (p->type == LSPF_PARAM_UINT64) {
+    *(uint64_t *) f = g_value_get_uint64 (value);
+  } else {
+    /* Booleans and enums are int fields, as ints are. */
+    gint (*get) (const GValue *) = p->type == LSPF_PARAM_ENUM ?
+        g_value_get_enum : p->type == LSPF_PARAM_BOOLEAN ?
+        g_value_get_boolean : g_value_get_int;
+
+    *(int *) f = get (value);
   }
   return TRUE;
 }
@@ -187,31 +189,22 @@ gst_lspf_params_set (LspfConfig * cfg, guint index, const GValue * value)
 gboolean
 gst_lspf_params_get (const LspfConfig * cfg, guint index, GValue * value)
 {
-  const LspfParam *p;
-  gint n;
-  const void *field;
+  const LspfParam *p = row (index);
+  const void *f;
 
-  p = lspf_config_params (&n);
-  if (index >= (guint) n)
+  if (!p)
     return FALSE;
-  p += index;
-  field = LSPF_PARAM_FIELD (cfg, p);
-  switch (p->type) {
-    case LSPF_PARAM_INT:
-      g_value_set_int (value, *(const int *) field);
-      break;
-    case LSPF_PARAM_DOUBLE:
-      g_value_set_double (value, *(const double *) field);
-      break;
-    case LSPF_PARAM_BOOLEAN:
-      g_value_set_boolean (value, *(const int *) field);
-      break;
-    case LSPF_PARAM_UINT64:
-      g_value_set_uint64 (value, *(const uint64_t *) field);
-      break;
-    case LSPF_PARAM_ENUM:
-      g_value_set_enum (value, *(const int *) field);
-      break;
+  f = LSPF_PARAM_FIELD (cfg, p);
+  if (p->type == LSPF_PARAM_DOUBLE) {
+    g_value_set_double (value, *(const double *) f);
+  } else if (p->type == LSPF_PARAM_UINT64) {
+    g_value_set_uint64 (value, *(const uint64_t *) f);
+  } else {
+    void (*set) (GValue *, gint) = p->type == LSPF_PARAM_ENUM ?
+        g_value_set_enum : p->type == LSPF_PARAM_BOOLEAN ?
+        g_value_set_boolean : g_value_set_int;
+
+    set (value, *(const int *) f);
   }
   return TRUE;
 }
