@@ -326,102 +326,127 @@ upload_rows (Ocl * o, Buf * b, const uint8_t * plane, int stride, int r0,
       plane + (size_t) r0 * stride, 0, NULL, NULL) == CL_SUCCESS ? 0 : -1;
 }
 
+/* How the bin kernel reads a frame: kind 0 packed RGB (bpp, offsets of
+ * R, G, B), 1 4:2:0 (chroma step, offsets of U and V in an interleaved
+ * plane, first chroma row, planes), 2 4:2:2 (offsets of Y0, U, V). */
+typedef struct
+{
+  cl_int kind, bpp, o0, o1, o2, cstep, cy0;
+  int np;
+} BinLayout;
+
+static void
+bin_layout (const LspfFrame * f, const LspfRect * r, BinLayout * l)
+{
+  memset (l, 0, sizeof (*l));
+  l->cstep = 1;
+  l->np = 1;
+  if (f->format < LSPF_FORMAT_I420) {
+    const Packed *pk = &packed[f->format];
+    l->bpp = pk->bpp;
+    l->o0 = pk->r;
+    l->o1 = pk->g;
+    l->o2 = pk->b;
+  } else if (f->format == LSPF_FORMAT_YUY2 || f->format == LSPF_FORMAT_UYVY) {
+    l->kind = 2;
+    if (f->format == LSPF_FORMAT_YUY2) {
+      l->o0 = 0;
+      l->o1 = 1;
+      l->o2 = 3;
+    } else {
+      l->o0 = 1;
+      l->o1 = 0;
+      l->o2 = 2;
+    }
+  } else {
+    l->kind = 1;
+    l->cy0 = r->y / 2;
+    l->np = f->format <= LSPF_FORMAT_YV12 ? 3 : 2;
+    if (f->format == LSPF_FORMAT_NV12 || f->format == LSPF_FORMAT_NV21) {
+      l->cstep = 2;
+      l->o1 = f->format == LSPF_FORMAT_NV12 ? 0 : 1;
+      l->o2 = 1 - l->o1;
+    }
+  }
+}
+
+/* Uploads the rows of @f's planes that @r covers; @m1, @m2 and @s1, @s2
+ * receive the U and V planes' buffers and strides.  0, or -1. */
+static int
+upload_planes (Ocl * o, const LspfFrame * f, const LspfRect * r,
+    const BinLayout * l, cl_mem * m1, cl_mem * m2, cl_int * s1, cl_int * s2)
+{
+  /* only the rows the region covers travel; the device reads them at
+   * the frame's strides, so columns need no repacking; the bytes of a row
+   * the layout uses: the last row may be unpadded */
+  size_t rb0 = l->kind == 0 ? (size_t) f->width * l->bpp : l->kind == 1 ?
+      (size_t) f->width : 4 * (size_t) ((f->width + 1) / 2);
+  int c1, cw;
+  size_t rb1;
+
+  if (upload_rows (o, &o->planes[0], f->planes[0], f->strides[0], r->y,
+          r->y + r->height, rb0) != 0)
+    return -1;
+  *m1 = *m2 = o->planes[0].mem;
+  *s1 = *s2 = 0;
+  if (l->kind != 1)
+    return 0;
+  c1 = (r->y + r->height - 1) / 2 + 1;
+  cw = (f->width + 1) / 2;
+  rb1 = (size_t) cw * l->cstep;
+  *s1 = f->strides[1];
+  if (upload_rows (o, &o->planes[1], f->planes[1], *s1, l->cy0, c1, rb1) != 0)
+    return -1;
+  *m1 = *m2 = o->planes[1].mem;
+  if (l->np != 3) {
+    *s2 = *s1;
+    return 0;
+  }
+  *s2 = f->strides[2];
+  if (upload_rows (o, &o->planes[2], f->planes[2], *s2, l->cy0, c1, rb1) != 0)
+    return -1;
+  *m2 = o->planes[2].mem;
+  if (f->format == LSPF_FORMAT_YV12) {
+    cl_mem t = *m1;
+    cl_int ts = *s1;
+    *m1 = *m2;
+    *m2 = t;
+    *s1 = *s2;
+    *s2 = ts;
+  }
+  return 0;
+}
+
 static void
 ocl_bin_map (const LspfDspOps * ops, const LspfFrame * f,
     const LspfRect * r, const LspfBinning * bn, uint8_t * map,
     int map_stride)
 {
   Ocl *o = get (ops);
-  cl_int kind = 0, bpp = 0, o0 = 0, o1 = 0, o2 = 0, cstep = 1, cy0 = 0;
-  cl_int s0 = f->strides[0], s1 = 0, s2 = 0, zero = 0;
+  BinLayout l;
+  cl_int s1, s2;
   cl_mem m1, m2;
   size_t gws[2];
-  int np = 1;
 
   if (r->x < 0 || r->y < 0 || r->width < 1 || r->height < 1
       || r->x > f->width - r->width || r->y > f->height - r->height)
     return;
 
-  if (f->format < LSPF_FORMAT_I420) {
-    const Packed *l = &packed[f->format];
-    bpp = l->bpp;
-    o0 = l->r;
-    o1 = l->g;
-    o2 = l->b;
-  } else if (f->format == LSPF_FORMAT_YUY2 || f->format == LSPF_FORMAT_UYVY) {
-    kind = 2;
-    if (f->format == LSPF_FORMAT_YUY2) {
-      o0 = 0;
-      o1 = 1;
-      o2 = 3;
-    } else {
-      o0 = 1;
-      o1 = 0;
-      o2 = 2;
-    }
-  } else {
-    kind = 1;
-    cy0 = r->y / 2;
-    np = f->format <= LSPF_FORMAT_YV12 ? 3 : 2;
-    if (f->format == LSPF_FORMAT_NV12 || f->format == LSPF_FORMAT_NV21) {
-      cstep = 2;
-      o1 = f->format == LSPF_FORMAT_NV12 ? 0 : 1;
-      o2 = 1 - o1;
-    }
-  }
-
-  /* only the rows the region covers travel; the device reads them at
-   * the frame's strides, so columns need no repacking */
-  {
-    /* the bytes of a row the layout uses: the last row may be unpadded */
-    size_t rb0 = kind == 0 ? (size_t) f->width * bpp : kind == 1 ?
-        (size_t) f->width : 4 * (size_t) ((f->width + 1) / 2);
-    if (upload_rows (o, &o->planes[0], f->planes[0], s0, r->y,
-            r->y + r->height, rb0) != 0)
-      return;
-  }
-  m1 = m2 = o->planes[0].mem;
-  if (kind == 1) {
-    int c1 = (r->y + r->height - 1) / 2 + 1, cw = (f->width + 1) / 2;
-    size_t rb1 = (size_t) cw * cstep;
-
-    s1 = f->strides[1];
-    if (upload_rows (o, &o->planes[1], f->planes[1], s1, cy0, c1, rb1) != 0)
-      return;
-    m1 = m2 = o->planes[1].mem;
-    if (np == 3) {
-      int swap = f->format == LSPF_FORMAT_YV12;
-      s2 = f->strides[2];
-      if (upload_rows (o, &o->planes[2], f->planes[2], s2, cy0, c1, rb1)
-          != 0)
-        return;
-      m2 = o->planes[2].mem;
-      if (swap) {
-        cl_mem t = m1;
-        cl_int ts = s1;
-        m1 = m2;
-        m2 = t;
-        s1 = s2;
-        s2 = ts;
-      }
-    } else {
-      s2 = s1;
-    }
-  }
+  bin_layout (f, r, &l);
+  if (upload_planes (o, f, r, &l, &m1, &m2, &s1, &s2) != 0)
+    return;
   if (buf_ensure (o, &o->map, (size_t) r->width * r->height,
           CL_MEM_READ_WRITE) != 0)
     return;
 
   {
     cl_kernel k = o->k_bin;
-    cl_int a[] = { s0, s1, s2, kind, bpp, o0, o1, o2, cstep, r->x, zero,
-      r->width, r->height, cy0, bn->h_bins, bn->s_bins, bn->v_bins,
-      bn->s_min, bn->v_min
+    cl_int a[] = { f->strides[0], s1, s2, l.kind, l.bpp, l.o0, l.o1, l.o2,
+      l.cstep, r->x, r->y, r->width, r->height, l.cy0, bn->h_bins,
+      bn->s_bins, bn->v_bins, bn->s_min, bn->v_min
     };
-    cl_int y0 = r->y;
     int i = 0;
 
-    a[10] = y0;
     clSetKernelArg (k, i++, sizeof (cl_mem), &o->planes[0].mem);
     clSetKernelArg (k, i++, sizeof (cl_mem), &m1);
     clSetKernelArg (k, i++, sizeof (cl_mem), &m2);
