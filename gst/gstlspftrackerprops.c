@@ -287,9 +287,9 @@ install_target_properties (GObjectClass * gobject_class)
       1, G_MAXINT, DEFAULT_TEMPLATE_HEIGHT);
 }
 
-/* The kernels, and what the element draws and posts. */
+/* The kernels. */
 static void
-install_output_properties (GObjectClass * gobject_class)
+install_dsp_properties (GObjectClass * gobject_class)
 {
   /**
    * GstLspfTracker:dsp:
@@ -318,6 +318,12 @@ install_output_properties (GObjectClass * gobject_class)
       g_param_spec_string ("dsp-in-use", "DSP in use",
           "Kernel implementation in use", "none",
           G_PARAM_READABLE | G_PARAM_STATIC_STRINGS));
+}
+
+/* What the element draws and posts. */
+static void
+install_output_properties (GObjectClass * gobject_class)
+{
   /**
    * GstLspfTracker:draw-rect:
    *
@@ -397,6 +403,7 @@ void
 gst_lspf_tracker_install_properties (GObjectClass * gobject_class)
 {
   install_target_properties (gobject_class);
+  install_dsp_properties (gobject_class);
   install_output_properties (gobject_class);
   /* The tracker's parameters, from the core's table. */
   gst_lspf_params_install (gobject_class, PROP_LAST);
