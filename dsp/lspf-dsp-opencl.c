@@ -23,7 +23,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The kernels.  Integer arithmetic as lspf-dsp-ref.c (docs/kernels.md). */
+/* The kernels.  Integer arithmetic as lspf-dsp-pixel.h and the measures
+ * as lspf-dsp-measure.c (docs/kernels.md). */
 static const char kernel_source[] =
     "#pragma OPENCL FP_CONTRACT OFF\n"
     "#ifdef LSPF_FP64\n"

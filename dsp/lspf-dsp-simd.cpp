@@ -494,7 +494,9 @@ score_one (const Simd * st, LspfMeasure m, const LspfRefHist * ref,
       bc += ref->sqrt_p[i] * sq[c[i]];
     return lspf_clamp01 (bc / sq[total_u]);
   }
-  return lspf_measure_funcs[m] (ref, c, (double) total_u);
+  /* A direct call: UBSan checks C++ calls through C function pointers
+   * with a runtime a C program does not load. */
+  return lspf_measure_score (m, ref, c, total_u);
 }
 
 void

@@ -60,7 +60,6 @@
 #endif
 
 #include <math.h>
-#include <string.h>
 
 #include <gst/video/navigation.h>
 #include <gst/video/gstvideometa.h>
@@ -78,7 +77,6 @@ GST_DEBUG_CATEGORY (gst_lspf_tracker_debug);
 /* Navigation coordinates are clamped to this, so that boxes built from
  * them fit a gint. */
 #define NAV_COORD_MAX (G_MAXINT / 4.0)
-
 
 enum
 {
@@ -106,8 +104,6 @@ static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
 G_DEFINE_TYPE (GstLspfTracker, gst_lspf_tracker, GST_TYPE_VIDEO_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (lspftracker, "lspftracker", GST_RANK_NONE,
     GST_TYPE_LSPF_TRACKER);
-
-/* ---- enum types ---- */
 
 /* ---- commands ---- */
 

@@ -178,7 +178,7 @@ lspf_score_boxes (LspfTracker * t, const LspfRect * boxes, int n, int base,
 }
 
 /* Widens the maps to t->wide when the part of @box in the frame is not
- * all mapped (see lspf_tracker_update). */
+ * all mapped (see step_predict in lspf-tracker.c). */
 void
 lspf_ensure_mapped (LspfTracker * t, const LspfRect * box)
 {

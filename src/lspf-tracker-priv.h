@@ -34,7 +34,7 @@ struct _LspfTracker
   int n_cells;                  /* gx * gy */
   /* The models boxes are scored with, and (xref) the first ones, made at
    * selection, and the running average of the confidently tracked boxes
-   * (see update_models()), cell_cap of each: model_set(). */
+   * (see lspf_update_models()), cell_cap of each: model_set(). */
   LspfRefHist *ref;             /* colour: one model per cell of the grid */
   LspfRefHist *gref;            /* edges: one model per cell */
   LspfRefHist *xref;
@@ -75,7 +75,7 @@ struct _LspfTracker
   LspfRect region;
 
   /* For the local search callback. */
-  const LspfFrame *frame;       /* during an update, for ensure_mapped */
+  const LspfFrame *frame;       /* during an update, for lspf_ensure_mapped */
   LspfRect wide;                /* the maps' extent when widened */
   int ls_w, ls_h;
   int evals;
