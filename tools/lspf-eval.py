@@ -9,11 +9,18 @@ matplotlib.  Examples:
     /usr/bin/python3 tools/lspf-eval.py -s david girl \\
         -t lspf 'lspf:distance=chi-square,local-search=false' cv:KCF
 
+    /usr/bin/python3 tools/lspf-eval.py --seeds 0 1 2 --no-pixel --cache \\
+        -t lspf cv:CSRT
+
 Each sequence is initialised from its first ground-truth box and scored
-by the OTB one-pass evaluation (success AUC, precision at 20 px), loss
-handling (absent frames reported lost, present frames wrongly lost), the
-paper's pixel accuracies (PCC, pixel difference) and ms per frame spent
-in the element.  See docs/accuracy.md.
+by the OTB one-pass evaluation (success AUC, precision at 20 px), the VOT
+long-term tracking precision, recall and F (at the element's own state
+and at the F-maximising confidence threshold), loss handling (absent
+frames reported lost, boxes on the target reported lost, boxes off it
+reported tracking), the paper's pixel accuracies (PCC, pixel difference)
+and ms per frame spent in the element; over all sequences and over two
+halves of them.  cvtracker is scored both ways: (a) its last box held
+on a failed frame, (b) no box there.  See docs/accuracy.md.
 """
 
 import argparse
@@ -61,6 +68,14 @@ def _git_describe():
         return 'unknown'
 
 
+def _sequence_note(q, max_frames):
+    """'name (N frames, M absent)', counted over the frames evaluated."""
+    n = min(q.n_frames, max_frames or q.n_frames)
+    absent = sum(1 for b in q.boxes[:n] if b is None)
+    return '%s (%d frames%s)' % (q.name, n,
+                                 ', %d absent' % absent if absent else '')
+
+
 def parse_args(argv=None):
     p = argparse.ArgumentParser(
         description=__doc__.split('\n\n')[0],
@@ -94,9 +109,23 @@ def parse_args(argv=None):
     p.add_argument('--cache', action='store_true',
                    help='reuse results of identical runs kept in '
                         'OUTPUT/cache (same frames, spec and plugin build)')
+    p.add_argument('--seeds', type=int, nargs='+', metavar='SEED',
+                   help='run every lspf spec once per seed (its seed '
+                        'property) and report each seed and their mean')
+    p.add_argument('--roi-every', type=int, nargs='+', default=[],
+                   metavar='K',
+                   help='also run every lspf spec with the ground-truth box '
+                        'given as a GstVideoRegionOfInterestMeta every K '
+                        'frames (roi-meta-input=update; needs an element '
+                        'with that property)')
     p.add_argument('--title', default='lspf-eval report',
                    help='heading of report.md')
-    return p.parse_args(argv)
+    args = p.parse_args(argv)
+    if any(k < 1 for k in args.roi_every):
+        p.error('--roi-every: K must be at least 1')
+    if args.seeds is not None and len(set(args.seeds)) != len(args.seeds):
+        p.error('--seeds: a seed is given twice')
+    return args
 
 
 def main(argv=None):
@@ -109,15 +138,24 @@ def main(argv=None):
     driver.setup_environment(plugin_dir)
     try:
         seqs = sequences.find_sequences(args.sequences, args.data)
-    except sequences.SequenceError as e:
+        rows, groups = driver.plan(args.trackers, seeds=args.seeds,
+                                   roi_every=args.roi_every)
+    except (sequences.SequenceError, ValueError) as e:
         print('lspf-eval: %s' % e, file=sys.stderr)
         return 2
+    if args.roi_every and any(r.roi_every for r in rows):
+        why = driver.runner.roi_support_error()
+        if why:
+            print('lspf-eval: --roi-every: %s' % why, file=sys.stderr)
+            return 2
     os.makedirs(args.output, exist_ok=True)
     cache = os.path.join(args.output, 'cache') if args.cache else None
     started = datetime.datetime.now().astimezone()
-    scores = driver.run_all(seqs, args.trackers, jobs=args.jobs,
-                            max_frames=args.max_frames,
-                            pixel=not args.no_pixel, cache_dir=cache)
+    results = driver.run_results(seqs, [r.run for r in rows],
+                                 jobs=args.jobs, max_frames=args.max_frames,
+                                 pixel=not args.no_pixel, cache_dir=cache)
+    scores = driver.score_rows(seqs, rows, results)
+    labels = [r.label for r in rows]
 
     names = [q.name for q in seqs]
     header = '\n'.join([
@@ -130,17 +168,28 @@ def main(argv=None):
         '- machine: %s' % _machine(),
         '- plugin: %s/libgstlspf.so (%s; checkout now %s)' % (
             plugin_dir, _plugin_id(plugin_dir), _git_describe()),
-        '- sequences: %s' % ', '.join('%s (%d frames%s)' % (
-            q.name, min(q.n_frames, args.max_frames or q.n_frames),
-            ', %d absent' % q.absent_frames if q.absent_frames else '')
-            for q in seqs),
+        '- sequences: %s' % ', '.join(_sequence_note(q, args.max_frames)
+                                      for q in seqs),
         '- ms/frame: time from the tracker\'s sink pad to its src pad, '
-        'with %d pipelines at once' % args.jobs, ''])
-    md = report.markdown(scores, names, args.trackers, header)
-    tables = report.paper_tables(scores, args.trackers)
+        'with %d pipelines at once' % args.jobs,
+        '- cvtracker: (a) its last box held on a frame where its update '
+        'failed (no message), every frame tracking: what a viewer sees, '
+        'the OTB convention of a box on every frame; (b) no box there, '
+        'the frame lost. lspftracker reports a box on every frame: (a) = '
+        '(b). cvtracker has no confidence: F-max n/a.',
+        '- long-term (VOT): a prediction is a frame with a box not '
+        'reported lost; Pr = mean IoU over predictions, Re = mean IoU over '
+        'present frames (0 without a prediction), per sequence; F = 2 Pr '
+        'Re / (Pr + Re) of their means. F-max: the best F over the '
+        'confidence thresholds, as the VOT toolkit finds it.',
+        '- plots: [success](success.png), [precision](precision.png)',
+        ''])
+    md = report.markdown(scores, names, labels, header, groups=groups,
+                         rows=rows)
+    tables = report.paper_tables(scores, labels)
     if tables:
-        md += '\n## The paper\'s Tables 2 and 3 (means over the sequences)\n\n' \
-            + tables
+        md += ('\n## The paper\'s Tables 2 and 3 (means over the '
+               'sequences)\n\n' + tables)
     problems = ['%s / %s: %d frames without a message, %d timestamp '
                 'mismatches' % (q, t, s['run_missing'], s['run_ts_mismatch'])
                 for (q, t), s in scores.items() if t.startswith('lspf')
@@ -151,11 +200,14 @@ def main(argv=None):
     with open(os.path.join(args.output, 'report.md'), 'w') as f:
         f.write(md)
     report.write_json(scores, os.path.join(args.output, 'scores.json'))
-    pngs = report.plots(scores, names, args.trackers, args.output)
+    report.write_summary_json(scores, names, labels, groups,
+                              os.path.join(args.output, 'summary.json'))
+    pngs = report.plots(scores, names, labels, args.output)
     print(md)
     print('lspf-eval: wrote %s' % ', '.join(
-        [os.path.join(args.output, 'report.md'),
-         os.path.join(args.output, 'scores.json')] + pngs), file=sys.stderr)
+        [os.path.join(args.output, n) for n in ('report.md', 'scores.json',
+                                                'summary.json')] + pngs),
+        file=sys.stderr)
     return 0
 
 

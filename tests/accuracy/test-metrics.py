@@ -27,7 +27,7 @@ def main():
         print('SKIP: numpy is not installed (apt install python3-numpy)')
         return SKIP
     sys.path.insert(0, args.tools)
-    from eval import metrics, report
+    from eval import driver, metrics, report
 
     failures = []
 
@@ -62,6 +62,7 @@ def main():
                   (0, 0, 20, 20),         # absent, lost
                   (0, 0, 20, 20)],        # absent, tracking
         'lost': [False, False, True, True, False, True, True, False],
+        'confidence': [None, 0.9, 0.4, 0.3, 0.8, None, 0.2, 0.6],
         'pcc': [None] * 8, 'pd': [None] * 8, 'ms': [1.0] * 8,
     }
     s = metrics.evaluate(gt, res)
@@ -80,6 +81,199 @@ def main():
           close(s['auc'], (20 + 12) / 21.0 / 5))
     # Centre errors 0, 5, 141, 141, inf: 2 of 5 within 20 px.
     check('precision at 20 px 2/5', close(s['p20'], 0.4))
+
+
+    # Long-term precision, recall and F (VOT) on the same run.  The
+    # predictions (a box, not lost) are frames 1 (IoU 1), 4 (IoU 0) and 7
+    # (absent: IoU 0): Pr = 1/3; Re = 1 / 5 present frames; F = 2 Pr Re /
+    # (Pr + Re) = (2/15) / (8/15) = 1/4.
+    check('3 predictions', s['predictions'] == 3)
+    check('long-term Pr 1/3', close(s['lt_pr'], 1 / 3.0))
+    check('long-term Re 1/5', close(s['lt_re'], 0.2))
+    check('long-term F 1/4', close(s['lt_f'], 0.25))
+    check('F of Pr 1, Re 0 is 0', metrics.f_score(1.0, 0.0) == 0.0)
+    check('F of 0.5 and 1 is 2/3', close(metrics.f_score(0.5, 1.0), 2 / 3.0))
+    check('no prediction: Pr 1, Re 0 (the VOT toolkit\'s rule)',
+          metrics.longterm_pr_re([0.5, 0.7], [False, False], 2) == (1.0,
+                                                                    0.0))
+    # F-max: thresholds [inf, 0.9, 0.8, 0.6, 0.4, 0.3, 0.2, -inf] (frame 5
+    # has no box, so no confidence).  At 0.4 the predictions are frames 1,
+    # 2, 4, 7: IoU 1 + 0.6 over 4 frames, Pr 0.4, Re 1.6 / 5 = 0.32, F =
+    # 0.256 / 0.72 = 0.3556, the highest (0.9: 1/3; 0.8: 0.286; 0.6: 0.25;
+    # 0.3: 0.32; 0.2 and -inf: 0.291; inf: 0).
+    check('thresholds are the confidences, highest first, between +-inf',
+          metrics.determine_thresholds(res['confidence'][1:]) ==
+          [math.inf, 0.9, 0.8, 0.6, 0.4, 0.3, 0.2, -math.inf])
+    check('F-max 0.256 / 0.72 at threshold 0.4, Pr 0.4, Re 0.32',
+          close(s['fmax'], 0.256 / 0.72) and s['fmax_threshold'] == 0.4
+          and close(s['fmax_pr'], 0.4) and close(s['fmax_re'], 0.32))
+    # Over two sequences: the second's 2 present frames have IoU 0 at
+    # confidence 0.1, so it has no prediction above 0.1 and counts Pr 1,
+    # Re 0 there.  At 0.4: Pr (0.4 + 1) / 2 = 0.7, Re (0.32 + 0) / 2 =
+    # 0.16, F = 0.224 / 0.86 = 0.2605, the highest (0.9: 0.182, 0.8:
+    # 0.176, 0.6: 0.174, 0.3: 0.258, 0.2: 0.255, 0.1: 0.145).  Counting
+    # such a sequence Pr 0 would give 0.178, leaving it out 1/3 at 0.9.
+    lt1 = (s['lt_frames']['iou'], s['lt_frames']['confidence'], 5)
+    lt2 = ([0.0, 0.0], [0.1, 0.1], 2)
+    fm = metrics.f_max([lt1, lt2])
+    check('F-max over sequences 0.224 / 0.86 at 0.4 (no prediction: Pr 1)',
+          close(fm['f'], 0.224 / 0.86) and fm['threshold'] == 0.4
+          and close(fm['pr'], 0.7) and close(fm['re'], 0.16))
+    # Ties go to the first (highest) threshold, as the toolkit's
+    # f_curve.index(max(f_curve)): 0.8 and -inf both give F 0.5 here.
+    fm = metrics.f_max([([0.5, 0.5], [0.8, 0.8], 2)])
+    check('F-max tie: the first threshold',
+          fm['threshold'] == 0.8 and close(fm['f'], 0.5))
+    check('F-max without confidences (cvtracker) is n/a (None)',
+          metrics.f_max([([1.0, 0.5], [None, None], 2)]) is None)
+    # More scores than the resolution: 200 scores 199..0, delta = 200 //
+    # 98 = 2, ranks round(linspace(2, 198, 98)): the first 197, the 51st
+    # rank 2 + 50 * 196 / 97 = 103.03 -> 103, score 96, the last 1.
+    th = metrics.determine_thresholds(list(range(200)) + [float('nan')])
+    check('100 thresholds from 200 scores: 197, ..., 96, ..., 1',
+          len(th) == 100 and th[0] == math.inf and th[-1] == -math.inf
+          and th[1] == 197 and th[51] == 96 and th[-2] == 1)
+
+    # The long-term IoU of boxes cut to the frame (the toolkit's bounded
+    # overlap): a true box half outside the frame and the tracker's box
+    # on its inside half give IoU 0.5 (AUC) but 1 once both are cut.
+    gtb = [(0, 0, 10, 10), (-10, 0, 20, 20)]
+    rb = {'boxes': [(0, 0, 10, 10), (0, 0, 10, 20)], 'lost': [False] * 2,
+          'confidence': [1.0, 1.0], 'pcc': [None] * 2, 'pd': [None] * 2,
+          'ms': [1.0] * 2, 'width': 100, 'height': 100}
+    sb = metrics.evaluate(gtb, rb)
+    check('bounded long-term IoU 1 where the OTB IoU is 1/2',
+          close(sb['mean_iou'], 0.5) and close(sb['lt_pr'], 1.0)
+          and close(sb['lt_re'], 1.0))
+
+    # The two state goals are separate tests of each frame: an empty box
+    # with its centre inside the true box is on the target (its centre is)
+    # and off it (it overlaps nothing).
+    se = metrics.evaluate([g, g], {'boxes': [g, (110, 110, 0, 0)],
+                                   'lost': [False, False],
+                                   'pcc': [None] * 2, 'pd': [None] * 2,
+                                   'ms': [1.0] * 2})
+    check('an empty box inside the target: on target and off it',
+          se['on_target'] == 1 and se['off_target'] == 1
+          and close(se['tracking_off_target'], 1.0))
+
+    # cvtracker's failed frames both ways.  Frames 2, 3 and 5 have no
+    # message (no box, lost), frame 4's box is off the target, frame 5 is
+    # absent.
+    gc = [g, g, g, g, g, None]
+    off = (200, 200, 20, 20)
+    cv = {'boxes': [g, g, None, None, off, None],
+          'lost': [False, False, True, True, False, True],
+          'confidence': [None] * 6, 'pcc': [None] * 6, 'pd': [None] * 6,
+          'ms': [1.0] * 6}
+    sbv = metrics.evaluate(gc, cv)
+    # (b): IoU 1, 0, 0, 0 on the 4 present frames; predictions 1 and 4:
+    # Pr 1/2, Re 1/4, F 1/3; the absent frame lost.
+    check('(b) AUC 20 / 21 / 4', close(sbv['auc'], 20 / 21.0 / 4))
+    check('(b) Pr 1/2, Re 1/4, F 1/3',
+          close(sbv['lt_pr'], 0.5) and close(sbv['lt_re'], 0.25)
+          and close(sbv['lt_f'], 1 / 3.0))
+    check('(b) the absent frame lost, the off-target box tracking',
+          close(sbv['lost_absent'], 1.0)
+          and close(sbv['tracking_off_target'], 1.0)
+          and sbv['off_target'] == 1)
+    held = metrics.held(cv)
+    check('(a) holds the last box and never says lost',
+          held['boxes'] == [g, g, g, g, off, off] and not any(held['lost'])
+          and cv['boxes'][2] is None)
+    sa = metrics.evaluate(gc, held)
+    # (a): IoU 1, 1, 1, 0 on the present frames, a box on the absent one:
+    # Pr 3/5, Re 3/4, F 0.9 / 1.35 = 2/3.
+    check('(a) AUC 60 / 21 / 4', close(sa['auc'], 60 / 21.0 / 4))
+    check('(a) Pr 3/5, Re 3/4, F 2/3',
+          close(sa['lt_pr'], 0.6) and close(sa['lt_re'], 0.75)
+          and close(sa['lt_f'], 2 / 3.0))
+    check('(a) the absent frame not lost, 3 boxes on target none lost',
+          close(sa['lost_absent'], 0.0) and sa['on_target'] == 3
+          and close(sa['lost_on_target'], 0.0))
+
+    # The driver's rows: cvtracker in both conventions, seeds, ROI runs.
+    rows, groups = driver.plan(['lspf', 'lspf:spread=4', 'cv:CSRT'],
+                               seeds=[0, 2], roi_every=[10])
+    labels = [r.label for r in rows]
+    check('rows: seeds per lspf spec, ROI runs, cv (a) and (b)',
+          labels == ['lspf:seed=0', 'lspf:seed=2', 'lspf:seed=0 roi-every=10',
+                     'lspf:seed=2 roi-every=10', 'lspf:spread=4,seed=0',
+                     'lspf:spread=4,seed=2', 'lspf:spread=4,seed=0 '
+                     'roi-every=10', 'lspf:spread=4,seed=2 roi-every=10',
+                     'cv:CSRT (a)', 'cv:CSRT (b)'])
+    check('seed groups', [g_[1] for g_ in groups] == [
+        ['lspf:seed=0', 'lspf:seed=2'],
+        ['lspf:seed=0 roi-every=10', 'lspf:seed=2 roi-every=10'],
+        ['lspf:spread=4,seed=0', 'lspf:spread=4,seed=2'],
+        ['lspf:spread=4,seed=0 roi-every=10',
+         'lspf:spread=4,seed=2 roi-every=10']])
+    check('cv rows share one run, in conventions a and b',
+          [(r.run, r.convention) for r in rows[-2:]] ==
+          [(('cv:CSRT', 0), 'a'), (('cv:CSRT', 0), 'b')])
+    try:
+        driver.plan(['lspf:seed=3'], seeds=[0])
+        check('a spec with its own seed is refused with --seeds', False)
+    except ValueError:
+        check('a spec with its own seed is refused with --seeds', True)
+
+    class Seq:
+        name, boxes = 'q', gc
+    sc = driver.score_rows([Seq], driver.plan(['cv:KCF'])[0],
+                           {('q', ('cv:KCF', 0)): cv})
+    check('score_rows scores (a) held and (b) as run',
+          close(sc[('q', 'cv:KCF (a)')]['auc'], sa['auc'])
+          and close(sc[('q', 'cv:KCF (b)')]['auc'], sbv['auc']))
+
+    # Halves and means over sequences: F is taken from the mean Pr and Re,
+    # not the mean of the sequences' F: (Pr, Re) = (1, 0.2) and (0.2, 1)
+    # have F 1/3 each, but their means (0.6, 0.6) give F 0.6.
+    check('the halves by name',
+          report.halves(['bag', 'david', 'other', 'car']) ==
+          [('A', ['bag', 'car']), ('B', ['david'])])
+    r1 = dict(s, lt_pr=1.0, lt_re=0.2, lt_f=1 / 3.0, auc=0.5)
+    r2 = dict(s, lt_pr=0.2, lt_re=1.0, lt_f=1 / 3.0, auc=0.1)
+    r3 = dict(s, lt_pr=0.5, lt_re=0.5, lt_f=0.5, auc=0.9)
+    hs = {('bag', 't'): r1, ('car', 't'): r2, ('david', 't'): r3}
+    sa_ = report.summarise(hs, ['t'], ['bag', 'car'])['t']
+    check('half A: F 0.6 of the mean Pr and Re, AUC 0.3',
+          close(sa_['lt_f'], 0.6) and close(sa_['auc'], 0.3))
+    sall = report.summarise(hs, ['t'])['t']
+    check('all: Pr 17/30, Re 17/30, F 17/30, AUC 0.5',
+          close(sall['lt_pr'], 1.7 / 3) and close(sall['lt_f'], 1.7 / 3)
+          and close(sall['auc'], 0.5))
+    md = report.markdown(hs, ['bag', 'car', 'david'], ['t'])
+    check('the report has both halves and the per-sequence F',
+          '## Both halves' in md and 'half A: bag, car; half B: david' in md
+          and '| `t` | 0.333 | 0.333 | 0.500 | **0.600** | **0.500** | '
+          '**0.567** |' in md)
+
+    # Seeds: a group's figure is the mean of its members' figures.
+    hs2 = dict(hs)
+    hs2.update({(q, 'u'): dict(v, auc=v['auc'] + 0.1)
+                for (q, _), v in hs.items()})
+    md = report.markdown(hs2, ['bag', 'car', 'david'], ['t', 'u'],
+                         groups=[('t+u', ['t', 'u'])])
+    check('the seed mean above its seeds',
+          md.index('**`t+u`**') < md.index('| `t` |')
+          and '| **`t+u`** | 0.550 | 0.150 | 0.950 | **0.350** | **0.950** | '
+          '**0.550** |' in md)
+
+    # scores.json: undefined figures are null, not NaN.
+    import json
+    import os
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, 'scores.json')
+        report.write_json({('a', 't'): dict(s, pcc=float('nan'),
+                                            fmax_threshold=-math.inf)}, path)
+        text = open(path).read()
+        data = json.loads(text)
+    check('scores.json: null for NaN and infinity, no NaN token',
+          'NaN' not in text and 'Infinity' not in text
+          and data['a|t']['pcc'] is None
+          and data['a|t']['fmax_threshold'] is None
+          and close(data['a|t']['lt_f'], 0.25))
 
     # Pooling over sequences: by frames for the shares, plain means else.
     s2 = dict(s, scored=15, box_off=0.2, lost_present=0.0, auc=0.0)

@@ -54,18 +54,123 @@ def _plugin_fingerprint():
     return ';'.join(parts)
 
 
-def _cache_key(seq, spec, max_frames, pixel):
+def _cache_key(seq, spec, max_frames, pixel, roi_every=0):
     kind = runner.TrackerSpec(spec).kind
-    text = '|'.join([seq.path, str(seq.n_frames), spec, str(max_frames),
-                     str(pixel), _plugin_fingerprint() if kind == 'lspf'
-                     else 'cvtracker'])
-    return hashlib.sha1(text.encode()).hexdigest()
+    parts = [seq.path, str(seq.n_frames), spec, str(max_frames),
+             str(pixel), _plugin_fingerprint() if kind == 'lspf'
+             else 'cvtracker']
+    if roi_every:
+        # Plain runs keep the keys they always had.
+        parts.append('roi-every=%d' % roi_every)
+    return hashlib.sha1('|'.join(parts).encode()).hexdigest()
 
 
-def _job(seq_path, spec, max_frames, pixel):
+def _job(seq_path, spec, max_frames, pixel, roi_every=0):
     """One worker's job: re-read the sequence (cheap) and run it."""
     seq = sequences.Sequence(seq_path)
-    return runner.run_job(seq, spec, max_frames=max_frames, pixel=pixel)
+    return runner.run_job(seq, spec, max_frames=max_frames, pixel=pixel,
+                          roi_every=roi_every)
+
+
+class Row:
+    """One line of the report: a run (spec and ROI period) scored under
+    one convention.
+
+    label: the name in the report; spec: the tracker spec that runs;
+    roi_every: ground-truth ROI metas every that many frames (0: none);
+    convention: for cvtracker, 'a' (last box held, always tracking) or 'b'
+    (no box on a failed frame, which counts as lost), else None; group:
+    the label of the seed mean this row belongs to, or None.
+    """
+
+    def __init__(self, label, spec, roi_every=0, convention=None,
+                 group=None, seed=None):
+        self.label = label
+        self.spec = spec
+        self.roi_every = roi_every
+        self.convention = convention
+        self.group = group
+        self.seed = seed
+
+    @property
+    def run(self):
+        return (self.spec, self.roi_every)
+
+    def __repr__(self):
+        return '<Row %s>' % self.label
+
+
+def with_property(spec, key, value):
+    """@spec with PROP=VALUE added: lspf -> lspf:KEY=VALUE."""
+    kind, colon, rest = spec.partition(':')
+    rest = rest.strip().strip(',')
+    return '%s:%s%s=%s' % (kind, rest + ',' if rest else '', key, value)
+
+
+def plan(specs, seeds=None, roi_every=()):
+    """The report's rows and seed groups for tracker @specs.
+
+    cvtracker specs give two rows, 'SPEC (a)' and 'SPEC (b)' (the two
+    conventions for its failed frames).  Each lspf spec runs as given and,
+    for each K in @roi_every, with ground-truth ROI metas every K frames
+    (label 'SPEC roi-every=K').  With @seeds, every lspf run is made once
+    per seed (its seed property set; label 'SPEC,seed=N ...') and the
+    seeds of one spec form a group, reported as their mean.
+
+    Returns (rows, groups): groups is a list of (group label, [member
+    labels]).
+    """
+    rows, groups = [], []
+    for spec in specs:
+        ts = runner.TrackerSpec(spec)  # fails early on a bad spec
+        if ts.kind == 'cv':
+            rows.append(Row(spec + ' (a)', spec, convention='a'))
+            rows.append(Row(spec + ' (b)', spec, convention='b'))
+            continue
+        if seeds is not None and 'seed' in ts.props:
+            raise ValueError('%s: sets seed itself; leave it out with '
+                             '--seeds' % spec)
+        for k in [0] + [k for k in roi_every if k]:
+            suffix = ' roi-every=%d' % k if k else ''
+            if seeds is None:
+                rows.append(Row(spec + suffix, spec, k))
+                continue
+            name = '%s%s [mean of seeds %s]' % (
+                spec, suffix, ' '.join(str(d) for d in seeds))
+            members = []
+            for d in seeds:
+                run_spec = with_property(spec, 'seed', d)
+                rows.append(Row(run_spec + suffix, run_spec, k, group=name,
+                                seed=d))
+                members.append(run_spec + suffix)
+            groups.append((name, members))
+    labels = [r.label for r in rows]
+    dup = sorted(set(x for x in labels if labels.count(x) > 1))
+    if dup:
+        raise ValueError('trackers given twice: %s' % ', '.join(dup))
+    return rows, groups
+
+
+def score_rows(seqs, rows, results):
+    """Scores each row on each sequence from the runs' @results
+    ({(sequence name, (spec, roi_every)): run_job result}).
+
+    Returns {(sequence name, row label): metrics.evaluate(...) dict} with
+    the run's 'missing', 'ts_mismatch', 'wall_s', 'frames' and
+    'roi_metas' added as 'run_*'.
+    """
+    scores = {}
+    for r in rows:
+        for q in seqs:
+            res = results[(q.name, r.run)]
+            if r.convention == 'a':
+                res = metrics.held(res)
+            sc = metrics.evaluate(q.boxes, res)
+            for k in ('missing', 'ts_mismatch', 'wall_s', 'frames',
+                      'roi_metas'):
+                sc['run_' + k] = res.get(k)
+            scores[(q.name, r.label)] = sc
+    return scores
 
 
 def run_all(seqs, specs, jobs=2, max_frames=0, pixel=True, cache_dir=None,
@@ -73,21 +178,38 @@ def run_all(seqs, specs, jobs=2, max_frames=0, pixel=True, cache_dir=None,
     """Runs every tracker spec over every sequence; returns scores.
 
     Returns {(sequence name, spec): metrics.evaluate(...) dict} with the
-    run's 'missing', 'ts_mismatch' and 'wall_s' added.  With @cache_dir,
-    results of identical runs (same frames, spec and plugin build) are
-    reused, which makes parameter sweeps cheaper.
+    run's 'missing', 'ts_mismatch' and 'wall_s' added; a cvtracker spec is
+    scored with no box on its failed frames (convention (b)).  With
+    @cache_dir, results of identical runs (same frames, spec and plugin
+    build) are reused, which makes parameter sweeps cheaper.
     """
     for s in specs:
         runner.TrackerSpec(s)          # fail early on a bad spec
-    work = [(q, s) for s in specs for q in seqs]
+    results = run_results(seqs, [(s, 0) for s in specs], jobs=jobs,
+                          max_frames=max_frames, pixel=pixel,
+                          cache_dir=cache_dir, progress=progress)
+    rows = [Row(s, s) for s in specs]
+    return score_rows(seqs, rows, results)
+
+
+def run_results(seqs, runs, jobs=2, max_frames=0, pixel=True,
+                cache_dir=None, progress=True):
+    """Runs each (spec, roi_every) of @runs over every sequence.
+
+    Returns {(sequence name, (spec, roi_every)): run_job result}.  With
+    @cache_dir, results of identical runs (same frames, spec, ROI period
+    and plugin build) are reused.
+    """
+    runs = list(dict.fromkeys(runs))   # once each, in order
+    work = [(q, r) for r in runs for q in seqs]
     results = {}
     todo = []
     for q, s in work:
         path = None
         if cache_dir:
             os.makedirs(cache_dir, exist_ok=True)
-            path = os.path.join(cache_dir, _cache_key(q, s, max_frames,
-                                                      pixel) + '.json')
+            path = os.path.join(cache_dir, _cache_key(
+                q, s[0], max_frames, pixel, s[1]) + '.json')
             if os.path.exists(path):
                 with open(path) as f:
                     results[(q.name, s)] = json.load(f)
@@ -112,13 +234,15 @@ def run_all(seqs, specs, jobs=2, max_frames=0, pixel=True, cache_dir=None,
             sc = metrics.evaluate(q.boxes, res)
             print('[%d/%d %5.0fs] %-12s %-40s AUC %.3f P@20 %.3f '
                   'lost(pres) %4.1f%% %6.2f ms/f' % (
-                      done, len(todo), time.perf_counter() - t0, q.name, s,
+                      done, len(todo), time.perf_counter() - t0, q.name,
+                      s[0] + (' roi-every=%d' % s[1] if s[1] else ''),
                       sc['auc'], sc['p20'], 100 * sc['lost_present'],
                       sc['ms']), file=sys.stderr, flush=True)
 
     if jobs <= 1:
         for q, s, path in todo:
-            finished(q, s, path, runner.run_job(q, s, max_frames, pixel))
+            finished(q, s, path, runner.run_job(q, s[0], max_frames, pixel,
+                                                roi_every=s[1]))
     elif todo:
         # spawn: a fresh interpreter per worker, no forked GStreamer state.
         ctx = multiprocessing.get_context('spawn')
@@ -126,17 +250,9 @@ def run_all(seqs, specs, jobs=2, max_frames=0, pixel=True, cache_dir=None,
                 as pool:
             # Longest first so that the last job does not run alone.
             todo.sort(key=lambda t: -t[0].n_frames)
-            futs = {pool.submit(_job, q.path, s, max_frames, pixel):
+            futs = {pool.submit(_job, q.path, s[0], max_frames, pixel, s[1]):
                     (q, s, path) for q, s, path in todo}
             for fut in concurrent.futures.as_completed(futs):
                 q, s, path = futs[fut]
                 finished(q, s, path, fut.result())
-
-    scores = {}
-    for q, s in work:
-        res = results[(q.name, s)]
-        sc = metrics.evaluate(q.boxes, res)
-        for k in ('missing', 'ts_mismatch', 'wall_s', 'frames'):
-            sc['run_' + k] = res.get(k)
-        scores[(q.name, s)] = sc
-    return scores
+    return results

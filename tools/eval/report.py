@@ -9,9 +9,19 @@ import numpy as np
 from . import metrics
 
 
+# No tuning on one number: the shipped sequences in two halves by name.
+HALVES = (('A', ('bag', 'book', 'car', 'crossing')),
+          ('B', ('david', 'girl', 'panda', 'pedestrian1')))
+
+def _bad(v):
+    return v is None or (isinstance(v, float) and math.isnan(v))
+
+
 def _fmt(v, pct=False, digits=3):
-    if v is None or (isinstance(v, float) and math.isnan(v)):
+    if _bad(v):
         return '-'
+    if isinstance(v, float) and math.isinf(v):
+        return 'inf' if v > 0 else '-inf'
     if pct:
         return '%.1f' % (100.0 * v)
     return '%.*f' % (digits, v)
@@ -25,75 +35,284 @@ def _pooled(rows, key, count):
     return sum(r[key] * r[count] for r in rows if r.get(count)) / n
 
 
-def summarise(scores, trackers):
-    """Mean of each measure over the sequences, per tracker.
+def _mean(values):
+    v = [x for x in values if not _bad(x)]
+    return float(np.mean(v)) if v else float('nan')
 
-    The lost shares are pooled over frames (a sequence with more absent
-    frames weighs more), the rest are means of the per-sequence values.
+
+def aggregate(rows):
+    """The measures over several sequences' scores @rows (one tracker).
+
+    AUC, P@20, PCC, PD, ms and the long-term Pr and Re are means of the
+    per-sequence values, F is taken from the mean Pr and Re (VOT), F-max
+    is the VOT threshold search over these sequences together, and the
+    lost shares are pooled over frames (a sequence with more absent frames
+    weighs more).
     """
+    def mean(k):
+        return _mean([r.get(k) for r in rows])
+    pr, re = mean('lt_pr'), mean('lt_re')
+    pr = None if math.isnan(pr) else pr
+    re = None if math.isnan(re) else re
+    fm = None
+    if all('lt_frames' in r for r in rows):
+        fm = metrics.f_max([(r['lt_frames']['iou'],
+                             r['lt_frames']['confidence'], r['scored'])
+                            for r in rows])
+    return {
+        'sequences': len(rows),
+        'auc': mean('auc'), 'p20': mean('p20'),
+        'pcc': mean('pcc'), 'pd': mean('pd'), 'ms': mean('ms'),
+        'lt_pr': pr, 'lt_re': re, 'lt_f': metrics.f_score(pr, re),
+        'fmax': fm['f'] if fm else None,
+        'fmax_pr': fm['pr'] if fm else None,
+        'fmax_re': fm['re'] if fm else None,
+        'fmax_threshold': fm['threshold'] if fm else None,
+        'lost_absent': _pooled(rows, 'lost_absent', 'absent'),
+        'lost_present': _pooled(rows, 'lost_present', 'scored'),
+        'box_off': _pooled(rows, 'box_off', 'scored'),
+        'lost_on_target': _pooled(rows, 'lost_on_target', 'on_target'),
+        'tracking_off_target': _pooled(rows, 'tracking_off_target',
+                                       'off_target'),
+        'absent': sum(r.get('absent', 0) for r in rows),
+        'on_target': sum(r.get('on_target', 0) for r in rows),
+        'off_target': sum(r.get('off_target', 0) for r in rows),
+        'scored': sum(r.get('scored', 0) for r in rows),
+    }
+
+
+def mean_of(summaries):
+    """The mean of several runs' summaries (or per-sequence scores), key
+    by key: the figure of a spec over its seeds."""
     out = {}
-    for t in trackers:
-        rows = [s for (seq, tr), s in scores.items() if tr == t]
-        if not rows:
-            continue
-        def mean(k):
-            v = [r[k] for r in rows if not math.isnan(r[k])]
-            return float(np.mean(v)) if v else float('nan')
-        out[t] = {
-            'sequences': len(rows),
-            'auc': mean('auc'), 'p20': mean('p20'),
-            'pcc': mean('pcc'), 'pd': mean('pd'), 'ms': mean('ms'),
-            'lost_absent': _pooled(rows, 'lost_absent', 'absent'),
-            'lost_present': _pooled(rows, 'lost_present', 'scored'),
-            'box_off': _pooled(rows, 'box_off', 'scored'),
-            'lost_on_target': _pooled(rows, 'lost_on_target', 'on_target'),
-            'tracking_off_target': _pooled(rows, 'tracking_off_target',
-                                           'off_target'),
-        }
+    keys = [k for k, v in summaries[0].items()
+            if isinstance(v, (int, float)) or v is None]
+    for k in keys:
+        vals = [s.get(k) for s in summaries]
+        if k == 'fmax_threshold':
+            # Infinite thresholds (none / every frame) do not average.
+            vals = [v for v in vals if not _bad(v) and not math.isinf(v)]
+        m = _mean(vals)
+        out[k] = None if math.isnan(m) and all(_bad(v) for v in vals) \
+            else m
     return out
 
 
-def markdown(scores, sequences, trackers, header=''):
-    """The report as Markdown: the summary, then per-sequence tables."""
-    summary = summarise(scores, trackers)
-    lines = [header] if header else []
-    lines += ['## Summary (mean over %d sequences)' % len(sequences), '',
-              '| tracker | AUC | P@20 | absent→lost % | present→lost % '
-              '| on target→lost % | off target→tracking % '
-              '| box off target % | PCC % | PD % | ms/frame |',
-              '|---|---|---|---|---|---|---|---|---|---|---|']
+def summarise(scores, trackers, sequences=None):
+    """@trackers' figures over the sequences (all, or only @sequences).
+
+    Returns {tracker: aggregate(...)}.
+    """
+    out = {}
     for t in trackers:
-        s = summary.get(t)
+        rows = [s for (seq, tr), s in scores.items() if tr == t
+                and (sequences is None or seq in sequences)]
+        if rows:
+            out[t] = aggregate(rows)
+    return out
+
+
+def halves(sequences):
+    """[(name, [sequence, ...])] of the halves with a sequence here."""
+    out = []
+    for name, members in HALVES:
+        inside = [q for q in members if q in sequences]
+        if inside:
+            out.append((name, inside))
+    return out
+
+
+class _Table:
+    """Rows of the report (tracker labels and seed groups) and their
+    figures, per sequence and over sets of sequences."""
+
+    def __init__(self, scores, sequences, trackers, groups):
+        self.scores = scores
+        self.sequences = list(sequences)
+        self.trackers = list(trackers)
+        self.groups = dict(groups or [])
+        self.order = []               # (label, is a group)
+        done = set()
+        for t in self.trackers:
+            for g, members in (groups or []):
+                if t in members and g not in done:
+                    done.add(g)
+                    self.order.append((g, True))
+            self.order.append((t, False))
+        self._sum = {}
+
+    def summary(self, label, seqs=None):
+        key = (label, tuple(seqs) if seqs else None)
+        if key not in self._sum:
+            if label in self.groups:
+                parts = [self.summary(m, seqs) for m in self.groups[label]]
+                parts = [p for p in parts if p]
+                self._sum[key] = mean_of(parts) if parts else None
+            else:
+                self._sum[key] = summarise(self.scores, [label],
+                                           seqs).get(label)
+        return self._sum[key]
+
+    def cell(self, label, seq):
+        if label in self.groups:
+            parts = [self.scores.get((seq, m)) for m in self.groups[label]]
+            parts = [p for p in parts if p]
+            return mean_of(parts) if parts else None
+        return self.scores.get((seq, label))
+
+    def name(self, label, group):
+        return ('**`%s`**' % label) if group else '`%s`' % label
+
+
+SUMMARY_COLUMNS = (
+    ('AUC', 'auc', False, 3), ('P@20', 'p20', False, 3),
+    ('Pr', 'lt_pr', False, 3), ('Re', 'lt_re', False, 3),
+    ('F', 'lt_f', False, 3), ('F-max', 'fmax', False, 3),
+    ('F-max threshold', 'fmax_threshold', False, 3),
+    ('absent→lost %', 'lost_absent', True, 1),
+    ('on target→lost %', 'lost_on_target', True, 1),
+    ('off target→tracking %', 'tracking_off_target', True, 1),
+    ('present→lost %', 'lost_present', True, 1),
+    ('box off target %', 'box_off', True, 1),
+    ('PCC %', 'pcc', False, 1), ('PD %', 'pd', False, 1),
+    ('ms/frame', 'ms', False, 2))
+
+
+def _value(s, key, pct, digits):
+    if s is None:
+        return '-'
+    v = s.get(key)
+    if key in ('fmax', 'fmax_threshold') and v is None:
+        return 'n/a'                  # no confidence (cvtracker)
+    return _fmt(v, pct, digits)
+
+
+def _summary_table(tab, seqs):
+    lines = ['| tracker | ' + ' | '.join(c[0] for c in SUMMARY_COLUMNS)
+             + ' |', '|---|' + '---|' * len(SUMMARY_COLUMNS)]
+    for label, group in tab.order:
+        s = tab.summary(label, seqs)
         if not s:
             continue
-        lines.append('| `%s` | %s | %s | %s | %s | %s | %s | %s | %s | %s '
-                     '| %s |'
-                     % (t, _fmt(s['auc']), _fmt(s['p20']),
-                        _fmt(s['lost_absent'], True),
-                        _fmt(s['lost_present'], True),
-                        _fmt(s['lost_on_target'], True),
-                        _fmt(s['tracking_off_target'], True),
-                        _fmt(s['box_off'], True),
-                        _fmt(s['pcc'], digits=1), _fmt(s['pd'], digits=1),
-                        _fmt(s['ms'], digits=2)))
-    for title, key, pct in (('Success AUC', 'auc', False),
-                            ('Precision at 20 px', 'p20', False),
-                            ('Present frames reported lost (%)',
-                             'lost_present', True),
-                            ('Absent frames reported lost (%)',
-                             'lost_absent', True),
-                            ('Present frames with the box on the target '
-                             '(centre inside) reported lost (%)',
-                             'lost_on_target', True),
-                            ('Present frames with the box off the target '
-                             '(no overlap) reported tracking (%)',
-                             'tracking_off_target', True),
-                            ('Present frames with no overlap or no box '
-                             '(%): the least present→lost of a truthful '
-                             'lost state', 'box_off', True),
-                            ('Pixel cross-correlation (%)', 'pcc', False),
-                            ('Pixel difference accuracy (%)', 'pd', False),
-                            ('ms per frame (in the element)', 'ms', False)):
+        lines.append('| %s | %s |' % (tab.name(label, group), ' | '.join(
+            _value(s, k, pct, d) for _, k, pct, d in SUMMARY_COLUMNS)))
+    return lines
+
+
+def _halves_table(tab, hv):
+    cols = [('AUC', 'auc', False, 3), ('F', 'lt_f', False, 3),
+            ('F-max', 'fmax', False, 3),
+            ('absent→lost %', 'lost_absent', True, 1),
+            ('on target→lost %', 'lost_on_target', True, 1),
+            ('off target→tracking %', 'tracking_off_target', True, 1)]
+    sets = [(n, m) for n, m in hv] + [('all', None)]
+    head = ['%s %s' % (c[0], n) for c in cols for n, _ in sets]
+    lines = ['| tracker | ' + ' | '.join(head) + ' |',
+             '|---|' + '---|' * len(head)]
+    for label, group in tab.order:
+        cells = []
+        for _, k, pct, d in cols:
+            for _, m in sets:
+                cells.append(_value(tab.summary(label, m), k, pct, d))
+        lines.append('| %s | %s |' % (tab.name(label, group),
+                                      ' | '.join(cells)))
+    return lines
+
+
+def _roi_table(tab, rows, groups):
+    """AUC against the ROI period: one line per (spec, K)."""
+    by_label = {r.label: r for r in rows}
+    lines = []
+    for label, group in tab.order:
+        members = tab.groups.get(label, [label])
+        r = by_label.get(members[0])
+        if r is None or r.convention or (not group and r.group):
+            continue
+        base = r.spec if not group else label.split(' [')[0]
+        base = base.split(' roi-every=')[0]
+        lines.append((base, r.roi_every, label, group))
+    if not any(k for _, k, _, _ in lines):
+        return []
+    hv = halves(tab.sequences)
+    head = ['metas given'] + ['AUC %s' % n for n, _ in hv] + \
+        ['AUC', 'P@20', 'F', 'absent→lost %', 'ms/frame']
+    out = ['| tracker | metas every K frames | ' + ' | '.join(head) + ' |',
+           '|---|---|' + '---|' * len(head)]
+    specs = list(dict.fromkeys(b for b, _, _, _ in lines))
+    for b in specs:
+        for base, k, label, group in sorted(
+                (x for x in lines if x[0] == b), key=lambda x: x[1] or 1e9):
+            s = tab.summary(label)
+            metas = []
+            for m in tab.groups.get(label, [label]):
+                metas += [tab.scores[(q, m)].get('run_roi_metas') or 0
+                          for q in tab.sequences if (q, m) in tab.scores]
+            cells = ['%d' % (sum(metas) / max(len(tab.groups.get(
+                label, [label])), 1))]
+            cells += [_fmt(tab.summary(label, mm)['auc']) for _, mm in hv]
+            cells += [_fmt(s['auc']), _fmt(s['p20']), _fmt(s['lt_f']),
+                      _fmt(s['lost_absent'], True),
+                      _fmt(s['ms'], digits=2)]
+            out.append('| %s | %s | %s |' % (tab.name(label, group),
+                                             k if k else 'none',
+                                             ' | '.join(cells)))
+    return out
+
+
+PER_SEQUENCE = (
+    ('Success AUC', 'auc', False, 3),
+    ('Precision at 20 px', 'p20', False, 3),
+    ('Long-term precision Pr (mean IoU over predictions)', 'lt_pr', False,
+     3),
+    ('Long-term recall Re (mean IoU over present frames)', 'lt_re', False,
+     3),
+    ('Long-term F at the element\'s own state (halves and mean: F of '
+     'the mean Pr and Re)', 'lt_f', False, 3),
+    ('F at the F-maximising confidence threshold (VOT; n/a: no '
+     'confidence)', 'fmax', False, 3),
+    ('The F-maximising confidence threshold', 'fmax_threshold', False, 3),
+    ('Present frames reported lost (%)', 'lost_present', True, 1),
+    ('Absent frames reported lost (%)', 'lost_absent', True, 1),
+    ('Present frames with the box on the target (centre inside) reported '
+     'lost (%)', 'lost_on_target', True, 1),
+    ('Present frames with the box off the target (no overlap) reported '
+     'tracking (%)', 'tracking_off_target', True, 1),
+    ('Present frames with no overlap or no box (%): the least '
+     'present→lost of a truthful lost state', 'box_off', True, 1),
+    ('Pixel cross-correlation (%)', 'pcc', False, 1),
+    ('Pixel difference accuracy (%)', 'pd', False, 1),
+    ('ms per frame (in the element)', 'ms', False, 2))
+
+
+def markdown(scores, sequences, trackers, header='', groups=None,
+             rows=None):
+    """The report as Markdown: the summary (all sequences, both halves),
+    the ROI table when there are ROI runs, then per-sequence tables with
+    the halves and the mean.
+
+    @trackers: row labels in order; @groups: [(label, [member labels])]
+    whose mean is reported above the members (seeds); @rows: the
+    driver's Row objects, for the ROI table.
+    """
+    tab = _Table(scores, sequences, trackers, groups)
+    hv = halves(sequences)
+    lines = [header] if header else []
+    lines += ['## Summary (mean over %d sequences)' % len(sequences), '']
+    lines += _summary_table(tab, None)
+    if hv:
+        lines += ['', '## Both halves', '', '; '.join(
+            'half %s: %s' % (n, ', '.join(m)) for n, m in hv) + '.', '']
+        lines += _halves_table(tab, hv)
+        for n, m in hv:
+            lines += ['', '### Half %s (%s)' % (n, ', '.join(m)), '']
+            lines += _summary_table(tab, m)
+    if rows:
+        roi = _roi_table(tab, rows, groups)
+        if roi:
+            lines += ['', '## Ground truth as ROI metas every K frames '
+                      '(roi-meta-input=update)', ''] + roi
+    sets = [(n, m) for n, m in hv] + [('mean', None)]
+    for title, key, pct, digits in PER_SEQUENCE:
         seqs = sequences
         if key == 'lost_absent':
             seqs = [q for q in sequences
@@ -102,17 +321,16 @@ def markdown(scores, sequences, trackers, header=''):
             if not seqs:
                 continue
         lines += ['', '## %s' % title, '',
-                  '| tracker | ' + ' | '.join(seqs) + ' |',
-                  '|---|' + '---|' * len(seqs)]
-        for t in trackers:
-            cells = []
-            for q in seqs:
-                r = scores.get((q, t))
-                v = r[key] if r else None
-                digits = 1 if key in ('pcc', 'pd') else (2 if key == 'ms'
-                                                          else 3)
-                cells.append(_fmt(v, pct, digits))
-            lines.append('| `%s` | %s |' % (t, ' | '.join(cells)))
+                  '| tracker | ' + ' | '.join(seqs) + ' | '
+                  + ' | '.join(n for n, _ in sets) + ' |',
+                  '|---|' + '---|' * (len(seqs) + len(sets))]
+        for label, group in tab.order:
+            cells = [_value(tab.cell(label, q), key, pct, digits)
+                     for q in seqs]
+            cells += ['**%s**' % _value(tab.summary(label, m), key, pct,
+                                        digits) for _, m in sets]
+            lines.append('| %s | %s |' % (tab.name(label, group),
+                                          ' | '.join(cells)))
     return '\n'.join(lines) + '\n'
 
 
@@ -185,14 +403,39 @@ def plots(scores, sequences, trackers, out_dir):
     return written
 
 
+def _json_safe(v):
+    """NaN and infinities as null: JSON has neither."""
+    if isinstance(v, float) and (math.isnan(v) or math.isinf(v)):
+        return None
+    if isinstance(v, dict):
+        return {k: _json_safe(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_json_safe(x) for x in v]
+    return v
+
+
 def write_json(scores, path):
-    """All scores, keyed 'sequence|tracker', without the per-frame lists."""
+    """All scores, keyed 'sequence|tracker', without the per-frame lists;
+    undefined figures (NaN, infinite thresholds) are null."""
     data = {}
     for (q, t), s in scores.items():
-        data['%s|%s' % (q, t)] = {k: v for k, v in s.items()
-                                  if k != 'iou_per_frame'}
+        data['%s|%s' % (q, t)] = _json_safe(
+            {k: v for k, v in s.items()
+             if k not in ('iou_per_frame', 'lt_frames')})
     with open(path, 'w') as f:
-        json.dump(data, f, indent=1, sort_keys=True)
+        json.dump(data, f, indent=1, sort_keys=True, allow_nan=False)
+
+
+def write_summary_json(scores, sequences, trackers, groups, path):
+    """The summaries over all sequences and over each half, per row and
+    seed group: {'all' | 'A' | 'B': {label: figures}}."""
+    tab = _Table(scores, sequences, trackers, groups)
+    data = {}
+    for n, m in [('all', None)] + halves(sequences):
+        data[n] = {label: tab.summary(label, m) for label, _ in tab.order}
+    with open(path, 'w') as f:
+        json.dump(_json_safe(data), f, indent=1, sort_keys=True,
+                  allow_nan=False)
 
 
 def paper_tables(scores, trackers):
@@ -204,7 +447,7 @@ def paper_tables(scores, trackers):
     measures = ('bhattacharyya', 'chi-square', 'correlation', 'intersection')
 
     def spec_props(t):
-        if not t.startswith('lspf'):
+        if not t.startswith('lspf') or ' ' in t:
             return None
         props = dict(p.split('=', 1) for p in t.partition(':')[2].split(',')
                      if '=' in p)

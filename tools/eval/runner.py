@@ -4,10 +4,15 @@
            ! fakesink sync=false
 
 The tracker is initialised from the first ground-truth box through its
-``object-initial-*`` properties.  Its per-frame element messages are taken
-by a bus sync handler, which runs in the streaming thread while the frame
-is inside the element: so each message belongs to the frame in flight and
-none can be lost to a full queue.  Pad probes on the tracker's sink and
+``object-initial-*`` properties.  With ``roi_every`` K (lspftracker only),
+the ground-truth box is also given as a GstVideoRegionOfInterestMeta
+(roi_type "object") on every K-th frame where the target is present, added
+by the probe on the tracker's sink pad, with ``roi-meta-input=update``.
+
+The tracker's per-frame element messages are taken by a bus sync handler,
+which runs in the streaming thread while the frame is inside the element:
+so each message belongs to the frame in flight and none can be lost to a
+full queue.  Pad probes on the tracker's sink and
 src pads time each buffer.
 
 GStreamer is imported inside the functions: worker processes must first
@@ -89,14 +94,53 @@ def _source_description(seq):
             % ('png' if png else 'jpeg', 'pngdec' if png else 'jpegdec'))
 
 
-def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True):
+ROI_PROPERTY = 'roi-meta-input'
+
+
+def roi_support_error():
+    """Why lspftracker cannot take ROI metas (no ``roi-meta-input``
+    property with an ``update`` value), or None when it can."""
+    import gi
+    gi.require_version('Gst', '1.0')
+    from gi.repository import Gst
+
+    if not Gst.is_initialized():
+        Gst.init(None)
+    trk = Gst.ElementFactory.make('lspftracker', None)
+    if trk is None:
+        return ('no lspftracker element (GST_PLUGIN_PATH=%s)'
+                % os.environ.get('GST_PLUGIN_PATH', 'unset'))
+    pspec = trk.find_property(ROI_PROPERTY)
+    if pspec is None:
+        return ('this lspftracker (%s) has no %s property: the ROI mode '
+                'needs a build with it (issue 15, branch multi); pass '
+                'that build\'s gst/ folder with -p' % (
+                    trk.get_factory().get_plugin().get_filename(),
+                    ROI_PROPERTY))
+    Gst.util_set_object_arg(trk, ROI_PROPERTY, 'update')
+    value = trk.get_property(ROI_PROPERTY)
+    if getattr(value, 'value_nick', None) != 'update':
+        return 'lspftracker\'s %s does not take the value "update"' % (
+            ROI_PROPERTY)
+    return None
+
+
+def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
+            roi_every=0):
     """Runs tracker @spec_text over @seq; returns per-frame outputs.
 
     The result dict holds, per frame: 'boxes' ((x, y, w, h) or None),
     'lost' (bool), 'confidence' (or None), 'ms' (time in the element),
     'pcc' and 'pd' (pixel accuracies against frame 1's target, or None);
     and 'frames', 'missing' (frames without a message), 'ts_mismatch'
-    (messages whose timestamp is not the frame's), 'wall_s'.
+    (messages whose timestamp is not the frame's), 'width' and 'height'
+    (of the frames), 'roi_metas' (frames given a ground-truth meta) and
+    'wall_s'.
+
+    With @roi_every K > 0, frames K, 2K, ... (counting the first as 0)
+    where the target is present carry their ground-truth box as a
+    GstVideoRegionOfInterestMeta, and the tracker gets
+    roi-meta-input=update.
     """
     import gi
     gi.require_version('Gst', '1.0')
@@ -109,10 +153,14 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True):
     n_frames = seq.n_frames
     if max_frames and max_frames > 0:
         n_frames = min(n_frames, max_frames)
+    if roi_every and spec.kind != 'lspf':
+        raise ValueError('%s: ground truth as ROI metas is for lspftracker '
+                         'only' % spec.label)
     if progress:
-        print('  start %-12s %-40s %5d frames' % (seq.name, spec.label,
-                                                 n_frames),
-              file=sys.stderr, flush=True)
+        print('  start %-12s %-40s %5d frames%s' % (
+            seq.name, spec.label, n_frames,
+            ', roi-every %d' % roi_every if roi_every else ''),
+            file=sys.stderr, flush=True)
 
     if not Gst.ElementFactory.find(spec.factory):
         raise RuntimeError('no %s element: is GST_PLUGIN_PATH right? (%s)'
@@ -138,6 +186,10 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True):
         if not trk.find_property(key):
             raise ValueError('%s has no property %r' % (spec.factory, key))
         Gst.util_set_object_arg(trk, key, value)
+    if roi_every:
+        if not trk.find_property(ROI_PROPERTY):
+            raise RuntimeError(roi_support_error())
+        Gst.util_set_object_arg(trk, ROI_PROPERTY, 'update')
     x, y, w, h = _initial_box(seq.boxes[0])
     for key, value in (('x', x), ('y', y), ('width', w), ('height', h)):
         trk.set_property('object-initial-' + key, value)
@@ -150,11 +202,51 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True):
     pd = [None] * n_frames
     pts = [None] * n_frames
     state = {'cur': -1, 'count': 0, 't_in': 0, 'template': None,
-             'ts_mismatch': 0, 'messages': 0, 'done_posted': False}
+             'ts_mismatch': 0, 'messages': 0, 'done_posted': False,
+             'width': None, 'height': None, 'inner': False, 'roi_metas': 0,
+             'roi_flow': None}
     is_lspf = spec.kind == 'lspf'
 
+    def with_roi_meta(pad, info, i):
+        """Frame @i again, carrying its ground-truth box as a meta.
+
+        A probe's buffer is not writable from Python (the bindings hold
+        references), so a new buffer shares the frame's memory, takes its
+        timestamps, flags and metas, gets the ROI meta and is chained to
+        the pad in place of the frame, which is then dropped.
+        """
+        buf = info.get_buffer()
+        nb = Gst.Buffer.new()
+        nb.copy_into(buf, Gst.BufferCopyFlags.FLAGS
+                     | Gst.BufferCopyFlags.TIMESTAMPS
+                     | Gst.BufferCopyFlags.META
+                     | Gst.BufferCopyFlags.MEMORY, 0, buf.get_size())
+        rx, ry, rw, rh = _initial_box(seq.boxes[i], state['width'],
+                                      state['height'])
+        GstVideo.buffer_add_video_region_of_interest_meta(
+            nb, 'object', rx, ry, rw, rh)
+        state['roi_metas'] += 1
+        state['inner'] = True
+        try:
+            ret = pad.chain(nb)
+        finally:
+            state['inner'] = False
+        if ret not in (Gst.FlowReturn.OK, Gst.FlowReturn.EOS,
+                       Gst.FlowReturn.FLUSHING) and not state['roi_flow']:
+            state['roi_flow'] = ret
+        return Gst.PadProbeReturn.DROP
+
     def sink_probe(pad, info):
+        if state['width'] is None:
+            caps = pad.get_current_caps()
+            if caps is not None:
+                st = caps.get_structure(0)
+                state['width'] = st.get_value('width')
+                state['height'] = st.get_value('height')
         i = state['count']
+        if (roi_every and not state['inner'] and 0 < i < n_frames
+                and i % roi_every == 0 and seq.boxes[i] is not None):
+            return with_roi_meta(pad, info, i)
         if i >= n_frames:
             # --max-frames reached (videos): stop feeding, tell the loop.
             if not state['done_posted']:
@@ -255,6 +347,9 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True):
     pipeline.set_state(Gst.State.NULL)
     bus.set_sync_handler(None)
     wall = time.perf_counter() - t0
+    if error is None and state['roi_flow'] is not None:
+        error = 'a frame with its ROI meta was refused: %s' % (
+            state['roi_flow'].value_nick)
     if error:
         raise RuntimeError('%s / %s: %s' % (seq.name, spec.label, error))
 
@@ -277,5 +372,9 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True):
         'missing': missing,
         'messages': state['messages'],
         'ts_mismatch': state['ts_mismatch'],
+        'width': state['width'],
+        'height': state['height'],
+        'roi_every': roi_every,
+        'roi_metas': state['roi_metas'],
         'wall_s': wall,
     }
