@@ -192,6 +192,17 @@ def main():
           close(sa['lost_absent'], 0.0) and sa['on_target'] == 3
           and close(sa['lost_on_target'], 0.0))
 
+    # ROI mode: metas on frames 2 and 4 (K = 2; frame 6 is absent): the
+    # box took the meta on frame 2 (IoU 1), not on frame 4 (IoU 0).
+    sr = metrics.evaluate(gc + [None], dict(
+        cv, boxes=[g, g, g, None, off, None, None], roi_every=2,
+        lost=[False] * 7, confidence=[None] * 7, pcc=[None] * 7,
+        pd=[None] * 7, ms=[1.0] * 7))
+    check('ROI mode: 2 meta frames, 1 of them taken',
+          sr['roi_frames'] == 2 and close(sr['roi_taken'], 0.5))
+    check('no ROI mode: no meta frames',
+          s['roi_frames'] == 0 and math.isnan(s['roi_taken']))
+
     # The driver's rows: cvtracker in both conventions, seeds, ROI runs.
     rows, groups = driver.plan(['lspf', 'lspf:spread=4', 'cv:CSRT'],
                                seeds=[0, 2], roi_every=[10])

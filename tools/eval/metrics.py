@@ -17,6 +17,10 @@ PRECISION_PX = 20
 # VOT long-term analysis: the number of confidence thresholds of the
 # precision/recall curve (the toolkit's default resolution).
 THRESHOLD_RESOLUTION = 100
+# ROI mode: a frame given the true box as a meta took it when the reported
+# box overlaps the true box by this much (the meta is the box in whole
+# pixels, so not always IoU 1).
+ROI_TAKEN = 0.9
 
 
 def iou(a, b):
@@ -276,6 +280,13 @@ def evaluate(gt, result):
                           for t in CLE_THRESHOLDS])
     ms = [m for m in result['ms'][1:n] if m is not None]
     mean = lambda v: float(np.mean(v)) if len(v) else float('nan')  # noqa
+    # ROI mode: on the frames given the true box as a meta, did the
+    # reported box take it (IoU at least ROI_TAKEN with the true box)?
+    roi_taken = []
+    k = result.get('roi_every') or 0
+    if k:
+        roi_taken = [iou(gt[i], result['boxes'][i]) >= ROI_TAKEN
+                     for i in range(k, n, k) if gt[i] is not None]
     pr, re = longterm_pr_re(lt_iou, lt_pred, len(ious))
     fm = f_max([(lt_iou, lt_conf, len(ious))])
     return {
@@ -300,6 +311,8 @@ def evaluate(gt, result):
         'fmax_pr': fm['pr'] if fm else None,
         'fmax_re': fm['re'] if fm else None,
         'fmax_threshold': fm['threshold'] if fm else None,
+        'roi_frames': len(roi_taken),
+        'roi_taken': mean(roi_taken),          # meta frames on the meta
         'pcc': mean(pccs),
         'pd': mean(pds),
         'ms': mean(ms),

@@ -74,6 +74,8 @@ def aggregate(rows):
         'lost_on_target': _pooled(rows, 'lost_on_target', 'on_target'),
         'tracking_off_target': _pooled(rows, 'tracking_off_target',
                                        'off_target'),
+        'roi_taken': _pooled(rows, 'roi_taken', 'roi_frames'),
+        'roi_frames': sum(r.get('roi_frames', 0) for r in rows),
         'absent': sum(r.get('absent', 0) for r in rows),
         'on_target': sum(r.get('on_target', 0) for r in rows),
         'off_target': sum(r.get('off_target', 0) for r in rows),
@@ -220,7 +222,9 @@ def _halves_table(tab, hv):
 
 
 def _roi_table(tab, rows, groups):
-    """AUC against the ROI period: one line per (spec, K)."""
+    """AUC against the ROI period: one line per (spec, K), with the
+    metas given (per run) and the share of those frames whose reported
+    box took the meta's box."""
     by_label = {r.label: r for r in rows}
     lines = []
     for label, group in tab.order:
@@ -234,7 +238,7 @@ def _roi_table(tab, rows, groups):
     if not any(k for _, k, _, _ in lines):
         return []
     hv = halves(tab.sequences)
-    head = ['metas given'] + ['AUC %s' % n for n, _ in hv] + \
+    head = ['metas given', 'taken %'] + ['AUC %s' % n for n, _ in hv] + \
         ['AUC', 'P@20', 'F', 'absent→lost %', 'ms/frame']
     out = ['| tracker | metas every K frames | ' + ' | '.join(head) + ' |',
            '|---|---|' + '---|' * len(head)]
@@ -248,7 +252,7 @@ def _roi_table(tab, rows, groups):
                 metas += [tab.scores[(q, m)].get('run_roi_metas') or 0
                           for q in tab.sequences if (q, m) in tab.scores]
             cells = ['%d' % (sum(metas) / max(len(tab.groups.get(
-                label, [label])), 1))]
+                label, [label])), 1)), _fmt(s.get('roi_taken'), True)]
             cells += [_fmt(tab.summary(label, mm)['auc']) for _, mm in hv]
             cells += [_fmt(s['auc']), _fmt(s['p20']), _fmt(s['lt_f']),
                       _fmt(s['lost_absent'], True),
