@@ -17,10 +17,9 @@ PRECISION_PX = 20
 # VOT long-term analysis: the number of confidence thresholds of the
 # precision/recall curve (the toolkit's default resolution).
 THRESHOLD_RESOLUTION = 100
-# ROI mode: a frame given the true box as a meta took it when the reported
-# box overlaps the true box by this much (the meta is the box in whole
-# pixels, so not always IoU 1).
-ROI_TAKEN = 0.9
+# ROI mode: a frame given a meta took it when the reported box is the
+# meta's box (to rounding).
+ROI_TAKEN = 0.99
 
 
 def iou(a, b):
@@ -49,6 +48,19 @@ def clip_box(box, size):
     if x1 <= x0 or y1 <= y0:
         return None
     return (x0, y0, x1 - x0, y1 - y0)
+
+
+def pixel_box(box, width=None, height=None):
+    """The box as whole pixels inside the frame: x, y, w, h (the initial
+    box and the ROI metas the trackers are given)."""
+    x0, y0 = int(round(box[0])), int(round(box[1]))
+    x1, y1 = int(round(box[0] + box[2])), int(round(box[1] + box[3]))
+    x0, y0 = max(x0, 0), max(y0, 0)
+    if width:
+        x1 = min(x1, width)
+    if height:
+        y1 = min(y1, height)
+    return x0, y0, max(x1 - x0, 1), max(y1 - y0, 1)
 
 
 def centre_error(a, b):
@@ -281,11 +293,13 @@ def evaluate(gt, result):
     ms = [m for m in result['ms'][1:n] if m is not None]
     mean = lambda v: float(np.mean(v)) if len(v) else float('nan')  # noqa
     # ROI mode: on the frames given the true box as a meta, did the
-    # reported box take it (IoU at least ROI_TAKEN with the true box)?
+    # reported box take the meta's box (the true box in whole pixels)?
     roi_taken = []
     k = result.get('roi_every') or 0
     if k:
-        roi_taken = [iou(gt[i], result['boxes'][i]) >= ROI_TAKEN
+        roi_taken = [iou(pixel_box(gt[i], result.get('width'),
+                                   result.get('height')),
+                         result['boxes'][i]) >= ROI_TAKEN
                      for i in range(k, n, k) if gt[i] is not None]
     pr, re = longterm_pr_re(lt_iou, lt_pred, len(ious))
     fm = f_max([(lt_iou, lt_conf, len(ious))])

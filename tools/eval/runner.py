@@ -73,16 +73,9 @@ class TrackerSpec:
         return self.spec
 
 
-def _initial_box(box, width=None, height=None):
-    """The ground-truth box as whole pixels inside the frame: x, y, w, h."""
-    x0, y0 = int(round(box[0])), int(round(box[1]))
-    x1, y1 = int(round(box[0] + box[2])), int(round(box[1] + box[3]))
-    x0, y0 = max(x0, 0), max(y0, 0)
-    if width:
-        x1 = min(x1, width)
-    if height:
-        y1 = min(y1, height)
-    return x0, y0, max(x1 - x0, 1), max(y1 - y0, 1)
+# The ground-truth box as whole pixels inside the frame (the initial box
+# and the ROI metas); in metrics, where the ROI mode's scoring needs it too.
+_initial_box = metrics.pixel_box
 
 
 def _source_description(seq):
