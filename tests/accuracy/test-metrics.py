@@ -270,9 +270,22 @@ def main():
           and '| **`t+u`** | 0.550 | 0.150 | 0.950 | **0.350** | **0.950** | '
           '**0.550** |' in md)
 
+    # The report's header counts absent frames over the frames evaluated.
+    import importlib.util
+    import os
+    spec = importlib.util.spec_from_file_location(
+        'lspf_eval', os.path.join(args.tools, 'lspf-eval.py'))
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+
+    class Q:
+        name, boxes, n_frames = 'q', [g, None, g, None, None], 5
+    check('absent frames counted over -n frames',
+          tool._sequence_note(Q, 3) == 'q (3 frames, 1 absent)'
+          and tool._sequence_note(Q, 0) == 'q (5 frames, 3 absent)')
+
     # scores.json: undefined figures are null, not NaN.
     import json
-    import os
     import tempfile
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, 'scores.json')
