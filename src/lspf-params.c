@@ -338,6 +338,38 @@ static const LspfParam params[] = {
     .since = "0.1",
   },
   {
+    DOUBLE_ROW ("template-weight", template_weight, 0.0, 1.0, 0.0),
+    .nick = "Template weight",
+    .blurb = "Share of the template term in the score that places the boxes "
+        "(0: colour and edges only)",
+    .doc = "Share of the template term, a correlation filter on gradient "
+        "orientations and grey learnt on the target (MOSSE/DSST form), in "
+        "the score that places the boxes: the particles' weights and the "
+        "local search blend (1 - weight) colour-and-edge match with weight "
+        "times the filter's answer, as Staple blends its two scores, and the "
+        "filter's strongest place joins the particles.  It tells a look-alike "
+        "of the same colours, and a grey target on grey, by the layout of "
+        "its gradients.  The confidence and the lost state stay the colour "
+        "and edge match's.  0 places boxes by colour and edges alone "
+        "(docs/algorithm.md, \"Two filters past the paper\").",
+    .invalid = "template weight out of range",
+    .since = "0.2",
+  },
+  {
+    DOUBLE_ROW ("scale-rate", scale_rate, 0.0, 1.0, 0.0),
+    .nick = "Scale rate",
+    .blurb = "Learning rate of the scale filter (0: the box keeps its size)",
+    .doc = "Learning rate of the scale filter, a one-dimensional correlation "
+        "filter over 17 scales of the target (DSST): on each frame tracked "
+        "without a global search it sets the box's scale where it answers "
+        "most strongly, within scale-min and scale-max, then learns the box "
+        "there at this rate (DSST uses 0.025).  Width and height then follow "
+        "the target in the messages, metas and drawing.  0 keeps the box at "
+        "the target's size unless scale-spread moves it (the paper).",
+    .invalid = "scale filter rate out of range",
+    .since = "0.2",
+  },
+  {
     ENUM_ROW ("estimate", estimate, lspf_estimate_names,
         LSPF_ESTIMATE_BEST),
     .nick = "Estimate",

@@ -236,7 +236,7 @@ lspf_ls_score (int x, int y, void *user_data)
   LspfTracker *t = user_data;
   LspfRect r = { x, y, t->ls_w, t->ls_h };
 
-  return lspf_weigh_box (t, &r);
+  return lspf_place_score (t, &r, lspf_weigh_box (t, &r));
 }
 
 /* The mean score of the 8 boxes next to @box (those with pixels in the

@@ -79,6 +79,11 @@ struct _LspfTracker
   LspfRect wide;                /* the maps' extent when widened */
   int ls_w, ls_h;
   int evals;
+
+  /* The options of lspf-filters.c, made when first asked for. */
+  struct _LspfScaleFilter *sf;  /* the scale filter */
+  struct _LspfTemplate *tf;     /* the template term */
+  int use_tf;                   /* it answered this frame */
 };
 
 /* Least span between the background score and the target's own score
@@ -207,5 +212,14 @@ void lspf_remember_distractor (LspfTracker * t, const LspfFrame * frame,
 void lspf_check_distractors (LspfTracker * t);
 int lspf_on_place (const LspfRect * b, const LspfRect * d);
 LspfRefHist *lspf_dis_ref (LspfTracker * t, int d, int g);
+
+/* lspf-filters.c: the template term and the scale filter. */
+int lspf_filters_init (LspfTracker * t, const LspfFrame * frame);
+void lspf_filters_free (LspfTracker * t);
+void lspf_filters_detect (LspfTracker * t, const LspfFrame * frame,
+    int global);
+double lspf_place_score (const LspfTracker * t, const LspfRect * box,
+    double s);
+void lspf_filters_learn (LspfTracker * t, const LspfFrame * frame);
 
 #endif /* LSPF_TRACKER_PRIV_H */

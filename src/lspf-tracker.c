@@ -198,6 +198,7 @@ lspf_tracker_free (LspfTracker * t)
   free (t->map);
   free (t->gmap);
   free (t->scratch);
+  lspf_filters_free (t);
   free (t);
 }
 
@@ -292,6 +293,9 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
     t->parts[i].weight = 1.0f / t->cfg.n_particles;
   }
   t->n_prev = 0;
+  ret = lspf_filters_init (t, frame);
+  if (ret != LSPF_OK)
+    return ret;
   fill_result (t, frame, 1.0, 1.0, 0.0, 0, 0, res);
   return LSPF_OK;
 }
@@ -483,6 +487,7 @@ step_predict (LspfTracker * t, LspfStep * u)
     t->ls = t->es;
   }
   predict (t, frame, u->global, t->state == LSPF_STATE_LOST);
+  lspf_filters_detect (t, frame, u->global);
   /* The maps cover the particles' boxes only; a local-search or mean box
    * that reaches beyond widens them once, to the farthest the search can
    * go (lspf_ensure_mapped).  Maps are per pixel, so every box scores as
@@ -508,6 +513,8 @@ step_weigh (LspfTracker * t, LspfStep * u)
 
   lspf_score_boxes (t, t->boxes, n, 0, 0, t->scores);
   lspf_suppress_distractors (t, t->boxes, n, 0, t->scores);
+  for (i = 0; i < n; i++)
+    t->scores[i] = lspf_place_score (t, &t->boxes[i], t->scores[i]);
   for (i = 0; i < n; i++) {
     if (t->scores[i] > t->scores[u->best])
       u->best = i;
@@ -591,6 +598,10 @@ step_estimate (LspfTracker * t, LspfStep * u)
     u->score = u->best_score;
     est_box = u->best_box;
   }
+  /* The template term placed the box; whether the target is there is
+   * judged by colour and edges, as at selection. */
+  if (t->use_tf && !t->adapted)
+    u->score = lspf_weigh_box (t, &est_box);
   /* The boxes were placed by the scoring models; whether the target is
    * there is judged by the first one (lspf_judge_set()). */
   if (t->adapted) {
@@ -643,6 +654,10 @@ step_state (LspfTracker * t, const LspfStep * u)
   }
   t->need_global = 0;
   t->run = t->state == LSPF_STATE_TRACKING ? t->run + 1 : 0;
+  /* Tracked, so at least lost_threshold: the filters learn the box. */
+  if (t->state == LSPF_STATE_TRACKING && !u->global)
+    lspf_filters_learn (t, u->frame);
+  t->use_tf = 0;
 
   if (t->state == LSPF_STATE_TRACKING && !u->global) {
     t->vx = t->ex - u->px;
@@ -682,6 +697,9 @@ step_resample (LspfTracker * t, const LspfStep * u)
     for (i = 0; i < n; i++) {
       t->parts[i] = t->prev[t->idx[i]];
       t->parts[i].weight = 1.0f / n;
+      /* The scale filter, not the particles, says the size. */
+      if (t->sf && t->cfg.scale_rate > 0.0)
+        t->parts[i].scale = (float) t->es;
     }
   }
 }

@@ -97,6 +97,8 @@ typedef struct
   double background_level;
   double lost_spread;
   int distractors;
+  double scale_rate;
+  double template_weight;
   uint64_t seed;
 } LspfConfig;
 

@@ -1,6 +1,6 @@
 test_inc = include_directories('../common')
 
-foreach t : ['test-building-blocks', 'test-tracker']
+foreach t : ['test-building-blocks', 'test-tracker', 'test-filters']
   exe = executable(t, t + '.c',
     dependencies : [lspf_dep, libm],
     include_directories : test_inc)

@@ -215,6 +215,10 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
       cfg->distractors = fuzz_int (r, 0, LSPF_MAX_DISTRACTORS);
     if (more & 8)
       cfg->background_level = fuzz_double (r, 0.0, 1.0);
+    if (more & 16)
+      cfg->template_weight = fuzz_double (r, 0.0, 1.0);
+    if (more & 32)
+      cfg->scale_rate = fuzz_double (r, 0.0, 1.0);
   }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)

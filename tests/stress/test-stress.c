@@ -831,7 +831,9 @@ property_thread (gpointer data)
         break;
       case 7:
         g_object_set (e, "grid-cols", 1 + (gint) (rnd (&seed) % 8),
-            "model-update", (rnd (&seed) % 100) / 100.0, NULL);
+            "model-update", (rnd (&seed) % 100) / 100.0,
+            "template-weight", (rnd (&seed) % 3) / 2.0,
+            "scale-rate", (rnd (&seed) % 3) / 40.0, NULL);
         break;
       case 8:
         g_object_set (e, "post-messages", (gint) (rnd (&seed) % 3),

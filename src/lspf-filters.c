@@ -1,0 +1,97 @@
+/* gst-lspf: the tracker's use of the template term and the scale filter
+ *
+ * Both are options (template_weight, scale_rate; 0 by default, the
+ * paper's tracker): docs/algorithm.md, "Two filters past the paper".
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include "lspf-tracker-priv.h"
+#include "lspf-scale.h"
+#include "lspf-template.h"
+
+int
+lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
+{
+  int ret;
+
+  t->use_tf = 0;
+  if (t->cfg.template_weight > 0.0) {
+    if (!t->tf && !(t->tf = lspf_template_new ()))
+      return LSPF_ERROR_NO_MEMORY;
+    ret = lspf_template_init (t->tf, frame, t->ex, t->ey, t->tw * t->es,
+        t->th * t->es);
+    if (ret != LSPF_OK)
+      return ret;
+  }
+  if (t->cfg.scale_rate > 0.0) {
+    if (!t->sf && !(t->sf = lspf_scale_new ()))
+      return LSPF_ERROR_NO_MEMORY;
+    ret = lspf_scale_init (t->sf, frame, t->ex, t->ey, t->tw, t->th, t->es);
+    if (ret != LSPF_OK)
+      return ret;
+  }
+  return LSPF_OK;
+}
+
+void
+lspf_filters_free (LspfTracker * t)
+{
+  lspf_template_free (t->tf);
+  lspf_scale_free (t->sf);
+  t->tf = NULL;
+  t->sf = NULL;
+}
+
+void
+lspf_filters_detect (LspfTracker * t, const LspfFrame * frame, int global)
+{
+  double px, py;
+  int last = t->cfg.n_particles - 1;
+
+  t->use_tf = 0;
+  /* Not while searching the whole frame: the window is where the target
+   * was.  Nor for a target selected while the option was off. */
+  if (t->cfg.template_weight <= 0.0 || !t->tf || global)
+    return;
+  if (lspf_template_detect (t->tf, frame, t->ex, t->ey, t->tw * t->es,
+          t->th * t->es) != LSPF_OK)
+    return;
+  t->use_tf = 1;
+  /* The strongest place as a particle: a target that moved further than
+   * the particles spread is still found. */
+  if (last > 0) {
+    lspf_template_peak (t->tf, &px, &py);
+    t->parts[last].x = (float) clampd (px, 0.0, frame->width - 1.0);
+    t->parts[last].y = (float) clampd (py, 0.0, frame->height - 1.0);
+    t->parts[last].scale = (float) t->es;
+    t->boxes[last] = box_at (t, t->parts[last].x, t->parts[last].y,
+        t->parts[last].scale);
+  }
+}
+
+double
+lspf_place_score (const LspfTracker * t, const LspfRect * box, double s)
+{
+  double w = t->cfg.template_weight;
+
+  if (!t->use_tf)
+    return s;
+  return (1.0 - w) * s + w * lspf_template_at (t->tf, box->x +
+      box->width * 0.5, box->y + box->height * 0.5);
+}
+
+void
+lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
+{
+  const LspfConfig *c = &t->cfg;
+
+  if (c->scale_rate > 0.0 && t->sf) {
+    double s = lspf_scale_detect (t->sf, frame, t->ex, t->ey, t->es);
+    t->es = clampd (s, c->scale_min, c->scale_max);
+    lspf_scale_update (t->sf, frame, t->ex, t->ey, t->es, c->scale_rate);
+  }
+  if (t->use_tf)
+    lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
+        t->th * t->es, LSPF_TEMPLATE_RATE);
+  t->use_tf = 0;
+}

@@ -1,0 +1,61 @@
+/* gst-lspf: resampled luma patches, their cell features and the
+ * transforms the correlation filters use (private to src/)
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#ifndef LSPF_PATCH_H
+#define LSPF_PATCH_H
+
+#include <stddef.h>
+#include "lspf.h"
+
+/* Fixed-point fraction bits of a resampled luma value. */
+#define LSPF_LUMA_FRAC 4
+/* Gradient orientation bins of a cell feature; one more channel holds
+ * the cell's mean luma where asked for. */
+#define LSPF_CELL_ORIENT 8
+
+/* Reads rectangles of a frame's luma through a summed-area table of a
+ * region, decimated: the cost follows the patch's size, not the frame's
+ * or the target's. */
+typedef struct
+{
+  int x0, y0, w, h, step;
+  uint32_t *sat;
+  size_t cap;
+} LspfLumaSampler;
+
+/* Covers the frame rectangle [@x0, @x1) x [@y0, @y1) (may stick out of
+ * the frame: edge pixels repeat) read every @step pixels.  LSPF_OK or
+ * LSPF_ERROR_NO_MEMORY. */
+int lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * frame,
+    double x0, double y0, double x1, double y1, int step);
+
+/* The @pw x @ph frame rectangle at (@left, @top) resampled to @mw x @mh
+ * area means in @out (fixed point, LSPF_LUMA_FRAC bits). */
+void lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
+    double pw, double ph, int mw, int mh, int *out);
+
+void lspf_sampler_clear (LspfLumaSampler * s);
+
+/* Cell features of a @mw x @mh patch (multiples of @cell): per cell, the
+ * gradient magnitudes summed by orientation (LSPF_CELL_ORIENT unsigned
+ * sectors), normalised to unit length, then, with @grey, the cell's mean
+ * luma in [-0.5, 0.5].  Channel-major: channel c of cell i at
+ * @out[c * n_cells + i], cells in rows. */
+void lspf_cell_features (const int *patch, int mw, int mh, int cell,
+    int grey, double *out);
+
+/* sin and cos of 2 pi @k / @n with +, * and / only: equal on every
+ * machine (libm's may differ in the last bit between platforms). */
+void lspf_sincos_turn (int k, int n, double *s, double *c);
+
+/* In-place complex FFT of @n (a power of 2) points, @stride apart;
+ * @inverse: the unscaled inverse.  @tw_re/@tw_im: lspf_fft_twiddles. */
+void lspf_fft (double *re, double *im, int n, int stride, int inverse,
+    const double *tw_re, const double *tw_im);
+
+/* The n / 2 twiddles of an @n-point FFT. */
+void lspf_fft_twiddles (int n, double *tw_re, double *tw_im);
+
+#endif /* LSPF_PATCH_H */

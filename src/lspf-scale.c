@@ -1,0 +1,310 @@
+/* gst-lspf: a discriminative scale filter (DSST)
+ *
+ * The colour histograms say where the target is but not how big it is: a
+ * box shrunk into the target's most uniform part matches as well as the
+ * whole (docs/accuracy.md).  So the size comes from a separate
+ * one-dimensional correlation filter over scales, as in Danelljan et al.,
+ * "Accurate Scale Estimation for Robust Visual Tracking" (BMVC 2014):
+ * samples of the target at LSPF_SCALE_COUNT scales around the current one
+ * are resized to one small model size, described by gradient-orientation
+ * cell features, and the filter learnt over the scale axis (in the
+ * Fourier domain of that axis) answers most strongly at the true scale.
+ *
+ * Everything is computed with +, -, *, / and sqrt, and integers where the
+ * pixels are read, so the filter is equal on every machine and does not
+ * depend on the DSP path.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lspf-scale.h"
+#include "lspf-patch.h"
+
+/* Model samples hold at most this many pixels (DSST's
+ * scale_model_max_area), in cells of CELL x CELL pixels of ORIENT
+ * gradient orientation bins. */
+#define MODEL_AREA 512
+#define CELL 4
+#define ORIENT LSPF_CELL_ORIENT
+/* The filter's regularisation and the width of its desired answer
+ * (DSST: lambda 0.01, sigma = N / sqrt(33) / 4). */
+#define LAMBDA 0.01
+#define SIGMA_FACTOR 0.25
+
+struct _LspfScaleFilter
+{
+  int tw, th;                   /* target at scale 1 */
+  int mw, mh;                   /* model sample size, multiples of CELL */
+  int dim;                      /* features per sample */
+  int trained;
+  double factor[LSPF_SCALE_COUNT];      /* STEP^(k - middle) */
+  double window[LSPF_SCALE_COUNT];      /* Hann over the scales */
+  double g_re[LSPF_SCALE_COUNT], g_im[LSPF_SCALE_COUNT];
+  double tw_re[LSPF_SCALE_COUNT], tw_im[LSPF_SCALE_COUNT];      /* twiddles */
+  double den[LSPF_SCALE_COUNT];
+  double *num_re, *num_im;      /* dim x COUNT */
+  double *x;                    /* features, dim x COUNT */
+  double *xf_re, *xf_im;        /* their DFT over the scales */
+  int *patch;                   /* mw x mh resampled luma */
+  double *col;                  /* one sample's features */
+  LspfLumaSampler sampler;
+};
+
+/* The features of the samples at scale @scale * factor[k] around
+ * (@cx, @cy), Hann-windowed over k, into s->x (feature-major), and their
+ * DFT over k into s->xf_re/im. */
+static int
+samples (LspfScaleFilter * s, const LspfFrame * f, double cx, double cy,
+    double scale)
+{
+  const int n = LSPF_SCALE_COUNT;
+  double big = scale * s->factor[n - 1], small = scale * s->factor[0];
+  double fx = s->tw * small / s->mw, fy = s->th * small / s->mh;
+  int k, i, l;
+
+  /* Read every step-th pixel, a step no larger than a model pixel of the
+   * smallest sample: the cost follows the model's size. */
+  if (lspf_sampler_prepare (&s->sampler, f, cx - s->tw * big * 0.5,
+          cy - s->th * big * 0.5, cx + s->tw * big * 0.5,
+          cy + s->th * big * 0.5, (int) floor (fx < fy ? fx : fy)) != LSPF_OK)
+    return LSPF_ERROR_NO_MEMORY;
+  for (k = 0; k < n; k++) {
+    double pw = s->tw * scale * s->factor[k];
+    double ph = s->th * scale * s->factor[k];
+    lspf_sampler_patch (&s->sampler, cx - pw * 0.5, cy - ph * 0.5, pw, ph,
+        s->mw, s->mh, s->patch);
+    lspf_cell_features (s->patch, s->mw, s->mh, CELL, 0, s->col);
+    for (l = 0; l < s->dim; l++)
+      s->x[(size_t) l * n + k] = s->col[l] * s->window[k];
+  }
+
+  /* DFT over the scales, one row per feature (17 points: direct). */
+  for (l = 0; l < s->dim; l++) {
+    const double *xr = s->x + (size_t) l * n;
+    double *fr = s->xf_re + (size_t) l * n, *fi = s->xf_im + (size_t) l * n;
+    for (k = 0; k < n; k++) {
+      double re = 0.0, im = 0.0;
+      for (i = 0; i < n; i++) {
+        int t = (k * i) % n;
+        re += xr[i] * s->tw_re[t];
+        im -= xr[i] * s->tw_im[t];
+      }
+      fr[k] = re;
+      fi[k] = im;
+    }
+  }
+  return LSPF_OK;
+}
+
+/* ---- the filter ---- */
+
+LspfScaleFilter *
+lspf_scale_new (void)
+{
+  LspfScaleFilter *s = calloc (1, sizeof (LspfScaleFilter));
+  const int n = LSPF_SCALE_COUNT;
+  double sigma = n / sqrt (33.0) * SIGMA_FACTOR;
+  int k, mid = n / 2;
+
+  if (!s)
+    return NULL;
+  for (k = 0; k < n; k++) {
+    int d = k - mid, i;
+    double f = 1.0, g;
+    for (i = 0; i < (d < 0 ? -d : d); i++)
+      f = d < 0 ? f / LSPF_SCALE_STEP : f * LSPF_SCALE_STEP;
+    s->factor[k] = f;
+    lspf_sincos_turn (k, n, &s->tw_im[k], &s->tw_re[k]);
+    /* Hann window (MATLAB's hann (n): zero-free, n + 1 points). */
+    {
+      double sn, cs;
+      lspf_sincos_turn (k + 1, n + 1, &sn, &cs);
+      s->window[k] = 0.5 * (1.0 - cs);
+    }
+    g = lspf_exp_neg (0.5 * d * d / (sigma * sigma));
+    s->g_re[k] = g;             /* transformed below */
+  }
+  {
+    double gr[LSPF_SCALE_COUNT];
+    memcpy (gr, s->g_re, sizeof (gr));
+    for (k = 0; k < n; k++) {
+      double re = 0.0, im = 0.0;
+      int i;
+      for (i = 0; i < n; i++) {
+        int t = (k * i) % n;
+        re += gr[i] * s->tw_re[t];
+        im -= gr[i] * s->tw_im[t];
+      }
+      s->g_re[k] = re;
+      s->g_im[k] = im;
+    }
+  }
+  return s;
+}
+
+void
+lspf_scale_free (LspfScaleFilter * s)
+{
+  if (!s)
+    return;
+  free (s->num_re);
+  free (s->num_im);
+  free (s->x);
+  free (s->xf_re);
+  free (s->xf_im);
+  free (s->patch);
+  free (s->col);
+  lspf_sampler_clear (&s->sampler);
+  free (s);
+}
+
+static int
+clampi (int v, int lo, int hi)
+{
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
+/* Model size for a @tw x @th target: at most MODEL_AREA pixels, the
+ * target's aspect, whole cells, at least 2 x 2 cells. */
+static void
+model_size (int tw, int th, int *mw, int *mh)
+{
+  double k = 1.0, area = (double) tw * th;
+
+  if (area > MODEL_AREA)
+    k = sqrt (MODEL_AREA / area);
+  *mw = (int) floor (tw * k / CELL + 0.5) * CELL;
+  *mh = (int) floor (th * k / CELL + 0.5) * CELL;
+  *mw = clampi (*mw, 2 * CELL, MODEL_AREA / (2 * CELL));
+  *mh = clampi (*mh, 2 * CELL, MODEL_AREA / (2 * CELL));
+  while (*mw * *mh > MODEL_AREA + 2 * CELL * CELL * 16) {
+    if (*mw > *mh)
+      *mw -= CELL;
+    else
+      *mh -= CELL;
+  }
+}
+
+int
+lspf_scale_init (LspfScaleFilter * s, const LspfFrame * frame, double cx,
+    double cy, int tw, int th, double scale)
+{
+  int mw, mh, dim;
+  size_t nd;
+
+  model_size (tw, th, &mw, &mh);
+  dim = (mw / CELL) * (mh / CELL) * ORIENT;
+  nd = (size_t) dim * LSPF_SCALE_COUNT;
+  if (dim != s->dim || mw != s->mw || mh != s->mh) {
+    double *a = malloc (sizeof (double) * nd);
+    double *b = malloc (sizeof (double) * nd);
+    double *c = malloc (sizeof (double) * nd);
+    double *d = malloc (sizeof (double) * nd);
+    double *e = malloc (sizeof (double) * nd);
+    int *p = malloc (sizeof (int) * mw * mh);
+    double *q = malloc (sizeof (double) * dim);
+    if (!a || !b || !c || !d || !e || !p || !q) {
+      free (q);
+      free (a);
+      free (b);
+      free (c);
+      free (d);
+      free (e);
+      free (p);
+      return LSPF_ERROR_NO_MEMORY;
+    }
+    free (s->num_re);
+    free (s->num_im);
+    free (s->x);
+    free (s->xf_re);
+    free (s->xf_im);
+    free (s->patch);
+    free (s->col);
+    s->col = q;
+    s->num_re = a;
+    s->num_im = b;
+    s->x = c;
+    s->xf_re = d;
+    s->xf_im = e;
+    s->patch = p;
+  }
+  s->tw = tw;
+  s->th = th;
+  s->mw = mw;
+  s->mh = mh;
+  s->dim = dim;
+  s->trained = 0;
+  lspf_scale_update (s, frame, cx, cy, scale, 1.0);
+  return s->trained ? LSPF_OK : LSPF_ERROR_NO_MEMORY;
+}
+
+void
+lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame, double cx,
+    double cy, double scale, double rate)
+{
+  const int n = LSPF_SCALE_COUNT;
+  int k, l;
+
+  if (s->dim == 0 || samples (s, frame, cx, cy, scale) != LSPF_OK)
+    return;
+  if (!s->trained) {
+    /* Nothing learnt to blend with (and the buffers hold garbage). */
+    memset (s->num_re, 0, sizeof (double) * s->dim * n);
+    memset (s->num_im, 0, sizeof (double) * s->dim * n);
+    memset (s->den, 0, sizeof (s->den));
+    rate = 1.0;
+  }
+  for (k = 0; k < n; k++) {
+    double den = 0.0;
+    for (l = 0; l < s->dim; l++) {
+      size_t o = (size_t) l * n + k;
+      double xr = s->xf_re[o], xi = s->xf_im[o];
+      /* num = G conj(X), den = sum |X|^2 */
+      double nr = s->g_re[k] * xr + s->g_im[k] * xi;
+      double ni = s->g_im[k] * xr - s->g_re[k] * xi;
+      s->num_re[o] = (1.0 - rate) * s->num_re[o] + rate * nr;
+      s->num_im[o] = (1.0 - rate) * s->num_im[o] + rate * ni;
+      den += xr * xr + xi * xi;
+    }
+    s->den[k] = (1.0 - rate) * s->den[k] + rate * den;
+  }
+  s->trained = 1;
+}
+
+double
+lspf_scale_detect (LspfScaleFilter * s, const LspfFrame * frame, double cx,
+    double cy, double scale)
+{
+  const int n = LSPF_SCALE_COUNT;
+  double yr[LSPF_SCALE_COUNT], yi[LSPF_SCALE_COUNT], best = 0.0;
+  int k, l, i, arg = n / 2;
+
+  if (!s->trained || samples (s, frame, cx, cy, scale) != LSPF_OK)
+    return scale;
+  /* Y = sum_l num_l X_l / (den + lambda), answer = real (IDFT (Y)). */
+  for (k = 0; k < n; k++) {
+    double re = 0.0, im = 0.0, d = s->den[k] + LAMBDA;
+    for (l = 0; l < s->dim; l++) {
+      size_t o = (size_t) l * n + k;
+      re += s->num_re[o] * s->xf_re[o] - s->num_im[o] * s->xf_im[o];
+      im += s->num_re[o] * s->xf_im[o] + s->num_im[o] * s->xf_re[o];
+    }
+    yr[k] = re / d;
+    yi[k] = im / d;
+  }
+  for (i = 0; i < n; i++) {
+    double v = 0.0;
+    for (k = 0; k < n; k++) {
+      int t = (k * i) % n;
+      v += yr[k] * s->tw_re[t] - yi[k] * s->tw_im[t];
+    }
+    if (i == 0 || v > best) {
+      best = v;
+      arg = i;
+    }
+  }
+  return scale * s->factor[arg];
+}

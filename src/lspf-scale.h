@@ -1,0 +1,37 @@
+/* gst-lspf: the scale filter (private to src/)
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#ifndef LSPF_SCALE_H
+#define LSPF_SCALE_H
+
+#include "lspf.h"
+
+/* Scales the filter compares per frame (odd: the middle one is the
+ * current scale) and the ratio between neighbouring ones. */
+#define LSPF_SCALE_COUNT 17
+#define LSPF_SCALE_STEP 1.03
+
+typedef struct _LspfScaleFilter LspfScaleFilter;
+
+LspfScaleFilter *lspf_scale_new (void);
+void lspf_scale_free (LspfScaleFilter * s);
+
+/* Learns the target of @tw x @th pixels at scale 1, shown at @scale and
+ * centred on (@cx, @cy) in @frame, from scratch.  LSPF_OK, or
+ * LSPF_ERROR_NO_MEMORY. */
+int lspf_scale_init (LspfScaleFilter * s, const LspfFrame * frame,
+    double cx, double cy, int tw, int th, double scale);
+
+/* The scale among @scale * LSPF_SCALE_STEP^k, |k| <= LSPF_SCALE_COUNT / 2,
+ * whose sample around (@cx, @cy) the filter answers most strongly to;
+ * @scale when the filter has not learnt a target. */
+double lspf_scale_detect (LspfScaleFilter * s, const LspfFrame * frame,
+    double cx, double cy, double scale);
+
+/* Blends the sample at @scale around (@cx, @cy) into the filter at
+ * @rate (0..1). */
+void lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame,
+    double cx, double cy, double scale, double rate);
+
+#endif /* LSPF_SCALE_H */

@@ -1,0 +1,272 @@
+/* gst-lspf: the template term, a discriminative correlation filter
+ *
+ * Colour histograms tell the target from its background but not from a
+ * look-alike of the same colours (another player of the same team), nor a
+ * grey target from grey surroundings.  The layout of its gradients does:
+ * a multi-channel linear correlation filter (Bolme et al. 2010; Danelljan
+ * et al. 2014) learnt on gradient-orientation cells and grey, answering
+ * every place of a window around the last estimate at once through the
+ * FFT.  The particles' scores blend its answer with the colour match, as
+ * Staple (Bertinetto et al., CVPR 2016) blends its filter and colour
+ * scores.
+ *
+ * The window is a square of side sqrt((w + p) (h + p)), p = (w + h) / 2
+ * (Staple's), resampled to GRID x GRID cells of CELL x CELL pixels; the
+ * desired answer is a Gaussian of sqrt(w h) / 16 (KCF's
+ * output_sigma_factor) centred on the target.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lspf-template.h"
+#include "lspf-patch.h"
+
+#define GRID 32
+#define CELL 4
+#define SIDE (GRID * CELL)
+#define CHANNELS (LSPF_CELL_ORIENT + 1)
+#define NC (GRID * GRID)
+#define LAMBDA 0.01
+#define SIGMA_FACTOR (1.0 / 16.0)
+
+struct _LspfTemplate
+{
+  int trained;
+  double cs;                    /* frame pixels per cell of the window */
+  double wcx, wcy;              /* window centre of the last detection */
+  double num_re[CHANNELS][NC], num_im[CHANNELS][NC];
+  double den[NC];
+  double y_re[NC], y_im[NC];    /* FFT of the desired answer */
+  double win[GRID];             /* Hann window over a side */
+  double x[CHANNELS * NC];      /* features, then their FFT in place */
+  double xi[CHANNELS * NC];
+  double resp[NC];              /* the last answer, circular */
+  double tw_re[GRID / 2], tw_im[GRID / 2];
+  int patch[SIDE * SIDE];
+  double label_sigma;           /* of the answer, in cells */
+  LspfLumaSampler sampler;
+};
+
+LspfTemplate *
+lspf_template_new (void)
+{
+  LspfTemplate *f = calloc (1, sizeof (LspfTemplate));
+  int i;
+
+  if (!f)
+    return NULL;
+  lspf_fft_twiddles (GRID, f->tw_re, f->tw_im);
+  for (i = 0; i < GRID; i++) {
+    double sn, cs;
+    lspf_sincos_turn (i, GRID, &sn, &cs);
+    f->win[i] = 0.5 * (1.0 - cs);
+  }
+  return f;
+}
+
+void
+lspf_template_free (LspfTemplate * f)
+{
+  if (!f)
+    return;
+  lspf_sampler_clear (&f->sampler);
+  free (f);
+}
+
+/* 2-D FFT of a GRID x GRID plane. */
+static void
+fft2 (LspfTemplate * f, double *re, double *im, int inverse)
+{
+  int i;
+
+  for (i = 0; i < GRID; i++)
+    lspf_fft (re + i * GRID, im + i * GRID, GRID, 1, inverse, f->tw_re,
+        f->tw_im);
+  for (i = 0; i < GRID; i++)
+    lspf_fft (re + i, im + i, GRID, GRID, inverse, f->tw_re, f->tw_im);
+}
+
+static double
+window_side (double w, double h)
+{
+  double p = (w + h) * 0.5;
+  return sqrt ((w + p) * (h + p));
+}
+
+/* Windowed features of the window around (@cx, @cy), FFT'd in f->x/xi. */
+static int
+features (LspfTemplate * f, const LspfFrame * frame, double cx, double cy,
+    double w, double h)
+{
+  double side = window_side (w, h), left = cx - side * 0.5,
+      top = cy - side * 0.5;
+  int c, i, j, ret;
+
+  f->cs = side / GRID;
+  ret = lspf_sampler_prepare (&f->sampler, frame, left, top, left + side,
+      top + side, (int) floor (side / SIDE));
+  if (ret != LSPF_OK)
+    return ret;
+  lspf_sampler_patch (&f->sampler, left, top, side, side, SIDE, SIDE,
+      f->patch);
+  lspf_cell_features (f->patch, SIDE, SIDE, CELL, 1, f->x);
+  for (c = 0; c < CHANNELS; c++) {
+    double *re = f->x + c * NC, *im = f->xi + c * NC;
+    for (j = 0; j < GRID; j++)
+      for (i = 0; i < GRID; i++) {
+        re[j * GRID + i] *= f->win[i] * f->win[j];
+        im[j * GRID + i] = 0.0;
+      }
+    fft2 (f, re, im, 0);
+  }
+  return LSPF_OK;
+}
+
+/* The desired answer for a @w x @h target, FFT'd: a Gaussian at the
+ * origin (circularly). */
+static void
+make_label (LspfTemplate * f, double w, double h)
+{
+  double sigma = sqrt (w * h) * SIGMA_FACTOR / f->cs;
+  int i, j;
+
+  if (sigma < 0.5)
+    sigma = 0.5;
+  f->label_sigma = sigma;
+  for (j = 0; j < GRID; j++) {
+    int dy = j < GRID / 2 ? j : j - GRID;
+    for (i = 0; i < GRID; i++) {
+      int dx = i < GRID / 2 ? i : i - GRID;
+      f->y_re[j * GRID + i] =
+          lspf_exp_neg (0.5 * (dx * dx + dy * dy) / (sigma * sigma));
+      f->y_im[j * GRID + i] = 0.0;
+    }
+  }
+  fft2 (f, f->y_re, f->y_im, 0);
+}
+
+int
+lspf_template_init (LspfTemplate * f, const LspfFrame * frame, double cx,
+    double cy, double w, double h)
+{
+  int ret;
+
+  f->trained = 0;
+  ret = features (f, frame, cx, cy, w, h);
+  if (ret != LSPF_OK)
+    return ret;
+  make_label (f, w, h);
+  lspf_template_update (f, NULL, cx, cy, w, h, 1.0);
+  return LSPF_OK;
+}
+
+void
+lspf_template_update (LspfTemplate * f, const LspfFrame * frame, double cx,
+    double cy, double w, double h, double rate)
+{
+  int c, k;
+
+  /* frame NULL: the features of the window are made already (init). */
+  if (frame && features (f, frame, cx, cy, w, h) != LSPF_OK)
+    return;
+  if (!f->trained)
+    rate = 1.0;
+  for (k = 0; k < NC; k++) {
+    double den = 0.0;
+    for (c = 0; c < CHANNELS; c++) {
+      double xr = f->x[c * NC + k], xi = f->xi[c * NC + k];
+      /* num = Y conj(X), den = sum |X|^2 */
+      double nr = f->y_re[k] * xr + f->y_im[k] * xi;
+      double ni = f->y_im[k] * xr - f->y_re[k] * xi;
+      f->num_re[c][k] = (1.0 - rate) * f->num_re[c][k] + rate * nr;
+      f->num_im[c][k] = (1.0 - rate) * f->num_im[c][k] + rate * ni;
+      den += xr * xr + xi * xi;
+    }
+    f->den[k] = (1.0 - rate) * f->den[k] + rate * den;
+  }
+  f->trained = 1;
+}
+
+int
+lspf_template_detect (LspfTemplate * f, const LspfFrame * frame, double cx,
+    double cy, double w, double h)
+{
+  double re[NC], im[NC];
+  int c, k, ret;
+
+  memset (f->resp, 0, sizeof (f->resp));
+  f->wcx = cx;
+  f->wcy = cy;
+  if (!f->trained)
+    return LSPF_ERROR_NO_TARGET;
+  ret = features (f, frame, cx, cy, w, h);
+  if (ret != LSPF_OK)
+    return ret;
+  for (k = 0; k < NC; k++) {
+    double sr = 0.0, si = 0.0, d = f->den[k] + LAMBDA;
+    for (c = 0; c < CHANNELS; c++) {
+      double nr = f->num_re[c][k], ni = f->num_im[c][k];
+      double xr = f->x[c * NC + k], xi = f->xi[c * NC + k];
+      sr += nr * xr - ni * xi;
+      si += nr * xi + ni * xr;
+    }
+    re[k] = sr / d;
+    im[k] = si / d;
+  }
+  fft2 (f, re, im, 1);
+  for (k = 0; k < NC; k++)
+    f->resp[k] = re[k] / NC;
+  return LSPF_OK;
+}
+
+/* The answer at cell offset (i, j) from the window centre, circular. */
+static double
+resp_at (const LspfTemplate * f, int i, int j)
+{
+  i = ((i % GRID) + GRID) % GRID;
+  j = ((j % GRID) + GRID) % GRID;
+  return f->resp[j * GRID + i];
+}
+
+double
+lspf_template_at (const LspfTemplate * f, double x, double y)
+{
+  double u = (x - f->wcx) / f->cs, v = (y - f->wcy) / f->cs, a, b, r;
+  int i, j;
+
+  /* Beyond half the window the answer wraps around: not a place. */
+  if (!(f->cs > 0.0) || !(fabs (u) < GRID / 2 - 1) || !(fabs (v) < GRID / 2
+          - 1))
+    return 0.0;
+  i = (int) floor (u);
+  j = (int) floor (v);
+  a = u - i;
+  b = v - j;
+  r = (1.0 - a) * (1.0 - b) * resp_at (f, i, j) + a * (1.0 - b) *
+      resp_at (f, i + 1, j) + (1.0 - a) * b * resp_at (f, i, j + 1) +
+      a * b * resp_at (f, i + 1, j + 1);
+  return r < 0.0 ? 0.0 : (r > 1.0 ? 1.0 : r);
+}
+
+double
+lspf_template_peak (const LspfTemplate * f, double *x, double *y)
+{
+  int k, best = 0;
+
+  for (k = 1; k < NC; k++)
+    if (f->resp[k] > f->resp[best])
+      best = k;
+  {
+    int i = best % GRID, j = best / GRID;
+    if (i >= GRID / 2)
+      i -= GRID;
+    if (j >= GRID / 2)
+      j -= GRID;
+    *x = f->wcx + i * f->cs;
+    *y = f->wcy + j * f->cs;
+  }
+  return f->resp[best];
+}

@@ -1,0 +1,41 @@
+/* gst-lspf: the template term, a correlation filter (private to src/)
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#ifndef LSPF_TEMPLATE_H
+#define LSPF_TEMPLATE_H
+
+#include "lspf.h"
+
+/* How fast the template learns the tracked box (Staple's 0.01 and
+ * DSST's 0.025 bracket it). */
+#define LSPF_TEMPLATE_RATE 0.02
+
+typedef struct _LspfTemplate LspfTemplate;
+
+LspfTemplate *lspf_template_new (void);
+void lspf_template_free (LspfTemplate * f);
+
+/* Learns the @w x @h box centred on (@cx, @cy) from scratch.  LSPF_OK or
+ * LSPF_ERROR_NO_MEMORY. */
+int lspf_template_init (LspfTemplate * f, const LspfFrame * frame,
+    double cx, double cy, double w, double h);
+
+/* Answers the frame in a window around (@cx, @cy) for a box of @w x @h:
+ * afterwards lspf_template_at() scores places in it.  LSPF_OK, or an
+ * error (then every place scores 0). */
+int lspf_template_detect (LspfTemplate * f, const LspfFrame * frame,
+    double cx, double cy, double w, double h);
+
+/* The filter's answer (0..1, 1 where the target is as learnt) for a box
+ * centred on (@x, @y), from the last detection; 0 outside its window. */
+double lspf_template_at (const LspfTemplate * f, double x, double y);
+
+/* Where the last detection answered most strongly: centre and answer. */
+double lspf_template_peak (const LspfTemplate * f, double *x, double *y);
+
+/* Blends the box centred on (@cx, @cy) into the filter at @rate. */
+void lspf_template_update (LspfTemplate * f, const LspfFrame * frame,
+    double cx, double cy, double w, double h, double rate);
+
+#endif /* LSPF_TEMPLATE_H */

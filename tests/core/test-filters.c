@@ -1,0 +1,269 @@
+/* gst-lspf: tests of the correlation filters and what they are built of
+ *
+ * The deterministic sine and cosine against libm, the FFT against a
+ * direct DFT, the scale filter on a target that grows and shrinks, the
+ * template term on a target that moves and beside a look-alike of the
+ * same colours, and hostile sizes.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lspf.h"
+#include "lspf-patch.h"
+#include "lspf-scale.h"
+#include "lspf-template.h"
+#include "test-util.h"
+#include "lspf-synth.h"
+
+static void
+test_sincos (void)
+{
+  int n, k, bad = 0;
+  double worst = 0.0;
+
+  for (n = 1; n <= 70; n++) {
+    for (k = -n; k <= 2 * n; k++) {
+      double s, c, a = 2.0 * M_PI * (((k % n) + n) % n) / n;
+      double e;
+      lspf_sincos_turn (k, n, &s, &c);
+      e = fmax (fabs (s - sin (a)), fabs (c - cos (a)));
+      if (e > worst)
+        worst = e;
+      if (e > 2e-15)
+        MISMATCH (bad, "n %d k %d: %.17g %.17g", n, k, s, c);
+    }
+  }
+  CHECK (bad == 0, "%d angles off by up to %g", bad, worst);
+}
+
+static void
+test_fft (void)
+{
+  enum { N = 32 };
+  double re[N], im[N], dr[N], di[N], twr[N / 2], twi[N / 2];
+  uint64_t st = 7;
+  int i, k, bad = 0;
+
+  lspf_fft_twiddles (N, twr, twi);
+  for (i = 0; i < N; i++) {
+    re[i] = test_rand (&st) / 4294967296.0 - 0.5;
+    im[i] = test_rand (&st) / 4294967296.0 - 0.5;
+  }
+  for (k = 0; k < N; k++) {
+    dr[k] = di[k] = 0.0;
+    for (i = 0; i < N; i++) {
+      double a = -2.0 * M_PI * k * i / N;
+      dr[k] += re[i] * cos (a) - im[i] * sin (a);
+      di[k] += re[i] * sin (a) + im[i] * cos (a);
+    }
+  }
+  {
+    double r2[N], i2[N];
+    memcpy (r2, re, sizeof (re));
+    memcpy (i2, im, sizeof (im));
+    lspf_fft (r2, i2, N, 1, 0, twr, twi);
+    for (k = 0; k < N; k++)
+      if (fabs (r2[k] - dr[k]) > 1e-12 || fabs (i2[k] - di[k]) > 1e-12)
+        MISMATCH (bad, "bin %d: %g %g against %g %g", k, r2[k], i2[k],
+            dr[k], di[k]);
+    /* The inverse, divided by N, gives the signal back. */
+    lspf_fft (r2, i2, N, 1, 1, twr, twi);
+    for (i = 0; i < N; i++)
+      if (fabs (r2[i] / N - re[i]) > 1e-14 || fabs (i2[i] / N - im[i]) > 1e-14)
+        MISMATCH (bad, "inverse %d", i);
+  }
+  CHECK (bad == 0, "%d FFT mismatches", bad);
+}
+
+/* A textured grey disc-and-bars target of radius @r at (cx, cy) over a
+ * plain darker background: its size is told by its edges. */
+static void
+draw_target (uint8_t * rgb, int w, int h, double cx, double cy, double r,
+    int offset)
+{
+  int x, y;
+
+  for (y = 0; y < h; y++) {
+    for (x = 0; x < w; x++) {
+      double dx = (x - cx) / r, dy = (y - cy) / r;
+      int v = 60 + ((x * 7 + y * 3) % 11);
+      if (dx * dx + dy * dy < 1.0) {
+        /* Rings and a bar, in the target's own coordinates. */
+        int ring = (int) floor (sqrt (dx * dx + dy * dy) * 4.0 + offset);
+        v = (ring & 1) ? 220 : 120;
+        if (fabs (dy) < 0.15)
+          v = 30;
+      }
+      rgb[(y * w + x) * 3] = rgb[(y * w + x) * 3 + 1] =
+          rgb[(y * w + x) * 3 + 2] = (uint8_t) v;
+    }
+  }
+}
+
+static LspfFrame
+rgb_frame (uint8_t * rgb, int w, int h)
+{
+  LspfFrame f;
+
+  memset (&f, 0, sizeof (f));
+  f.format = LSPF_FORMAT_RGB;
+  f.width = w;
+  f.height = h;
+  f.planes[0] = rgb;
+  f.strides[0] = 3 * w;
+  return f;
+}
+
+static void
+test_scale_filter (void)
+{
+  enum { W = 200, H = 160 };
+  uint8_t *rgb = malloc (W * H * 3);
+  LspfScaleFilter *s = lspf_scale_new ();
+  LspfFrame f = rgb_frame (rgb, W, H);
+  double scale = 1.0, r;
+  int i, ok;
+
+  draw_target (rgb, W, H, 100, 80, 30, 0);
+  ok = lspf_scale_init (s, &f, 100, 80, 60, 60, 1.0) == LSPF_OK;
+  CHECK (ok, "init");
+  /* The same frame: the same scale. */
+  CHECK (lspf_scale_detect (s, &f, 100, 80, 1.0) == 1.0, "self");
+  /* Grow by 1.5x over 30 frames, then shrink to 0.7x: the estimate
+   * follows within a step or two. */
+  for (i = 1; i <= 60; i++) {
+    r = i <= 30 ? 30 * (1.0 + 0.5 * i / 30) : 45 * (1.0 - 0.35 * (i - 30)
+        / 30.0);
+    draw_target (rgb, W, H, 100, 80, r, 0);
+    scale = lspf_scale_detect (s, &f, 100, 80, scale);
+    lspf_scale_update (s, &f, 100, 80, scale, 0.025);
+    if (getenv ("TEST_VERBOSE"))
+      printf ("%d truth %.3f scale %.3f\n", i, r / 30, scale);
+    if (i == 30)
+      CHECK (fabs (scale / 1.5 - 1.0) < 0.08, "grown to %.3f, not 1.5",
+          scale);
+  }
+  CHECK (fabs (scale / (r / 30) - 1.0) < 0.2, "shrunk to %.3f, not %.3f",
+      scale, r / 30);
+  /* Hostile: a huge box far outside the frame reads only edge pixels,
+   * with bounded cost, and answers without crashing. */
+  CHECK (lspf_scale_init (s, &f, -1e7, 1e7, 100000, 100000, 1.0) == LSPF_OK,
+      "huge box");
+  scale = lspf_scale_detect (s, &f, 1e7, -1e7, 1.0);
+  CHECK (scale > 0.0 && scale < 2.0, "huge box scale %g", scale);
+  lspf_scale_free (s);
+  free (rgb);
+}
+
+static void
+test_template (void)
+{
+  enum { W = 240, H = 160 };
+  uint8_t *rgb = malloc (W * H * 3);
+  LspfTemplate *t = lspf_template_new ();
+  LspfFrame f = rgb_frame (rgb, W, H);
+  double px, py, a, b;
+
+  draw_target (rgb, W, H, 100, 80, 20, 0);
+  CHECK (lspf_template_init (t, &f, 100, 80, 40, 40) == LSPF_OK, "init");
+  /* Moved 9 px right and 6 down: the peak follows. */
+  draw_target (rgb, W, H, 109, 86, 20, 0);
+  CHECK (lspf_template_detect (t, &f, 100, 80, 40, 40) == LSPF_OK, "detect");
+  lspf_template_peak (t, &px, &py);
+  CHECK (fabs (px - 109) < 4.0 && fabs (py - 86) < 4.0, "peak at %.1f,%.1f",
+      px, py);
+  a = lspf_template_at (t, 109, 86);
+  b = lspf_template_at (t, 100, 80);
+  CHECK (a > 0.4 && a > b + 0.2, "answer %.3f at the target, %.3f beside",
+      a, b);
+  /* A look-alike with the same grey levels but another layout (rings
+   * shifted by half a period) answers lower than the target. */
+  draw_target (rgb, W, H, 100, 80, 20, 1);
+  lspf_template_detect (t, &f, 100, 80, 40, 40);
+  b = lspf_template_at (t, 100, 80);
+  draw_target (rgb, W, H, 100, 80, 20, 0);
+  lspf_template_detect (t, &f, 100, 80, 40, 40);
+  a = lspf_template_at (t, 100, 80);
+  CHECK (a > b + 0.2, "target %.3f, look-alike %.3f", a, b);
+  /* Out of the window: no answer. */
+  CHECK (lspf_template_at (t, 100 + 500, 80) == 0.0, "outside");
+  /* Hostile sizes. */
+  lspf_template_init (t, &f, 1e9, -1e9, 1e9, 1e9);
+  lspf_template_detect (t, &f, 0, 0, 1, 1);
+  a = lspf_template_at (t, 0, 0);
+  CHECK (a >= 0.0 && a <= 1.0, "tiny box answer %g", a);
+  lspf_template_free (t);
+  free (rgb);
+}
+
+/* The tracker with both filters on: it follows the synthetic target as
+ * well as without them, and frames of any size, boxes half outside and
+ * changes of size stay safe. */
+static void
+test_tracker_with_filters (void)
+{
+  enum { W = 160, H = 120, TW = 24, TH = 30 };
+  static const int sizes[][2] = { {1, 1}, {2, 3}, {37, 23}, {W, H} };
+  uint8_t *rgb = malloc (W * H * 3);
+  LspfConfig cfg;
+  LspfTracker *t;
+  LspfResult res;
+  LspfRect box = { 40, 40, TW, TH };
+  int i, k, far = 0, outside = 0;
+
+  lspf_config_init (&cfg);
+  cfg.template_weight = 0.5;
+  cfg.scale_rate = 0.025;
+  t = lspf_tracker_new (&cfg, NULL);
+  CHECK (t != NULL, "tracker");
+  synth_background (rgb, W, H, 3 * W, 5);
+  synth_target (rgb, W, H, 3 * W, box.x, box.y, TW, TH);
+  {
+    LspfFrame f = rgb_frame (rgb, W, H);
+    CHECK (lspf_tracker_set_target (t, &f, &box, &res) == LSPF_OK, "target");
+  }
+  for (i = 1; i <= 60; i++) {
+    int x = 40 + i, y = 40 + i / 2;
+    LspfFrame f = rgb_frame (rgb, W, H);
+    synth_background (rgb, W, H, 3 * W, 5);
+    synth_target (rgb, W, H, 3 * W, x, y, TW, TH);
+    lspf_tracker_update (t, &f, &res);
+    if (fabs (res.cx - (x + TW / 2.0)) > 6 || fabs (res.cy - (y + TH / 2.0))
+        > 6)
+      far++;
+  }
+  CHECK (far <= 3, "%d of 60 frames more than 6 px off", far);
+  CHECK (res.scale > 0.8 && res.scale < 1.25, "scale %.3f of a target that "
+      "keeps its size", res.scale);
+  /* Tiny frames and back. */
+  for (k = 0; k < 4; k++) {
+    for (i = 0; i < 3; i++) {
+      LspfFrame f = rgb_frame (rgb, sizes[k][0], sizes[k][1]);
+      LspfRect odd = { sizes[k][0] - 1, -5, 1000, 3 };
+      if (i == 1)
+        lspf_tracker_set_target (t, &f, &odd, &res);
+      if (lspf_tracker_update (t, &f, &res) == LSPF_OK
+          && (res.box.x < 0 || res.box.y < 0
+              || res.box.x + res.box.width > f.width
+              || res.box.y + res.box.height > f.height))
+        outside++;
+    }
+  }
+  CHECK (outside == 0, "%d boxes outside their frame", outside);
+  lspf_tracker_free (t);
+  free (rgb);
+}
+
+int
+main (void)
+{
+  test_sincos ();
+  test_fft ();
+  test_scale_filter ();
+  test_template ();
+  test_tracker_with_filters ();
+  return test_summary ("filters");
+}
