@@ -97,6 +97,24 @@ typedef enum
   LSPF_MEASURE_COUNT
 } LspfMeasure;
 
+/**
+ * LspfName:
+ * @nick: the short name: the element's enum value nick, the tools' keys
+ * @desc: a few words for people
+ *
+ * The names of one value of an enumeration.  Lists of them are indexed by
+ * the value and end with a {NULL, NULL} entry; they are the one place the
+ * names are written (element, tools and tests read them).
+ */
+typedef struct
+{
+  const char *nick;
+  const char *desc;
+} LspfName;
+
+/* The names of the measures, by LspfMeasure. */
+extern const LspfName lspf_measure_names[LSPF_MEASURE_COUNT + 1];
+
 /* Largest number of histogram bins (a bin index fits one byte). */
 #define LSPF_MAX_BINS 256
 
@@ -125,10 +143,16 @@ typedef struct
 /* Number of bins of @b, or 0 when @b is out of range. */
 int lspf_binning_n_bins (const LspfBinning * b);
 
-/* Defaults: 8 x 4 hue-saturation bins + 16 value bins, s_min 50, v_min 51
- * (about 20% of full scale; Perez et al. use 10% and 20%); chosen on the
- * shared sequences (docs/accuracy.md): finer value bins and a higher
- * s_min help the many greyish targets, finer saturation bins did not. */
+/* The default binning: 8 x 4 hue-saturation bins + 16 value bins, s_min
+ * 50 and v_min 51 (about 20% of full scale; Perez et al. use 10% and
+ * 20%), chosen by measurement (docs/accuracy.md). */
+#define LSPF_DEFAULT_H_BINS 8
+#define LSPF_DEFAULT_S_BINS 4
+#define LSPF_DEFAULT_V_BINS 16
+#define LSPF_DEFAULT_S_MIN 50
+#define LSPF_DEFAULT_V_MIN 51
+
+/* Fills @b with the default binning. */
 void lspf_binning_init_default (LspfBinning * b);
 
 /**
@@ -319,6 +343,9 @@ typedef enum
   LSPF_DSP_PATH_COUNT
 } LspfDspPath;
 
+/* The names of the paths, by LspfDspPath. */
+extern const LspfName lspf_dsp_path_names[LSPF_DSP_PATH_COUNT + 1];
+
 /* "none", "simd", "opencl" or "auto"; NULL for an unknown value. */
 const char *lspf_dsp_path_name (LspfDspPath path);
 
@@ -351,17 +378,13 @@ int lspf_dsp_path_available (LspfDspPath path, const char **why);
 LspfDspOps *lspf_dsp_new (LspfDspPath path, LspfDspPath * resolved,
     const char **why_fallback);
 
-/* As lspf_dsp_new, with the OpenCL device given by @opencl_device (index
- * or name substring, as LSPF_OPENCL_DEVICE; NULL or "" reads that
- * variable), e.g. from an element property. */
-LspfDspOps *lspf_dsp_new_full (LspfDspPath path, const char *opencl_device,
-    LspfDspPath * resolved, const char **why_fallback);
+/* The path lspf_dsp_new (@path) would give now, by the availability of
+ * each path (lspf_dsp_path_available()), for naming it before a table
+ * exists; never AUTO. */
+LspfDspPath lspf_dsp_path_resolve (LspfDspPath path);
 
 /* Frees a table from lspf_dsp_new(); NULL is ignored. */
 void lspf_dsp_free (LspfDspOps * ops);
-
-/* The path a table from lspf_dsp_new() implements. */
-LspfDspPath lspf_dsp_get_path (const LspfDspOps * ops);
 
 #ifdef __cplusplus
 }

@@ -5,8 +5,11 @@ gstvideo_dep = dependency('gstreamer-video-1.0', version : '>= 1.20')
 gstlspf_sources = files(
   'gstlspf.c',
   'gstlspftracker.c',
+  'gstlspftrackerprops.c',
   'gstlspfdsp.c',
   'gstlspfdraw.c',
+  'gstlspfparams.c',
+  'gstlspfvideo.c',
 )
 
 gstlspf = shared_module('gstlspf', gstlspf_sources,

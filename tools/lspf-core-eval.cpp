@@ -6,12 +6,17 @@
  * through real pipelines and against the peers, is tools/lspf-eval.py.
  *
  *   lspf-core-eval [key=value ...] SEQUENCE_DIR ...
- *   keys: particles measure(0-3) resampling(0-3) estimate(0-1) sigma
- *         velocity sigma_scale ls(0/1) step iters lambda lost reacquire
- *         update seed hbins sbins vbins smin vmin gx gy gw gbins gmin
- *         lostspread bgw bglevel dis (distractors) frames verbose upscale
- *         (frames and boxes resized by this factor: a bigger target in a
- *         bigger frame)
+ *   lspf-core-eval --help
+ *
+ * Keys: every tracker parameter under its lspftracker property name
+ * (num-particles=500 distance=chi-square edge-weight=0; --help lists them
+ * from the core's table, with ranges and defaults), the short names of
+ * older versions (particles, measure, sigma, ...: see aliases below), and
+ * frames=N, verbose=1, upscale=F (frames and boxes resized by this factor:
+ * a bigger target in a bigger frame), dsp=none|simd|opencl|auto (kernels;
+ * default none), dump=1 (instead of the table, every frame's state, box,
+ * confidence, score, spread and contrast at full precision, for
+ * byte-for-byte comparisons of two builds).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -133,11 +138,120 @@ iou (const LspfRect & a, const Box & b)
   return un > 0 ? in / un : 0;
 }
 
+/* The short keys of earlier versions, still read. */
+static const struct
+{
+  const char *key, *name;
+} aliases[] = {
+  {"particles", "num-particles"}, {"measure", "distance"},
+  {"sigma", "spread"}, {"velocity", "velocity-gain"},
+  {"sigma_scale", "scale-spread"}, {"ls", "local-search"},
+  {"step", "search-step"}, {"iters", "search-max-iterations"},
+  {"lambda", "likelihood-lambda"}, {"lost", "lost-threshold"},
+  {"reacquire", "reacquire-threshold"}, {"update", "model-update"},
+  {"hbins", "h-bins"}, {"sbins", "s-bins"}, {"vbins", "v-bins"},
+  {"smin", "s-min"}, {"vmin", "v-min"}, {"gx", "grid-cols"},
+  {"gy", "grid-rows"}, {"gw", "edge-weight"}, {"gbins", "edge-bins"},
+  {"gmin", "edge-min"}, {"lostspread", "lost-spread"},
+  {"bgw", "background-weight"}, {"bglevel", "background-level"},
+  {"dis", "distractors"},
+};
+
+static const LspfParam *
+find_param (const std::string & key)
+{
+  for (const auto & a:aliases)
+    if (key == a.key)
+      return lspf_config_find_param (a.name);
+  return lspf_config_find_param (key.c_str ());
+}
+
+/* Sets @p in @cfg from @text: a number, or for enums a value's name and
+ * for booleans true/false.  False when @text is none of these. */
+static bool
+set_param (LspfConfig * cfg, const LspfParam * p, const char *text)
+{
+  void *f = LSPF_PARAM_FIELD (cfg, p);
+  char *end;
+  double v;
+
+  if (p->type == LSPF_PARAM_ENUM && lspf_name_find (p->names, text) >= 0) {
+    *(int *) f = lspf_name_find (p->names, text);
+    return true;
+  }
+  if (p->type == LSPF_PARAM_BOOLEAN && (!strcmp (text, "true")
+          || !strcmp (text, "false"))) {
+    *(int *) f = !strcmp (text, "true");
+    return true;
+  }
+  if (p->type == LSPF_PARAM_UINT64) {
+    *(uint64_t *) f = strtoull (text, &end, 10);
+    return *text && !*end;
+  }
+  v = strtod (text, &end);
+  if (!*text || *end)
+    return false;
+  if (p->type == LSPF_PARAM_DOUBLE)
+    *(double *) f = v;
+  else
+    *(int *) f = (int) v;
+  return true;
+}
+
+static void
+print_help (void)
+{
+  int n;
+  const LspfParam *p = lspf_config_params (&n);
+
+  printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
+      "  frames=N  verbose=1  upscale=F  dsp=none|simd|opencl|auto  dump=1\n"
+      "\nTracker parameters (lspftracker's properties):\n");
+  for (int i = 0; i < n; i++) {
+    std::string range;
+    char b[128];
+
+    if (p[i].type == LSPF_PARAM_ENUM) {
+      for (int k = 0; p[i].names[k].nick; k++)
+        range += std::string (k ? "|" : "") + p[i].names[k].nick;
+      snprintf (b, sizeof (b), " (default %s)",
+          p[i].names[(int) p[i].def].nick);
+    } else if (p[i].type == LSPF_PARAM_BOOLEAN) {
+      range = "true|false";
+      snprintf (b, sizeof (b), " (default %s)", p[i].def ? "true" : "false");
+    } else if (p[i].type == LSPF_PARAM_UINT64) {
+      range = "0..2^64-1";
+      snprintf (b, sizeof (b), " (default %.0f)", p[i].def);
+    } else {
+      snprintf (b, sizeof (b), "%g..%g", p[i].min, p[i].max);
+      range = b;
+      snprintf (b, sizeof (b), " (default %g)", p[i].def);
+    }
+    printf ("  %s=%s%s\n      %s\n", p[i].name, range.c_str (), b,
+        p[i].blurb);
+  }
+  printf ("\nOlder short keys:");
+  for (const auto & a:aliases)
+    printf (" %s=%s", a.key, a.name);
+  printf ("\n");
+}
+
+static void
+dump_result (const std::string & seq, size_t i, const LspfResult & r)
+{
+  printf ("%s %zu %d %d,%d %dx%d c=%.17g s=%.17g sp=%.17g ct=%.17g "
+      "xy=%.17g,%.17g sc=%.17g it=%d ev=%d g=%d\n", seq.c_str (), i,
+      r.state, r.box.x, r.box.y, r.box.width, r.box.height, r.confidence,
+      r.score, r.spread, r.contrast, r.cx, r.cy, r.scale, r.iterations,
+      r.evaluations, r.global);
+}
+
 int
 main (int argc, char **argv)
 {
   LspfConfig cfg;
-  int max_frames = 1 << 30, verbose = 0;
+  int max_frames = 1 << 30, verbose = 0, dump = 0;
+  LspfDspPath dsp_path = LSPF_DSP_PATH_NONE;
   double upscale = 1.0;
   std::vector < std::string > dirs;
   double sum_auc = 0, sum_p20 = 0;
@@ -146,6 +260,10 @@ main (int argc, char **argv)
 
   lspf_config_init (&cfg);
   for (int i = 1; i < argc; i++) {
+    if (!strcmp (argv[i], "--help") || !strcmp (argv[i], "-h")) {
+      print_help ();
+      return 0;
+    }
     const char *eq = strchr (argv[i], '=');
     if (!eq) {
       dirs.push_back (argv[i]);
@@ -153,40 +271,25 @@ main (int argc, char **argv)
     }
     std::string k (argv[i], eq - argv[i]);
     double v = atof (eq + 1);
-    if (k == "particles") cfg.n_particles = (int) v;
-    else if (k == "measure") cfg.measure = (LspfMeasure) (int) v;
-    else if (k == "resampling") cfg.resampling = (LspfResampling) (int) v;
-    else if (k == "estimate") cfg.estimate = (LspfEstimate) (int) v;
-    else if (k == "sigma") cfg.sigma_pos = v;
-    else if (k == "velocity") cfg.velocity_gain = v;
-    else if (k == "sigma_scale") cfg.sigma_scale = v;
-    else if (k == "ls") cfg.local_search = (int) v;
-    else if (k == "step") cfg.ls_step = (int) v;
-    else if (k == "iters") cfg.ls_max_iter = (int) v;
-    else if (k == "lambda") cfg.lambda = v;
-    else if (k == "lost") cfg.lost_threshold = v;
-    else if (k == "reacquire") cfg.reacquire_threshold = v;
-    else if (k == "update") cfg.model_update = v;
-    else if (k == "seed") cfg.seed = (uint64_t) v;
-    else if (k == "hbins") cfg.binning.h_bins = (int) v;
-    else if (k == "sbins") cfg.binning.s_bins = (int) v;
-    else if (k == "vbins") cfg.binning.v_bins = (int) v;
-    else if (k == "smin") cfg.binning.s_min = (int) v;
-    else if (k == "vmin") cfg.binning.v_min = (int) v;
-    else if (k == "gx") cfg.grid_cols = (int) v;
-    else if (k == "gw") cfg.grad_weight = v;
-    else if (k == "gbins") cfg.grad_bins = (int) v;
-    else if (k == "gmin") cfg.grad_min = (int) v;
-    else if (k == "gy") cfg.grid_rows = (int) v;
-    else if (k == "lostspread") cfg.lost_spread = v;
-    else if (k == "bgw") cfg.background_weight = v;
-    else if (k == "dis") cfg.distractors = (int) v;
-    else if (k == "bglevel") cfg.background_level = v;
-    else if (k == "frames") max_frames = (int) v;
+    const LspfParam *prm = find_param (k);
+    if (prm) {
+      if (!set_param (&cfg, prm, eq + 1)) {
+        fprintf (stderr, "bad value %s for %s\n", eq + 1, prm->name);
+        return 2;
+      }
+    } else if (k == "frames") max_frames = (int) v;
     else if (k == "verbose") verbose = (int) v;
     else if (k == "upscale") upscale = v;
-    else {
-      fprintf (stderr, "unknown key %s\n", k.c_str ());
+    else if (k == "dump") dump = (int) v;
+    else if (k == "dsp") {
+      int p = lspf_dsp_path_from_name (eq + 1);
+      if (p < 0) {
+        fprintf (stderr, "unknown dsp %s\n", eq + 1);
+        return 2;
+      }
+      dsp_path = (LspfDspPath) p;
+    } else {
+      fprintf (stderr, "unknown key %s (see --help)\n", k.c_str ());
       return 2;
     }
   }
@@ -196,8 +299,9 @@ main (int argc, char **argv)
     return 2;
   }
 
-  printf ("%-12s %6s %6s %6s %8s %8s %7s %7s %7s\n", "sequence", "frames",
-      "AUC", "P@20", "absLost", "presLost", "ms/f", "onLost", "offTrk");
+  if (!dump)
+    printf ("%-12s %6s %6s %6s %8s %8s %7s %7s %7s\n", "sequence", "frames",
+        "AUC", "P@20", "absLost", "presLost", "ms/f", "onLost", "offTrk");
   for (const std::string & d:dirs) {
     std::vector < cv::Mat > frames;
     std::vector < Box > gt;
@@ -213,7 +317,15 @@ main (int argc, char **argv)
           b.present };
     }
     size_t n = std::min (frames.size (), gt.size ());
-    LspfTracker *t = lspf_tracker_new (&cfg, NULL);
+    LspfDspPath got;
+    LspfDspOps *ops = lspf_dsp_new (dsp_path, &got, NULL);
+    if (got != dsp_path) {
+      fprintf (stderr, "dsp %s is not available\n",
+          lspf_dsp_path_name (dsp_path));
+      return 2;
+    }
+    LspfTracker *t = lspf_tracker_new (&cfg, ops);
+    std::string seq = d.substr (d.find_last_of ('/') + 1);
     std::vector < double >ious;
     long hits20 = 0, a = 0, al = 0, p = 0, pl = 0, sn = 0, snl = 0, sf = 0,
         sft = 0;
@@ -233,6 +345,8 @@ main (int argc, char **argv)
           (int) lround (gt[0].w), (int) lround (gt[0].h)
         };
         lspf_tracker_set_target (t, &f, &b, &r);
+        if (dump)
+          dump_result (seq, i, r);
         if (verbose)
           fprintf (stderr, "0: target %d,%d %dx%d contrast %.3f\n", r.box.x,
               r.box.y, r.box.width, r.box.height, r.contrast);
@@ -242,6 +356,10 @@ main (int argc, char **argv)
       lspf_tracker_update (t, &f, &r);
       ms += std::chrono::duration < double, std::milli >
           (std::chrono::steady_clock::now () - t0).count ();
+      if (dump) {
+        dump_result (seq, i, r);
+        continue;
+      }
       bool lost = r.state != LSPF_STATE_TRACKING;
       if (!gt[i].present) {
         if (verbose)
@@ -278,6 +396,9 @@ main (int argc, char **argv)
       hits20 += std::hypot (dx, dy) <= 20.0;
     }
     lspf_tracker_free (t);
+    lspf_dsp_free (ops);
+    if (dump)
+      continue;
     double auc = 0;
     for (int k = 0; k <= 20; k++) {
       double th = k * 0.05;
@@ -305,7 +426,7 @@ main (int argc, char **argv)
     off += sf;
     off_tracking += sft;
   }
-  if (!dirs.empty ())
+  if (!dirs.empty () && !dump)
     printf ("%-12s %6s %6.3f %6.3f %8.3f %8.3f %7s %7.3f %7.3f\n", "MEAN", "",
         sum_auc / dirs.size (), sum_p20 / dirs.size (),
         absent ? (double) absent_lost / absent : 0.0,
