@@ -150,3 +150,48 @@ gst_lspf_draw_box (GstVideoFrame * frame, const GstLspfDrawColor * color,
   draw_edge (frame, color, x + width - thickness, y + thickness,
       height - 2 * thickness, thickness, FALSE, dashed);
 }
+
+/* 3x5 digits, one row per 3 low bits (bit 2 is the left column). */
+static const guint8 digit_font[10][5] = {
+  {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7},
+  {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1},
+  {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7},
+};
+
+/**
+ * gst_lspf_draw_number:
+ * @frame: a frame mapped for writing
+ * @x: left edge of the first digit
+ * @y: top edge of the digits
+ * @number: what to write, in decimal
+ * @scale: pixels per font pixel (at least 1)
+ *
+ * Writes @number with a built-in 3x5 digit font, each digit
+ * 4 * @scale pixels wide (with its gap) and 5 * @scale high, clipped to
+ * @frame.  Returns the width written.
+ */
+gint
+gst_lspf_draw_number (GstVideoFrame * frame, const GstLspfDrawColor * color,
+    gint x, gint y, guint number, gint scale)
+{
+  gchar text[16];
+  gint n, i, row, col;
+
+  scale = CLAMP (scale, 1, 64);
+  /* Far outside: nothing to write, and no sum below can overflow. */
+  if (x >= GST_VIDEO_FRAME_WIDTH (frame) || y >= GST_VIDEO_FRAME_HEIGHT (frame)
+      || x < -G_MAXINT / 2 || y < -G_MAXINT / 2)
+    return 0;
+  n = g_snprintf (text, sizeof (text), "%u", number);
+  for (i = 0; i < n; i++) {
+    const guint8 *glyph = digit_font[text[i] - '0'];
+    gint gx = x + i * 4 * scale;
+
+    for (row = 0; row < 5; row++)
+      for (col = 0; col < 3; col++)
+        if (glyph[row] & (4 >> col))
+          gst_lspf_draw_fill_rect (frame, color, gx + col * scale,
+              y + row * scale, scale, scale);
+  }
+  return n * 4 * scale;
+}

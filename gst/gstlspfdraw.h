@@ -29,6 +29,9 @@ void gst_lspf_draw_fill_rect (GstVideoFrame * frame,
 void gst_lspf_draw_box (GstVideoFrame * frame, const GstLspfDrawColor * color,
     gint x, gint y, gint width, gint height, gint thickness, gboolean dashed);
 
+gint gst_lspf_draw_number (GstVideoFrame * frame,
+    const GstLspfDrawColor * color, gint x, gint y, guint number, gint scale);
+
 G_END_DECLS
 
 #endif /* __GST_LSPF_DRAW_H__ */

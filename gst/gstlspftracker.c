@@ -82,6 +82,8 @@ enum
 {
   SIGNAL_SET_TARGET,
   SIGNAL_CLEAR_TARGET,
+  SIGNAL_ADD_TARGET,
+  SIGNAL_REMOVE_TARGET,
   LAST_SIGNAL
 };
 
@@ -107,24 +109,107 @@ GST_ELEMENT_REGISTER_DEFINE (lspftracker, "lspftracker", GST_RANK_NONE,
 
 /* ---- commands ---- */
 
-/* Call with the object lock held.  The last command before a frame wins:
- * a later set replaces an earlier one, a clear cancels it. */
-void
-gst_lspf_tracker_queue_command (GstLspfTracker * self, GstLspfCommand command,
-    const LspfRect * box)
-{
-  self->command = command;
-  if (box)
-    self->command_box = *box;
-  GST_DEBUG_OBJECT (self, "queued %s %d,%d %dx%d",
-      command == GST_LSPF_COMMAND_SET ? "set" : "clear",
-      box ? box->x : 0, box ? box->y : 0, box ? box->width : 0,
-      box ? box->height : 0);
-}
+/* Queued commands at most: beyond, new ones are dropped (a flood of
+ * clicks or signals while no frame comes must not grow memory). */
+#define COMMANDS_MAX 256
 
 /* Call with the object lock held. */
+static guint
+alloc_id (GstLspfTracker * self)
+{
+  /* Never reused in a stream; after 2^32 - 1 targets, the last id stays
+   * (an id is also the ROI meta's gint id: see add_metas). */
+  if (self->next_id < G_MAXUINT)
+    return self->next_id++;
+  return self->next_id;
+}
+
+static guint
+alloc_id_locked (gpointer user_data)
+{
+  GstLspfTracker *self = user_data;
+  guint id;
+
+  GST_OBJECT_LOCK (self);
+  id = alloc_id (self);
+  GST_OBJECT_UNLOCK (self);
+  return id;
+}
+
+/* Call with the object lock held.  The ids tracked once the queued
+ * commands are applied, as far as can be told before the frame (a box
+ * the core refuses, or a click beside every box, is not foreseen). */
 static void
-queue_template_box (GstLspfTracker * self, gdouble cx, gdouble cy)
+predict_ids (GstLspfTracker * self, GArray * ids)
+{
+  guint i, j;
+
+  g_array_set_size (ids, 0);
+  g_array_append_vals (ids, self->live_ids->data, self->live_ids->len);
+  for (i = 0; i < self->commands->len; i++) {
+    GstLspfTargetCommand *c =
+        &g_array_index (self->commands, GstLspfTargetCommand, i);
+
+    switch (c->type) {
+      case GST_LSPF_TARGET_COMMAND_SET:
+        g_array_set_size (ids, 0);
+        g_array_append_val (ids, c->id);
+        break;
+      case GST_LSPF_TARGET_COMMAND_FIRST:
+        if (ids->len == 0)
+          g_array_append_val (ids, c->id);
+        break;
+      case GST_LSPF_TARGET_COMMAND_ADD:
+        if (ids->len < self->settings.max_targets)
+          g_array_append_val (ids, c->id);
+        break;
+      case GST_LSPF_TARGET_COMMAND_REMOVE:
+        for (j = 0; j < ids->len; j++)
+          if (g_array_index (ids, guint, j) == c->id)
+            g_array_remove_index (ids, j--);
+        break;
+      case GST_LSPF_TARGET_COMMAND_CLEAR:
+        g_array_set_size (ids, 0);
+        break;
+      case GST_LSPF_TARGET_COMMAND_REMOVE_AT:
+        break;
+    }
+  }
+}
+
+/* Call with the object lock held.  Commands apply in order at the next
+ * frame; a set or a clear replaces whatever was queued before it, so that,
+ * as with one target, the last selection before a frame wins.  Returns the
+ * id of the target it starts (0 for none). */
+guint
+gst_lspf_tracker_queue_command (GstLspfTracker * self,
+    GstLspfTargetCommandType type, const LspfRect * box, guint id)
+{
+  GstLspfTargetCommand c = { type, {0, 0, 0, 0}, id };
+
+  if (box)
+    c.box = *box;
+  if (type == GST_LSPF_TARGET_COMMAND_SET
+      || type == GST_LSPF_TARGET_COMMAND_CLEAR)
+    g_array_set_size (self->commands, 0);
+  if (self->commands->len >= COMMANDS_MAX) {
+    GST_DEBUG_OBJECT (self, "%u commands queued already: dropping one",
+        self->commands->len);
+    return 0;
+  }
+  if (type == GST_LSPF_TARGET_COMMAND_SET
+      || type == GST_LSPF_TARGET_COMMAND_FIRST
+      || type == GST_LSPF_TARGET_COMMAND_ADD)
+    c.id = alloc_id (self);
+  g_array_append_val (self->commands, c);
+  GST_DEBUG_OBJECT (self, "queued command %d %d,%d %dx%d id %u", type,
+      c.box.x, c.box.y, c.box.width, c.box.height, c.id);
+  return c.id;
+}
+
+/* Call with the object lock held.  The template box centred on a point. */
+static LspfRect
+template_box (GstLspfTracker * self, gdouble cx, gdouble cy)
 {
   LspfRect box;
 
@@ -136,20 +221,19 @@ queue_template_box (GstLspfTracker * self, gdouble cx, gdouble cy)
       G_MAXINT);
   box.y = (gint) CLAMP (round (cy - box.height / 2.0), G_MININT,
       G_MAXINT);
-  gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &box);
+  return box;
 }
 
 static void
 gst_lspf_tracker_set_target_action (GstLspfTracker * self, gint x, gint y,
     gint width, gint height)
 {
+  LspfRect box = { x, y, width, height };
+
   GST_OBJECT_LOCK (self);
-  if (width <= 0 || height <= 0) {
-    queue_template_box (self, x, y);
-  } else {
-    LspfRect box = { x, y, width, height };
-    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &box);
-  }
+  if (width <= 0 || height <= 0)
+    box = template_box (self, x, y);
+  gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_SET, &box, 0);
   GST_OBJECT_UNLOCK (self);
 }
 
@@ -157,14 +241,79 @@ static void
 gst_lspf_tracker_clear_target_action (GstLspfTracker * self)
 {
   GST_OBJECT_LOCK (self);
-  gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_CLEAR, NULL);
+  gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_CLEAR, NULL, 0);
   GST_OBJECT_UNLOCK (self);
+}
+
+static gint
+gst_lspf_tracker_add_target_action (GstLspfTracker * self, gint x, gint y,
+    gint width, gint height)
+{
+  LspfRect box = { x, y, width, height };
+  GArray *ids = g_array_new (FALSE, FALSE, sizeof (guint));
+  guint id = 0, max;
+
+  GST_OBJECT_LOCK (self);
+  if (width <= 0 || height <= 0)
+    box = template_box (self, x, y);
+  predict_ids (self, ids);
+  max = self->settings.max_targets;
+  if (ids->len < max)
+    id = gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_ADD,
+        &box, 0);
+  GST_OBJECT_UNLOCK (self);
+  g_array_free (ids, TRUE);
+
+  if (id == 0) {
+    GST_ELEMENT_WARNING (self, LIBRARY, SETTINGS,
+        ("The new target is refused: %u targets are tracked already "
+            "(max-targets)", max), ("add-target %d,%d %dx%d refused",
+            box.x, box.y, box.width, box.height));
+    return -1;
+  }
+  return (gint) MIN (id, (guint) G_MAXINT);
+}
+
+static gboolean
+gst_lspf_tracker_remove_target_action (GstLspfTracker * self, guint id)
+{
+  GArray *ids = g_array_new (FALSE, FALSE, sizeof (guint));
+  gboolean known = FALSE;
+  guint i;
+
+  GST_OBJECT_LOCK (self);
+  predict_ids (self, ids);
+  for (i = 0; i < ids->len; i++)
+    known |= g_array_index (ids, guint, i) == id;
+  if (known) {
+    /* A target added since the last frame is taken out of the queue, so
+     * that adding and removing while no frame comes keeps it short. */
+    gboolean queued = FALSE;
+
+    for (i = 0; i < self->commands->len && !queued; i++) {
+      GstLspfTargetCommand *c =
+          &g_array_index (self->commands, GstLspfTargetCommand, i);
+
+      if (c->type == GST_LSPF_TARGET_COMMAND_ADD && c->id == id) {
+        g_array_remove_index (self->commands, i);
+        queued = TRUE;
+      }
+    }
+    if (!queued)
+      gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_REMOVE,
+          NULL, id);
+  }
+  GST_OBJECT_UNLOCK (self);
+  g_array_free (ids, TRUE);
+  return known;
 }
 
 static void
 handle_navigation (GstLspfTracker * self, GstEvent * event)
 {
   GstNavigationEventType type = gst_navigation_event_get_type (event);
+  GstNavigationModifierType state = GST_NAVIGATION_MODIFIER_NONE;
+  gboolean shift;
   gint button;
   gdouble x, y;
 
@@ -173,6 +322,11 @@ handle_navigation (GstLspfTracker * self, GstEvent * event)
     return;
   if (!gst_navigation_event_parse_mouse_button_event (event, &button, &x, &y))
     return;
+#if GST_CHECK_VERSION (1, 22, 0)
+  if (!gst_navigation_event_parse_modifier_state (event, &state))
+    state = GST_NAVIGATION_MODIFIER_NONE;
+#endif
+  shift = (state & GST_NAVIGATION_MODIFIER_SHIFT_MASK) != 0;
   /* Any double may come from upstream: converting NaN or a huge value to
    * gint is undefined.  Far outside any frame is as good as infinite. */
   if (!isfinite (x) || !isfinite (y)) {
@@ -186,18 +340,27 @@ handle_navigation (GstLspfTracker * self, GstEvent * event)
   if (type == GST_NAVIGATION_EVENT_MOUSE_BUTTON_PRESS) {
     if (button == 1) {
       self->pressed = TRUE;
+      self->press_shift = shift;
       self->press_x = x;
       self->press_y = y;
     }
   } else if (button == 3) {
     self->pressed = FALSE;
-    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_CLEAR, NULL);
+    if (shift) {
+      LspfRect at = { (gint) floor (x), (gint) floor (y), 0, 0 };
+      gst_lspf_tracker_queue_command (self,
+          GST_LSPF_TARGET_COMMAND_REMOVE_AT, &at, 0);
+    } else {
+      gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_CLEAR,
+          NULL, 0);
+    }
   } else if (button == 1 && self->pressed) {
+    LspfRect box;
+
     self->pressed = FALSE;
     if (hypot (x - self->press_x, y - self->press_y) < CLICK_DISTANCE) {
-      queue_template_box (self, self->press_x, self->press_y);
+      box = template_box (self, self->press_x, self->press_y);
     } else {
-      LspfRect box;
       gint x0 = (gint) floor (MIN (x, self->press_x));
       gint y0 = (gint) floor (MIN (y, self->press_y));
 
@@ -205,8 +368,10 @@ handle_navigation (GstLspfTracker * self, GstEvent * event)
       box.y = y0;
       box.width = (gint) ceil (MAX (x, self->press_x)) - x0;
       box.height = (gint) ceil (MAX (y, self->press_y)) - y0;
-      gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &box);
     }
+    /* Shift at the press adds; the frame boundary checks max-targets. */
+    gst_lspf_tracker_queue_command (self, self->press_shift || shift ?
+        GST_LSPF_TARGET_COMMAND_ADD : GST_LSPF_TARGET_COMMAND_SET, &box, 0);
   }
   GST_OBJECT_UNLOCK (self);
 }
@@ -246,6 +411,7 @@ gst_lspf_tracker_start (GstBaseTransform * trans)
   GstLspfTracker *self = GST_LSPF_TRACKER (trans);
   LspfConfig cfg;
   GstLspfDsp dsp;
+  gboolean ok;
 
   GST_OBJECT_LOCK (self);
   cfg = self->settings.config;
@@ -254,25 +420,26 @@ gst_lspf_tracker_start (GstBaseTransform * trans)
   self->dsp_changed = FALSE;
   /* Each run starts on the box of the properties, unless a command
    * queued before the start says otherwise. */
-  if (self->command == GST_LSPF_COMMAND_NONE && self->initial.width > 0
+  if (self->commands->len == 0 && self->initial.width > 0
       && self->initial.height > 0)
-    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &self->initial);
+    gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_SET,
+        &self->initial, 0);
+  g_array_set_size (self->live_ids, 0);
   GST_OBJECT_UNLOCK (self);
 
-  self->ops = gst_lspf_dsp_new (GST_OBJECT (self), dsp);
-  if (self->ops) {
-    GST_OBJECT_LOCK (self);
-    self->dsp_name = self->ops->name;
-    GST_OBJECT_UNLOCK (self);
-  }
-  self->tracker = self->ops ? lspf_tracker_new (&cfg, self->ops) : NULL;
-  if (!self->tracker) {
+  /* One idle tracker now, so that a failure shows at the start. */
+  ok = gst_lspf_targets_init (&self->targets, GST_OBJECT (self), &cfg, dsp);
+  if (!ok) {
+    gst_lspf_targets_free_all (&self->targets);
     GST_ELEMENT_ERROR (self, RESOURCE, FAILED, (NULL),
         ("could not create the tracker"));
     return FALSE;
   }
+  GST_OBJECT_LOCK (self);
+  self->dsp_name = gst_lspf_targets_dsp_name (&self->targets);
+  GST_OBJECT_UNLOCK (self);
+  self->started = TRUE;
   self->active = FALSE;
-  self->posted_state = LSPF_STATE_IDLE;
   return TRUE;
 }
 
@@ -281,12 +448,14 @@ gst_lspf_tracker_stop (GstBaseTransform * trans)
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (trans);
 
-  /* The tracker uses the table: free it first. */
-  g_clear_pointer (&self->tracker, lspf_tracker_free);
-  g_clear_pointer (&self->ops, lspf_dsp_free);
+  self->started = FALSE;
+  gst_lspf_targets_free_all (&self->targets);
 
   GST_OBJECT_LOCK (self);
-  self->command = GST_LSPF_COMMAND_NONE;
+  /* Ids count from 1 again in the next stream. */
+  g_array_set_size (self->commands, 0);
+  g_array_set_size (self->live_ids, 0);
+  self->next_id = 1;
   self->reacquire = FALSE;
   self->pressed = FALSE;
   GST_OBJECT_UNLOCK (self);
@@ -313,20 +482,49 @@ gst_lspf_tracker_set_info (GstVideoFilter * filter, GstCaps * incaps,
 
 /* ---- per frame ---- */
 
+/* Call with the object lock held.  Whether there will be targets once the
+ * queued commands are applied (@have_targets: there are now). */
+static gboolean
+commands_leave_targets (GstLspfTracker * self, gboolean have_targets)
+{
+  gboolean targets = have_targets;
+  guint i;
+
+  for (i = 0; i < self->commands->len; i++) {
+    switch (g_array_index (self->commands, GstLspfTargetCommand, i).type) {
+      case GST_LSPF_TARGET_COMMAND_SET:
+      case GST_LSPF_TARGET_COMMAND_FIRST:
+      case GST_LSPF_TARGET_COMMAND_ADD:
+        targets = TRUE;
+        break;
+      case GST_LSPF_TARGET_COMMAND_CLEAR:
+        targets = FALSE;
+        break;
+      default:
+        break;
+    }
+  }
+  return targets;
+}
+
 static void
 gst_lspf_tracker_before_transform (GstBaseTransform * trans, GstBuffer * buf)
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (trans);
-  gboolean draws, set_queued, clear_queued, passthrough;
+  gboolean draws, passthrough, metas;
 
   GST_OBJECT_LOCK (self);
   draws = self->settings.draw_rect || self->settings.draw_particles;
-  set_queued = self->command == GST_LSPF_COMMAND_SET;
-  clear_queued = self->command == GST_LSPF_COMMAND_CLEAR;
+  self->active = commands_leave_targets (self, self->started
+      && gst_lspf_targets_count (&self->targets) > 0);
+  metas = self->settings.roi_meta_input !=
+      GST_LSPF_TRACKER_ROI_META_INPUT_IGNORE;
   GST_OBJECT_UNLOCK (self);
 
-  self->active = set_queued || (!clear_queued && self->tracker
-      && lspf_tracker_get_state (self->tracker) != LSPF_STATE_IDLE);
+  /* A detector's box may start a target on this frame. */
+  if (!self->active && metas && gst_buffer_get_meta (buf,
+          GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE))
+    self->active = TRUE;
 
   /* Decided per buffer, before the base class maps it: a frame with
    * nothing to draw on it is only read. */
@@ -357,16 +555,11 @@ gst_lspf_tracker_prepare_output_buffer (GstBaseTransform * trans,
       inbuf, outbuf);
 }
 
-static const gchar *
-state_name (LspfState state)
-{
-  return state == LSPF_STATE_LOST ? "lost" : "tracking";
-}
-
 static void
-post_result (GstLspfTracker * self, GstBuffer * buf, const LspfResult * res)
+post_result (GstLspfTracker * self, GstBuffer * buf)
 {
   GstBaseTransform *trans = GST_BASE_TRANSFORM (self);
+  const LspfResult *res = &gst_lspf_targets_get (&self->targets, 0)->res;
   GstClockTime ts = GST_BUFFER_PTS (buf);
   GstClockTime stream_time = GST_CLOCK_TIME_NONE;
   GstClockTime running_time = GST_CLOCK_TIME_NONE;
@@ -381,6 +574,7 @@ post_result (GstLspfTracker * self, GstBuffer * buf, const LspfResult * res)
         GST_FORMAT_TIME, ts);
   }
 
+  /* The first target's fields, as with one target, then all of them. */
   s = gst_structure_new ("lspftracker",
       "timestamp", G_TYPE_UINT64, ts,
       "stream-time", G_TYPE_UINT64, stream_time,
@@ -391,37 +585,18 @@ post_result (GstLspfTracker * self, GstBuffer * buf, const LspfResult * res)
       "width", G_TYPE_INT, res->box.width,
       "height", G_TYPE_INT, res->box.height,
       "confidence", G_TYPE_DOUBLE, res->confidence,
-      "state", G_TYPE_STRING, state_name (res->state), NULL);
+      "state", G_TYPE_STRING, gst_lspf_state_name (res->state), NULL);
+  gst_lspf_targets_set_message_list (&self->targets, s);
 
   gst_element_post_message (GST_ELEMENT (self),
       gst_message_new_element (GST_OBJECT (self), s));
 }
 
 static void
-add_meta (GstLspfTracker * self, GstBuffer * buf, const LspfResult * res)
+draw_target (GstVideoFrame * frame, const GstLspfTarget * target,
+    gboolean draw_id, const GstLspfSettings * s)
 {
-  GstVideoRegionOfInterestMeta *meta;
-
-  /* Writable but for a race with a command queued between
-   * before_transform and now: then this one frame goes without meta. */
-  if (!gst_buffer_is_writable (buf)) {
-    GST_DEBUG_OBJECT (self, "buffer not writable, no ROI meta");
-    return;
-  }
-
-  meta = gst_buffer_add_video_region_of_interest_meta (buf, "lspftracker",
-      MAX (res->box.x, 0), MAX (res->box.y, 0), MAX (res->box.width, 0),
-      MAX (res->box.height, 0));
-  gst_video_region_of_interest_meta_add_param (meta,
-      gst_structure_new ("lspftracker",
-          "confidence", G_TYPE_DOUBLE, res->confidence,
-          "state", G_TYPE_STRING, state_name (res->state), NULL));
-}
-
-static void
-draw_result (GstLspfTracker * self, GstVideoFrame * frame,
-    const LspfResult * res, const GstLspfSettings * s)
-{
+  const LspfResult *res = &target->res;
   GstLspfDrawColor color;
   gboolean lost = res->state == LSPF_STATE_LOST;
 
@@ -432,7 +607,7 @@ draw_result (GstLspfTracker * self, GstVideoFrame * frame,
     const LspfParticle *p;
     gint i, n = 0;
 
-    p = lspf_tracker_get_particles (self->tracker, &n);
+    p = lspf_tracker_get_particles (target->tracker, &n);
     for (i = 0; p && i < n; i++) {
       gst_lspf_draw_fill_rect (frame, &color, (gint) floorf (p[i].x) - 1,
           (gint) floorf (p[i].y) - 1, 2, 2);
@@ -442,6 +617,16 @@ draw_result (GstLspfTracker * self, GstVideoFrame * frame,
   if (s->draw_rect) {
     gst_lspf_draw_box (frame, &color, res->box.x, res->box.y, res->box.width,
         res->box.height, s->line_thickness, lost);
+    if (draw_id) {
+      /* Above the box's top-left corner, or inside it at the frame's top
+       * edge. */
+      gint scale = MAX (1, s->line_thickness / 2 + 1);
+      gint y = res->box.y - 6 * scale;
+
+      if (y < 0)
+        y = res->box.y + s->line_thickness + scale;
+      gst_lspf_draw_number (frame, &color, res->box.x, y, target->id, scale);
+    }
   }
 }
 
@@ -454,128 +639,125 @@ take_settings (GstLspfTracker * self, GstLspfFrameSettings * fs)
   fs->settings = self->settings;
   fs->config_changed = self->config_changed;
   fs->dsp_changed = self->dsp_changed;
-  fs->command = self->command;
-  fs->command_box = self->command_box;
+  /* The queue is swapped for the empty spare: no copy under the lock. */
+  fs->commands = self->commands;
+  self->commands = self->commands_spare;
+  self->commands_spare = fs->commands;
   fs->reacquire = self->reacquire;
   self->config_changed = FALSE;
   self->dsp_changed = FALSE;
-  self->command = GST_LSPF_COMMAND_NONE;
   self->reacquire = FALSE;
   GST_OBJECT_UNLOCK (self);
 }
 
-/* Gives the tracker what changed: configuration, kernels, reacquisition
- * and a clear. */
+/* Gives the targets what changed: configuration, kernels and
+ * reacquisition. */
 static void
 apply_settings (GstLspfTracker * self, const GstLspfFrameSettings * fs)
 {
-  if (fs->config_changed
-      && lspf_tracker_configure (self->tracker,
-          &fs->settings.config) != LSPF_OK)
-    GST_WARNING_OBJECT (self, "configuration refused by the tracker");
+  GstLspfTargets *targets = &self->targets;
+
+  gst_lspf_targets_begin_frame (targets);
+  if (fs->config_changed)
+    gst_lspf_targets_configure (targets, &fs->settings.config);
   if (fs->dsp_changed) {
-    /* A table per instance (OpenCL state, caches): make the new one, hand
-     * it over, then free the old. */
-    LspfDspOps *ops = gst_lspf_dsp_new (GST_OBJECT (self), fs->settings.dsp);
-    if (ops) {
-      lspf_tracker_set_ops (self->tracker, ops);
-      lspf_dsp_free (self->ops);
-      self->ops = ops;
-      GST_OBJECT_LOCK (self);
-      self->dsp_name = ops->name;
-      GST_OBJECT_UNLOCK (self);
-    }
+    gst_lspf_targets_set_dsp (targets, fs->settings.dsp);
+    GST_OBJECT_LOCK (self);
+    self->dsp_name = gst_lspf_targets_dsp_name (targets);
+    GST_OBJECT_UNLOCK (self);
   }
   if (fs->reacquire)
-    lspf_tracker_reacquire (self->tracker);
-
-  if (fs->command == GST_LSPF_COMMAND_CLEAR) {
-    GST_DEBUG_OBJECT (self, "target cleared");
-    lspf_tracker_reset (self->tracker);
-  }
+    gst_lspf_targets_reacquire (targets);
 }
 
-/* Takes @box as the tracker's target on @view; FALSE when refused. */
-static gboolean
-set_target (GstLspfTracker * self, const LspfFrame * view,
-    const LspfRect * box, LspfResult * res)
-{
-  gint ret = lspf_tracker_set_target (self->tracker, view, box, res);
-
-  if (ret != LSPF_OK) {
-    GST_WARNING_OBJECT (self, "target %d,%d %dx%d refused: %s", box->x,
-        box->y, box->width, box->height, lspf_error_string (ret));
-    return FALSE;
-  }
-  GST_DEBUG_OBJECT (self, "target %d,%d %dx%d, contrast %.3f",
-      res->box.x, res->box.y, res->box.width, res->box.height, res->contrast);
-  /* Tracked all the same: the scene may brighten, and a user may select
-   * again. */
-  if (res->contrast < LSPF_LOW_CONTRAST)
-    GST_ELEMENT_WARNING (self, STREAM, FAILED,
-        ("The selected target can hardly be told from its surroundings"),
-        ("target %d,%d %dx%d: its 8 neighbouring boxes match its model "
-            "within %.3f of itself (a uniform or dark region; %.2f at "
-            "least is good); tracking and the lost state will be "
-            "unreliable", res->box.x,
-            res->box.y, res->box.width, res->box.height, res->contrast,
-            LSPF_LOW_CONTRAST));
-  return TRUE;
-}
-
-/* The result of one frame: message, ROI meta and drawing. */
+/* The result of one frame: message, ROI metas and drawing. */
 static void
 emit_result (GstLspfTracker * self, GstVideoFrame * frame,
-    const LspfResult * res, gboolean just_set, const GstLspfSettings * s)
+    const GstLspfSettings * s)
 {
+  GstLspfTargets *targets = &self->targets;
+  guint i, n = gst_lspf_targets_count (targets);
   gboolean post;
 
-  GST_LOG_OBJECT (self, "%s %d,%d %dx%d confidence %.3f",
-      state_name (res->state), res->box.x, res->box.y, res->box.width,
-      res->box.height, res->confidence);
+  post = s->post_messages == GST_LSPF_POST_MESSAGES_EVERY_FRAME;
+  if (s->post_messages == GST_LSPF_POST_MESSAGES_STATE_CHANGE) {
+    /* A target set, lost or found again, or one gone. */
+    post = targets->changed;
+    for (i = 0; i < n; i++) {
+      GstLspfTarget *target = gst_lspf_targets_get (targets, i);
 
-  post = s->post_messages == GST_LSPF_POST_MESSAGES_EVERY_FRAME ||
-      (s->post_messages == GST_LSPF_POST_MESSAGES_STATE_CHANGE &&
-      (just_set || res->state != self->posted_state));
-  if (post)
-    post_result (self, frame->buffer, res);
-  self->posted_state = res->state;
-
-  add_meta (self, frame->buffer, res);
-
-  /* Mapped read-only in passthrough: then nothing is drawn. */
-  if ((s->draw_rect || s->draw_particles)
-      && (frame->map[0].flags & GST_MAP_WRITE))
-    draw_result (self, frame, res, s);
-}
-
-/* Runs the tracker on one frame (setting its target first when a set is
- * queued) and emits the result. */
-static GstFlowReturn
-track_frame (GstLspfTracker * self, const GstLspfFrameSettings * fs,
-    const LspfFrame * view, GstVideoFrame * frame)
-{
-  LspfResult res;
-  gboolean just_set = FALSE;
-  gint ret;
-
-  if (fs->command == GST_LSPF_COMMAND_SET)
-    just_set = set_target (self, view, &fs->command_box, &res);
-
-  if (!just_set) {
-    ret = lspf_tracker_update (self->tracker, view, &res);
-    if (ret == LSPF_ERROR_NO_TARGET) {
-      self->posted_state = LSPF_STATE_IDLE;
-      return GST_FLOW_OK;
-    } else if (ret != LSPF_OK) {
-      GST_ELEMENT_ERROR (self, STREAM, FAILED, (NULL),
-          ("tracker update failed: %s", lspf_error_string (ret)));
-      return GST_FLOW_ERROR;
+      post |= target->just_set || target->res.state != target->posted_state;
     }
   }
+  for (i = 0; i < n; i++) {
+    GstLspfTarget *target = gst_lspf_targets_get (targets, i);
 
-  emit_result (self, frame, &res, just_set, &fs->settings);
+    target->posted_state = target->res.state;
+  }
+  if (post)
+    post_result (self, frame->buffer);
+
+  /* Writable but for a race with a command queued between
+   * before_transform and now: then this one frame goes without meta. */
+  if (gst_buffer_is_writable (frame->buffer))
+    gst_lspf_targets_add_metas (targets, frame->buffer);
+  else
+    GST_DEBUG_OBJECT (self, "buffer not writable, no ROI meta");
+
+  /* Mapped read-only in passthrough: then nothing is drawn.  Ids are
+   * written beside the boxes when there may be several. */
+  if ((s->draw_rect || s->draw_particles)
+      && (frame->map[0].flags & GST_MAP_WRITE)) {
+    for (i = 0; i < n; i++)
+      draw_target (frame, gst_lspf_targets_get (targets, i),
+          s->max_targets > 1, s);
+  }
+}
+
+/* Applies the frame's commands, tracks every target, reads the
+ * detector's boxes and emits the result. */
+static GstFlowReturn
+track_frame (GstLspfTracker * self, const GstLspfFrameSettings * fs,
+    const LspfFrame * view, GstVideoFrame * frame, gboolean metas)
+{
+  const GstLspfSettings *s = &fs->settings;
+  GstLspfTargets *targets = &self->targets;
+  gint ret;
+
+  gst_lspf_targets_apply (targets, view,
+      (const GstLspfTargetCommand *) fs->commands->data, fs->commands->len,
+      s->max_targets);
+
+  ret = gst_lspf_targets_update (targets, view, s->target_timeout);
+  if (ret != LSPF_OK) {
+    GST_ELEMENT_ERROR (self, STREAM, FAILED, (NULL),
+        ("tracker update failed: %s", lspf_error_string (ret)));
+    return GST_FLOW_ERROR;
+  }
+  /* A detector's boxes are this frame's: matched against this frame's
+   * boxes. */
+  if (metas)
+    gst_lspf_targets_read_metas (targets, frame->buffer, view,
+        s->roi_meta_input, s->roi_meta_type, s->max_targets, alloc_id_locked,
+        self);
+
+  if (gst_lspf_targets_count (targets) > 0)
+    emit_result (self, frame, s);
   return GST_FLOW_OK;
+}
+
+/* What add-target and remove-target see until the next frame. */
+static void
+publish_ids (GstLspfTracker * self)
+{
+  guint i, n = self->started ? gst_lspf_targets_count (&self->targets) : 0;
+
+  GST_OBJECT_LOCK (self);
+  g_array_set_size (self->live_ids, 0);
+  for (i = 0; i < n; i++)
+    g_array_append_val (self->live_ids,
+        gst_lspf_targets_get (&self->targets, i)->id);
+  GST_OBJECT_UNLOCK (self);
 }
 
 static GstFlowReturn
@@ -584,19 +766,23 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (filter);
   GstLspfFrameSettings fs;
+  GstFlowReturn flow = GST_FLOW_OK;
   LspfFrame view;
+  gboolean metas;
 
-  if (G_UNLIKELY (!self->tracker))
+  if (G_UNLIKELY (!self->started))
     return GST_FLOW_OK;
 
   take_settings (self, &fs);
   apply_settings (self, &fs);
 
-  if (fs.command != GST_LSPF_COMMAND_SET
-      && lspf_tracker_get_state (self->tracker) == LSPF_STATE_IDLE) {
-    self->posted_state = LSPF_STATE_IDLE;
-    return GST_FLOW_OK;
-  }
+  metas = fs.settings.roi_meta_input != GST_LSPF_TRACKER_ROI_META_INPUT_IGNORE
+      && gst_buffer_get_meta (frame->buffer,
+      GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE);
+
+  if (fs.commands->len == 0 && !metas
+      && gst_lspf_targets_count (&self->targets) == 0)
+    goto done;
 
   if (!gst_lspf_video_frame_fits (frame)) {
     /* As the base class does with a buffer too small for its caps: say
@@ -604,7 +790,7 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
     GST_ELEMENT_WARNING (self, STREAM, FORMAT, (NULL),
         ("frame %" GST_TIME_FORMAT " has planes outside its memory, "
             "skipping it", GST_TIME_ARGS (GST_BUFFER_PTS (frame->buffer))));
-    return GST_FLOW_OK;
+    goto done;
   }
 
   if (!gst_lspf_video_frame_view (&view, self->format, frame)) {
@@ -612,10 +798,16 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
         ("unusable frame %dx%d %s", GST_VIDEO_FRAME_WIDTH (frame),
             GST_VIDEO_FRAME_HEIGHT (frame),
             gst_video_format_to_string (GST_VIDEO_FRAME_FORMAT (frame))));
-    return GST_FLOW_ERROR;
+    flow = GST_FLOW_ERROR;
+    goto done;
   }
 
-  return track_frame (self, &fs, &view, frame);
+  flow = track_frame (self, &fs, &view, frame, metas);
+
+done:
+  g_array_set_size (fs.commands, 0);
+  publish_ids (self);
+  return flow;
 }
 
 /* ---- class ---- */
@@ -625,8 +817,11 @@ gst_lspf_tracker_finalize (GObject * object)
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (object);
 
-  g_clear_pointer (&self->tracker, lspf_tracker_free);
-  g_clear_pointer (&self->ops, lspf_dsp_free);
+  gst_lspf_targets_free_all (&self->targets);
+  g_array_free (self->commands, TRUE);
+  g_array_free (self->commands_spare, TRUE);
+  g_array_free (self->live_ids, TRUE);
+  g_free (self->roi_meta_type);
   G_OBJECT_CLASS (parent_class)->finalize (object);
 }
 
@@ -642,7 +837,7 @@ install_signals (GObjectClass * gobject_class)
    * @width: width; 0 or less: the template box centred on (@x, @y)
    * @height: height; 0 or less: the template box centred on (@x, @y)
    *
-   * Tracks the box from the next frame.
+   * Tracks the box from the next frame, in place of every target.
    *
    * Since: 0.1
    */
@@ -655,7 +850,7 @@ install_signals (GObjectClass * gobject_class)
    * GstLspfTracker::clear-target:
    * @tracker: the element
    *
-   * Stops tracking from the next frame.
+   * Stops tracking every target from the next frame.
    *
    * Since: 0.1
    */
@@ -664,6 +859,43 @@ install_signals (GObjectClass * gobject_class)
       G_TYPE_FROM_CLASS (gobject_class), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
       G_CALLBACK (gst_lspf_tracker_clear_target_action), NULL, NULL, NULL,
       G_TYPE_NONE, 0);
+  /**
+   * GstLspfTracker::add-target:
+   * @tracker: the element
+   * @x: left edge, in frame pixels
+   * @y: top edge, in frame pixels
+   * @width: width; 0 or less: the template box centred on (@x, @y)
+   * @height: height; 0 or less: the template box centred on (@x, @y)
+   *
+   * Adds a target from the next frame, beside those tracked.
+   *
+   * Returns: the new target's id, or -1 when #GstLspfTracker:max-targets
+   *   targets are tracked already (counting those queued); a box with no
+   *   pixel in the next frame is refused then, with a warning
+   *
+   * Since: 0.2
+   */
+  gst_lspf_tracker_signals[SIGNAL_ADD_TARGET] =
+      g_signal_new_class_handler ("add-target",
+      G_TYPE_FROM_CLASS (gobject_class), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      G_CALLBACK (gst_lspf_tracker_add_target_action), NULL, NULL, NULL,
+      G_TYPE_INT, 4, G_TYPE_INT, G_TYPE_INT, G_TYPE_INT, G_TYPE_INT);
+  /**
+   * GstLspfTracker::remove-target:
+   * @tracker: the element
+   * @id: the target's id
+   *
+   * Stops tracking the target @id from the next frame.
+   *
+   * Returns: %TRUE when @id is tracked (or added since the last frame)
+   *
+   * Since: 0.2
+   */
+  gst_lspf_tracker_signals[SIGNAL_REMOVE_TARGET] =
+      g_signal_new_class_handler ("remove-target",
+      G_TYPE_FROM_CLASS (gobject_class), G_SIGNAL_RUN_LAST | G_SIGNAL_ACTION,
+      G_CALLBACK (gst_lspf_tracker_remove_target_action), NULL, NULL, NULL,
+      G_TYPE_BOOLEAN, 1, G_TYPE_UINT);
 }
 
 static void
@@ -719,7 +951,14 @@ gst_lspf_tracker_init (GstLspfTracker * self)
   self->settings.lost_color = DEFAULT_LOST_COLOR;
   self->settings.line_thickness = DEFAULT_LINE_THICKNESS;
   self->settings.post_messages = DEFAULT_POST_MESSAGES;
-  self->posted_state = LSPF_STATE_IDLE;
+  self->settings.max_targets = DEFAULT_MAX_TARGETS;
+  self->settings.target_timeout = DEFAULT_TARGET_TIMEOUT;
+  self->settings.roi_meta_input = DEFAULT_ROI_META_INPUT;
+  self->commands = g_array_new (FALSE, FALSE, sizeof (GstLspfTargetCommand));
+  self->commands_spare =
+      g_array_new (FALSE, FALSE, sizeof (GstLspfTargetCommand));
+  self->live_ids = g_array_new (FALSE, FALSE, sizeof (guint));
+  self->next_id = 1;
 
   /* Until a target is set there is nothing to draw. */
   gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), TRUE);

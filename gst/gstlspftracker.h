@@ -11,6 +11,7 @@
 
 #include "lspf.h"
 #include "gstlspfdsp.h"
+#include "gstlspftargets.h"
 #include "gstlspfparams.h"
 
 G_BEGIN_DECLS
@@ -90,15 +91,6 @@ typedef enum
   GST_LSPF_POST_MESSAGES_NEVER,
 } GstLspfPostMessages;
 
-/* A command from a property, a signal or a click, applied at the next
- * frame boundary. */
-typedef enum
-{
-  GST_LSPF_COMMAND_NONE = 0,
-  GST_LSPF_COMMAND_SET,
-  GST_LSPF_COMMAND_CLEAR,
-} GstLspfCommand;
-
 /* The properties that act on frames: a frame takes them all at once,
  * under the object lock, at its boundary. */
 typedef struct
@@ -111,17 +103,21 @@ typedef struct
   guint lost_color;
   gint line_thickness;
   GstLspfPostMessages post_messages;
+  guint max_targets;
+  guint target_timeout;
+  GstLspfTrackerRoiMetaInput roi_meta_input;
+  GQuark roi_meta_type;         /* 0: any */
 } GstLspfSettings;
 
 /* What a frame takes at its boundary: the settings, what changed since
- * the last frame and the queued command. */
+ * the last frame and the queued commands (GstLspfTargetCommand, in
+ * order; the element's array, to empty once applied). */
 typedef struct
 {
   GstLspfSettings settings;
   gboolean config_changed;
   gboolean dsp_changed;
-  GstLspfCommand command;
-  LspfRect command_box;
+  GArray *commands;
   gboolean reacquire;
 } GstLspfFrameSettings;
 
@@ -138,21 +134,27 @@ struct _GstLspfTracker
   gint template_width;
   gint template_height;
 
-  GstLspfCommand command;
-  LspfRect command_box;
+  gchar *roi_meta_type;
+
+  /* Commands (GstLspfTargetCommand) queued for the next frame, in order;
+   * the next id of the stream; the ids tracked after the last frame. */
+  GArray *commands;
+  guint next_id;
+  GArray *live_ids;
   gboolean reacquire;
 
   /* A press of button 1 waiting for its release. */
   gboolean pressed;
+  gboolean press_shift;
   gdouble press_x;
   gdouble press_y;
 
   /* Streaming thread only. */
   LspfFormat format;            /* of the caps, from set_info */
-  LspfTracker *tracker;
-  LspfDspOps *ops;              /* the tracker's kernels, its own */
+  GstLspfTargets targets;
+  gboolean started;
   gboolean active;
-  LspfState posted_state;
+  GArray *commands_spare;       /* the last frame's, emptied */
 };
 
 GST_ELEMENT_REGISTER_DECLARE (lspftracker);

@@ -35,6 +35,10 @@ enum
   PROP_BOX_COLOR,
   PROP_LOST_COLOR,
   PROP_LINE_THICKNESS,
+  PROP_MAX_TARGETS,
+  PROP_TARGET_TIMEOUT,
+  PROP_ROI_META_INPUT,
+  PROP_ROI_META_TYPE,
   PROP_LAST
 };
 
@@ -128,6 +132,21 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     case PROP_LINE_THICKNESS:
       s->line_thickness = g_value_get_int (value);
       break;
+    case PROP_MAX_TARGETS:
+      s->max_targets = g_value_get_int (value);
+      break;
+    case PROP_TARGET_TIMEOUT:
+      s->target_timeout = g_value_get_int (value);
+      break;
+    case PROP_ROI_META_INPUT:
+      s->roi_meta_input = g_value_get_enum (value);
+      break;
+    case PROP_ROI_META_TYPE:
+      g_free (self->roi_meta_type);
+      self->roi_meta_type = g_value_dup_string (value);
+      s->roi_meta_type = self->roi_meta_type && *self->roi_meta_type ?
+          g_quark_from_string (self->roi_meta_type) : 0;
+      break;
     default:{
       LspfConfig cfg = s->config;
 
@@ -140,10 +159,11 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     }
   }
 
-  /* A complete box (re)targets from the next frame. */
+  /* A complete box (re)targets the first target from the next frame. */
   if (prop_id >= PROP_OBJECT_INITIAL_X && prop_id <= PROP_OBJECT_INITIAL_HEIGHT
       && self->initial.width > 0 && self->initial.height > 0)
-    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &self->initial);
+    gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_FIRST,
+        &self->initial, 0);
 
   GST_OBJECT_UNLOCK (self);
 }
@@ -199,6 +219,19 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
     case PROP_LINE_THICKNESS:
       g_value_set_int (value, s->line_thickness);
       break;
+    case PROP_MAX_TARGETS:
+      g_value_set_int (value, s->max_targets);
+      break;
+    case PROP_TARGET_TIMEOUT:
+      g_value_set_int (value, s->target_timeout);
+      break;
+    case PROP_ROI_META_INPUT:
+      g_value_set_enum (value, s->roi_meta_input);
+      break;
+    case PROP_ROI_META_TYPE:
+      g_value_set_string (value, self->roi_meta_type ? self->roi_meta_type :
+          "");
+      break;
     default:
       if (prop_id < PROP_LAST
           || !gst_lspf_params_get (&s->config, prop_id - PROP_LAST, value))
@@ -228,7 +261,9 @@ install_target_properties (GObjectClass * gobject_class)
    * Left edge of the box to track, in frame pixels.  The box is tracked
    * from the next frame once object-initial-width and
    * object-initial-height are both greater than 0; setting any of the four
-   * while playing re-targets, and every start tracks it anew.
+   * while playing re-targets, and every start tracks it anew.  With
+   * several targets it sets the first target (re-targeting it keeps its
+   * id) and leaves the others.
    *
    * Since: 0.1
    */
@@ -399,15 +434,78 @@ install_output_properties (GObjectClass * gobject_class)
  *
  * Installs the element's own properties, then the tracker's parameters.
  */
+/* Several targets, and targets from upstream ROI metas. */
+static void
+install_targets_properties (GObjectClass * gobject_class)
+{
+  /**
+   * GstLspfTracker:max-targets:
+   *
+   * How many targets are tracked at once, each with its own particles,
+   * model, state and id.  With 1 the element tracks one target as it
+   * always did.  Lowering it while playing drops the latest targets at
+   * the next frame.
+   *
+   * Since: 0.2
+   */
+  install_int (gobject_class, PROP_MAX_TARGETS, "max-targets",
+      "Max targets", "How many targets are tracked at once", 1,
+      GST_LSPF_TARGETS_MAX, DEFAULT_MAX_TARGETS);
+  /**
+   * GstLspfTracker:target-timeout:
+   *
+   * Frames a target may stay lost: a target reported lost for this many
+   * frames in a row is dropped at the next (its id is not used again).
+   * 0 keeps lost targets for ever, searched for in every frame.
+   *
+   * Since: 0.2
+   */
+  install_int (gobject_class, PROP_TARGET_TIMEOUT, "target-timeout",
+      "Target timeout", "Frames lost after which a target is dropped "
+      "(0: never)", 0, G_MAXINT, DEFAULT_TARGET_TIMEOUT);
+  /**
+   * GstLspfTracker:roi-meta-input:
+   *
+   * What to do with the #GstVideoRegionOfInterestMeta of incoming buffers
+   * (a detector's boxes), compared with the frame's tracked boxes: ignore
+   * them; start a target from each box that overlaps no tracked target
+   * (IoU below 0.3) while fewer than #GstLspfTracker:max-targets are
+   * tracked; or also re-initialise the target a box overlaps most (its
+   * box and model, keeping its id; a lost target, matched where it was
+   * last tracked, is found again).  A target takes the roi_type of the
+   * meta it came from.
+   *
+   * Since: 0.2
+   */
+  g_object_class_install_property (gobject_class, PROP_ROI_META_INPUT,
+      g_param_spec_enum ("roi-meta-input", "ROI meta input",
+          "What incoming ROI metas do", GST_TYPE_LSPF_TRACKER_ROI_META_INPUT,
+          DEFAULT_ROI_META_INPUT, PROP_FLAGS));
+  /**
+   * GstLspfTracker:roi-meta-type:
+   *
+   * Only incoming ROI metas of this roi_type (e.g. "face") are read;
+   * empty reads every one.
+   *
+   * Since: 0.2
+   */
+  g_object_class_install_property (gobject_class, PROP_ROI_META_TYPE,
+      g_param_spec_string ("roi-meta-type", "ROI meta type",
+          "roi_type of the incoming ROI metas to read (empty: any)", "",
+          PROP_FLAGS));
+}
+
 void
 gst_lspf_tracker_install_properties (GObjectClass * gobject_class)
 {
   install_target_properties (gobject_class);
   install_dsp_properties (gobject_class);
   install_output_properties (gobject_class);
+  install_targets_properties (gobject_class);
   /* The tracker's parameters, from the core's table. */
   gst_lspf_params_install (gobject_class, PROP_LAST);
 
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_POST_MESSAGES, 0);
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_DSP, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_TRACKER_ROI_META_INPUT, 0);
 }

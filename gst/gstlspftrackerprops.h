@@ -18,6 +18,9 @@ G_BEGIN_DECLS
 #define DEFAULT_LOST_COLOR 0xffff0000
 #define DEFAULT_LINE_THICKNESS 2
 #define DEFAULT_POST_MESSAGES GST_LSPF_POST_MESSAGES_EVERY_FRAME
+#define DEFAULT_MAX_TARGETS 1
+#define DEFAULT_TARGET_TIMEOUT 0
+#define DEFAULT_ROI_META_INPUT GST_LSPF_TRACKER_ROI_META_INPUT_IGNORE
 
 void gst_lspf_tracker_install_properties (GObjectClass * gobject_class);
 
@@ -27,10 +30,10 @@ void gst_lspf_tracker_set_property (GObject * object, guint prop_id,
 void gst_lspf_tracker_get_property (GObject * object, guint prop_id,
     GValue * value, GParamSpec * pspec);
 
-/* Call with the object lock held: queues @command (with @box for a set)
- * for the next frame boundary. */
-void gst_lspf_tracker_queue_command (GstLspfTracker * self,
-    GstLspfCommand command, const LspfRect * box);
+/* Call with the object lock held: queues a command for the next frame
+ * boundary; returns the id of the target it starts (0 for none). */
+guint gst_lspf_tracker_queue_command (GstLspfTracker * self,
+    GstLspfTargetCommandType type, const LspfRect * box, guint id);
 
 G_END_DECLS
 

@@ -8,6 +8,7 @@ gstlspf_sources = files(
   'gstlspftrackerprops.c',
   'gstlspfdsp.c',
   'gstlspfdraw.c',
+  'gstlspftargets.c',
   'gstlspfparams.c',
   'gstlspfvideo.c',
 )
