@@ -13,6 +13,7 @@ data_dir = meson.project_source_root() / '..' / 'shared' / 'data'
 element_tests = [
   # name, needs system plugins, timeout (s)
   ['lspftracker', false, 120],
+  ['lspftracker-targets', false, 120],
   ['lspftracker-sequence', true, 300],
 ]
 
