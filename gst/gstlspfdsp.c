@@ -43,7 +43,7 @@ gst_lspf_dsp_get_type (void)
       names[i] = lspf_dsp_path_names[dsp_paths[i].path];
       values[i] = dsp_paths[i].dsp;
     }
-    t = gst_lspf_enum_register ("GstLspfDsp", names, values);
+    t = gst_lspf_enum_register ("GstLspfTrackerDsp", names, values);
     g_once_init_leave (&type, t);
   }
   return type;

@@ -59,11 +59,11 @@ func (void)                                                             \
   return type;                                                          \
 }
 
-DEFINE_ENUM_TYPE (gst_lspf_distance_get_type, "GstLspfDistance",
+DEFINE_ENUM_TYPE (gst_lspf_distance_get_type, "GstLspfTrackerDistance",
     lspf_measure_names);
-DEFINE_ENUM_TYPE (gst_lspf_resampling_get_type, "GstLspfResampling",
+DEFINE_ENUM_TYPE (gst_lspf_resampling_get_type, "GstLspfTrackerResampling",
     lspf_resampling_names);
-DEFINE_ENUM_TYPE (gst_lspf_estimate_get_type, "GstLspfEstimate",
+DEFINE_ENUM_TYPE (gst_lspf_estimate_get_type, "GstLspfTrackerEstimate",
     lspf_estimate_names);
 
 /* The enum type of a row, by its list of names. */

@@ -668,7 +668,7 @@ gst_lspf_targets_add_metas (const GstLspfTargets * t, GstBuffer * buf)
   guint i;
 
   if (!object)
-    object = g_quark_from_static_string ("lspftracker");
+    object = g_quark_from_static_string ("object");
 
   for (i = 0; i < t->list->len; i++) {
     const GstLspfTarget *target = gst_lspf_targets_get (t, i);

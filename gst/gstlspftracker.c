@@ -22,7 +22,8 @@
  * For every frame while a target is set the element attaches a
  * #GstVideoRegionOfInterestMeta of type "lspftracker" (with a "lspftracker"
  * parameter structure holding `confidence` and `state`) and, as
- * #GstLspfTracker:post-messages chooses, posts an element message named
+ * #GstLspfTracker:post-messages and #GstLspfTracker:message-mode choose,
+ * posts an element message named
  * `lspftracker`:
  *
  * - `timestamp`, `stream-time`, `running-time`, `duration` (#guint64):
@@ -679,8 +680,8 @@ emit_result (GstLspfTracker * self, GstVideoFrame * frame,
   guint i, n = gst_lspf_targets_count (targets);
   gboolean post;
 
-  post = s->post_messages == GST_LSPF_POST_MESSAGES_EVERY_FRAME;
-  if (s->post_messages == GST_LSPF_POST_MESSAGES_STATE_CHANGE) {
+  post = s->post_messages;
+  if (post && s->message_mode == GST_LSPF_TRACKER_MESSAGE_MODE_STATE_CHANGE) {
     /* A target set, lost or found again, or one gone. */
     post = targets->changed;
     for (i = 0; i < n; i++) {
@@ -951,6 +952,7 @@ gst_lspf_tracker_init (GstLspfTracker * self)
   self->settings.lost_color = DEFAULT_LOST_COLOR;
   self->settings.line_thickness = DEFAULT_LINE_THICKNESS;
   self->settings.post_messages = DEFAULT_POST_MESSAGES;
+  self->settings.message_mode = DEFAULT_MESSAGE_MODE;
   self->settings.max_targets = DEFAULT_MAX_TARGETS;
   self->settings.target_timeout = DEFAULT_TARGET_TIMEOUT;
   self->settings.roi_meta_input = DEFAULT_ROI_META_INPUT;

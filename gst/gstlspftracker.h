@@ -74,22 +74,22 @@ typedef enum
 } GstLspfEstimate;
 
 /**
- * GstLspfPostMessages:
- * @GST_LSPF_POST_MESSAGES_EVERY_FRAME: one message per frame with a target
- * @GST_LSPF_POST_MESSAGES_STATE_CHANGE: a message when a target is set and
- *   when it is lost or found again
- * @GST_LSPF_POST_MESSAGES_NEVER: no messages
+ * GstLspfTrackerMessageMode:
+ * @GST_LSPF_TRACKER_MESSAGE_MODE_EVERY_FRAME: one message per frame with a
+ *   target
+ * @GST_LSPF_TRACKER_MESSAGE_MODE_STATE_CHANGE: a message when a target is
+ *   set, lost, found again or removed
  *
- * When lspftracker posts its element messages.
+ * When lspftracker posts its element messages, while
+ * #GstLspfTracker:post-messages is %TRUE.
  *
- * Since: 0.1
+ * Since: 0.2
  */
 typedef enum
 {
-  GST_LSPF_POST_MESSAGES_EVERY_FRAME = 0,
-  GST_LSPF_POST_MESSAGES_STATE_CHANGE,
-  GST_LSPF_POST_MESSAGES_NEVER,
-} GstLspfPostMessages;
+  GST_LSPF_TRACKER_MESSAGE_MODE_EVERY_FRAME = 0,
+  GST_LSPF_TRACKER_MESSAGE_MODE_STATE_CHANGE,
+} GstLspfTrackerMessageMode;
 
 /* The properties that act on frames: a frame takes them all at once,
  * under the object lock, at its boundary. */
@@ -102,7 +102,8 @@ typedef struct
   guint box_color;
   guint lost_color;
   gint line_thickness;
-  GstLspfPostMessages post_messages;
+  gboolean post_messages;
+  GstLspfTrackerMessageMode message_mode;
   guint max_targets;
   guint target_timeout;
   GstLspfTrackerRoiMetaInput roi_meta_input;

@@ -32,6 +32,7 @@ enum
   PROP_DRAW_RECT,
   PROP_DRAW_PARTICLES,
   PROP_POST_MESSAGES,
+  PROP_MESSAGE_MODE,
   PROP_BOX_COLOR,
   PROP_LOST_COLOR,
   PROP_LINE_THICKNESS,
@@ -42,22 +43,22 @@ enum
   PROP_LAST
 };
 
-#define GST_TYPE_LSPF_POST_MESSAGES (gst_lspf_post_messages_get_type ())
+#define GST_TYPE_LSPF_TRACKER_MESSAGE_MODE \
+  (gst_lspf_tracker_message_mode_get_type ())
 static GType
-gst_lspf_post_messages_get_type (void)
+gst_lspf_tracker_message_mode_get_type (void)
 {
   static GType type = 0;
   static const GEnumValue values[] = {
-    {GST_LSPF_POST_MESSAGES_EVERY_FRAME, "Every frame with a target",
+    {GST_LSPF_TRACKER_MESSAGE_MODE_EVERY_FRAME, "Every frame with a target",
         "every-frame"},
-    {GST_LSPF_POST_MESSAGES_STATE_CHANGE,
-        "When a target is set, lost or found again", "state-change"},
-    {GST_LSPF_POST_MESSAGES_NEVER, "Never", "never"},
+    {GST_LSPF_TRACKER_MESSAGE_MODE_STATE_CHANGE,
+        "When a target is set, lost, found again or removed", "state-change"},
     {0, NULL, NULL},
   };
 
   if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstLspfPostMessages", values);
+    GType t = g_enum_register_static ("GstLspfTrackerMessageMode", values);
     g_once_init_leave (&type, t);
   }
   return type;
@@ -66,19 +67,25 @@ gst_lspf_post_messages_get_type (void)
 /* ---- properties ---- */
 
 /* Call with the object lock held.  Takes @cfg when the core accepts it;
- * else warns and keeps the previous value. */
-static void
-try_config (GstLspfTracker * self, const LspfConfig * cfg, GParamSpec * pspec)
+ * else keeps the previous value and returns why (to free), for a warning
+ * posted once the lock is released. */
+static gchar *
+try_config (GstLspfTracker * self, const LspfConfig * cfg)
 {
+  const LspfBinning *b = &cfg->binning;
   const char *why = NULL;
 
   if (lspf_config_validate (cfg, &why) != LSPF_OK) {
-    GST_WARNING_OBJECT (self, "%s: invalid setting (%s), keeping the "
-        "previous value", pspec->name, why ? why : "out of range");
-    return;
+    /* The usual one, in numbers: a bin index must fit a byte. */
+    if (lspf_binning_n_bins (b) == 0 && b->h_bins * b->s_bins + b->v_bins >
+        LSPF_MAX_BINS)
+      return g_strdup_printf ("h-bins * s-bins + v-bins = %d * %d + %d "
+          "exceeds %d", b->h_bins, b->s_bins, b->v_bins, LSPF_MAX_BINS);
+    return g_strdup (why ? why : "out of range");
   }
   self->settings.config = *cfg;
   self->config_changed = TRUE;
+  return NULL;
 }
 
 void
@@ -87,6 +94,7 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (object);
   GstLspfSettings *s = &self->settings;
+  gchar *refused = NULL;
 
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
@@ -121,7 +129,10 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
       s->draw_particles = g_value_get_boolean (value);
       break;
     case PROP_POST_MESSAGES:
-      s->post_messages = g_value_get_enum (value);
+      s->post_messages = g_value_get_boolean (value);
+      break;
+    case PROP_MESSAGE_MODE:
+      s->message_mode = g_value_get_enum (value);
       break;
     case PROP_BOX_COLOR:
       s->box_color = g_value_get_uint (value);
@@ -152,7 +163,7 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
 
       if (prop_id >= PROP_LAST
           && gst_lspf_params_set (&cfg, prop_id - PROP_LAST, value))
-        try_config (self, &cfg, pspec);
+        refused = try_config (self, &cfg);
       else
         G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
@@ -166,6 +177,14 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
         &self->initial, 0);
 
   GST_OBJECT_UNLOCK (self);
+
+  /* Posting takes the object lock: after releasing it. */
+  if (refused)
+    GST_ELEMENT_WARNING (self, LIBRARY, SETTINGS,
+        ("The setting of %s is refused: %s", pspec->name, refused),
+        ("%s: invalid setting (%s), keeping the previous value",
+            pspec->name, refused));
+  g_free (refused);
 }
 
 void
@@ -208,7 +227,10 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
       g_value_set_boolean (value, s->draw_particles);
       break;
     case PROP_POST_MESSAGES:
-      g_value_set_enum (value, s->post_messages);
+      g_value_set_boolean (value, s->post_messages);
+      break;
+    case PROP_MESSAGE_MODE:
+      g_value_set_enum (value, s->message_mode);
       break;
     case PROP_BOX_COLOR:
       g_value_set_uint (value, s->box_color);
@@ -384,14 +406,31 @@ install_output_properties (GObjectClass * gobject_class)
   /**
    * GstLspfTracker:post-messages:
    *
-   * When to post the `lspftracker` element message.
+   * Post the `lspftracker` element message, when
+   * #GstLspfTracker:message-mode says.  Before 0.2 this property was an
+   * enum of three modes: `never` is now `false`, `state-change` is
+   * #GstLspfTracker:message-mode=state-change, `every-frame` the default.
    *
    * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_POST_MESSAGES,
-      g_param_spec_enum ("post-messages", "Post messages",
+      g_param_spec_boolean ("post-messages", "Post messages",
+          "Post lspftracker element messages", DEFAULT_POST_MESSAGES,
+          PROP_FLAGS));
+  /**
+   * GstLspfTracker:message-mode:
+   *
+   * When to post the `lspftracker` element message: on every frame with a
+   * target, or only when a target is set, lost, found again or removed
+   * (as facedetect's `updates`).
+   *
+   * Since: 0.2
+   */
+  g_object_class_install_property (gobject_class, PROP_MESSAGE_MODE,
+      g_param_spec_enum ("message-mode", "Message mode",
           "When to post lspftracker element messages",
-          GST_TYPE_LSPF_POST_MESSAGES, DEFAULT_POST_MESSAGES, PROP_FLAGS));
+          GST_TYPE_LSPF_TRACKER_MESSAGE_MODE, DEFAULT_MESSAGE_MODE,
+          PROP_FLAGS));
   /**
    * GstLspfTracker:box-color:
    *
@@ -505,7 +544,7 @@ gst_lspf_tracker_install_properties (GObjectClass * gobject_class)
   /* The tracker's parameters, from the core's table. */
   gst_lspf_params_install (gobject_class, PROP_LAST);
 
-  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_POST_MESSAGES, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_TRACKER_MESSAGE_MODE, 0);
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_DSP, 0);
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_TRACKER_ROI_META_INPUT, 0);
 }

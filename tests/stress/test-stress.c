@@ -836,7 +836,8 @@ property_thread (gpointer data)
             "scale-rate", (rnd (&seed) % 3) / 40.0, NULL);
         break;
       case 8:
-        g_object_set (e, "post-messages", (gint) (rnd (&seed) % 3),
+        g_object_set (e, "post-messages", (gboolean) (rnd (&seed) % 3 != 0),
+            "message-mode", (gint) (rnd (&seed) & 1),
             "local-search", (gboolean) (rnd (&seed) & 1), NULL);
         break;
       default:

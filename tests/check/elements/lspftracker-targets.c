@@ -677,7 +677,7 @@ GST_START_TEST (test_state_change_messages)
   Result r;
   gint n, x, y, count = 0;
 
-  g_object_set (h->element, "max-targets", 2, "post-messages",
+  g_object_set (h->element, "max-targets", 2, "message-mode",
       1 /* state-change */ , NULL);
   pos_a (0, &x, &y);
   add_target (h, x, y, SQ, SQ);
@@ -941,6 +941,38 @@ GST_START_TEST (test_roi_meta_hostile)
 
 GST_END_TEST;
 
+/* What the element refuses, it says on the bus: a setting over the bins'
+ * limit, a box outside the frame. */
+GST_START_TEST (test_refusals_warn)
+{
+  GstBus *bus;
+  GstHarness *h = harness_new (&bus);
+  GstMessage *msg;
+  GError *err = NULL;
+  gchar *dbg = NULL;
+  Result r;
+  gint hb;
+
+  g_object_set (h->element, "h-bins", 16, "s-bins", 16, NULL);
+  g_object_get (h->element, "s-bins", &hb, NULL);
+  fail_unless_equals_int (hb, 4);
+  msg = gst_bus_pop_filtered (bus, GST_MESSAGE_WARNING);
+  fail_unless (msg != NULL);
+  gst_message_parse_warning (msg, &err, &dbg);
+  fail_unless (strstr (err->message, "s-bins") != NULL, "%s", err->message);
+  fail_unless (strstr (dbg, "256") != NULL, "%s", dbg);
+  g_clear_error (&err);
+  g_free (dbg);
+  gst_message_unref (msg);
+
+  g_signal_emit_by_name (h->element, "set-target", W + 5, 0, 10, 10);
+  fail_if (frame_result (h, bus, make_frame (0), &r));
+  fail_unless_equals_int (count_warnings (bus), 1);
+  lspf_harness_free (h, bus);
+}
+
+GST_END_TEST;
+
 static Suite *
 lspftracker_targets_suite (void)
 {
@@ -963,6 +995,7 @@ lspftracker_targets_suite (void)
   tcase_add_test (tc, test_roi_meta_update);
   tcase_add_test (tc, test_roi_meta_type_filter);
   tcase_add_test (tc, test_roi_meta_hostile);
+  tcase_add_test (tc, test_refusals_warn);
   return s;
 }
 

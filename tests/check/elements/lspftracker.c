@@ -343,7 +343,7 @@ GST_START_TEST (test_properties)
     {"template-width", 30, 0}, {"template-height", 50, 0},
     {"num-particles", 100, 0}, {"num-particles", 100, 100001},
     {"distance", 2, 7}, {"resampling", 3, 9}, {"estimate", 1, 5},
-    {"post-messages", 2, 6}, {"dsp", 0, 99},
+    {"message-mode", 1, 6}, {"post-messages", 0, NAN}, {"dsp", 0, 99},
     {"local-search", 0, NAN}, {"draw-rect", 0, NAN},
     {"draw-particles", 1, NAN}, {"seed", 12345, NAN},
     {"spread", 3.5, -1}, {"velocity-gain", 0.5, 1.5},
@@ -360,6 +360,8 @@ GST_START_TEST (test_properties)
     {"distractors", 0, 9},
     {"box-color", 0xff0000ff, NAN}, {"lost-color", 0xffffff00, NAN},
     {"line-thickness", 3, 0}, {"line-thickness", 3, 101},
+    {"max-targets", 4, 0}, {"max-targets", 4, 65},
+    {"target-timeout", 10, -1}, {"roi-meta-input", 2, 5},
   };
   GstElement *e = gst_element_factory_make ("lspftracker", NULL);
   GObjectClass *klass = G_OBJECT_GET_CLASS (e);
@@ -662,8 +664,7 @@ GST_START_TEST (test_message_fields_and_meta)
 
   meta = gst_buffer_get_video_region_of_interest_meta (out);
   fail_unless (meta != NULL);
-  fail_unless_equals_string (g_quark_to_string (meta->roi_type),
-      "lspftracker");
+  fail_unless_equals_string (g_quark_to_string (meta->roi_type), "object");
   fail_unless_equals_int (meta->x, tx);
   fail_unless_equals_int (meta->y, ty);
   fail_unless_equals_int (meta->w, SQ);
@@ -695,7 +696,7 @@ GST_START_TEST (test_post_messages_modes)
   Result r;
   gint n, tx, ty, count = 0;
 
-  g_object_set (h->element, "post-messages", 1 /* state-change */ , NULL);
+  g_object_set (h->element, "message-mode", 1 /* state-change */ , NULL);
   target_pos (0, &tx, &ty);
   set_initial_box (h, tx, ty, SQ, SQ);
   for (n = 0; n < 6; n++)
@@ -711,7 +712,7 @@ GST_START_TEST (test_post_messages_modes)
   fail_unless_equals_string (r.state, "lost");
   fail_if (pop_result (bus, &r));
 
-  g_object_set (h->element, "post-messages", 2 /* never */ , NULL);
+  g_object_set (h->element, "post-messages", FALSE, NULL);
   set_initial_box (h, tx, ty, SQ, SQ);
   out = gst_harness_push_and_pull (h, make_frame (&info, n));
   fail_if (pop_result (bus, &r));
