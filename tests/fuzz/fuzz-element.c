@@ -4,8 +4,9 @@
  * of its formats, formats it does not take, sizes 1x1..1024x1024),
  * buffers of the right size, of wrong sizes and with padded strides,
  * serialized and flush events, navigation at any coordinate (NaN and
- * infinities included), property values in and out of range, the action
- * signals and state changes.
+ * infinities included, with and without Shift), property values in and
+ * out of range, the action signals (several targets: add, remove), ROI
+ * metas on the buffers (any box, up to 300 a buffer) and state changes.
  *
  * Checks: no crash, no GLib critical (out-of-range property values are
  * warnings, and are expected), and, whenever nothing is drawn, every
@@ -216,6 +217,27 @@ push_buffer (Fuzz * f, FuzzReader * r)
     buf = gst_buffer_new_allocate (NULL, size, NULL);
   }
   fill (buf, r);
+  if (kind & 8) {
+    /* a detector's boxes: anything a guint holds */
+    guint i, n = fuzz_u8 (r) + (kind & 0x10 ? fuzz_u8 (r) / 8 * 8 : 0);
+
+    for (i = 0; i < MIN (n, 300); i++) {
+      guint x = fuzz_u16 (r), y = fuzz_u16 (r), w = fuzz_u16 (r);
+      guint hh = fuzz_u16 (r);
+
+      if (kind & 0x20) {
+        x %= 256;
+        y %= 256;
+        w %= 128;
+        hh %= 128;
+      } else if (i & 1) {
+        x = fuzz_u32 (r);
+        w = fuzz_u32 (r);
+      }
+      gst_buffer_add_video_region_of_interest_meta (buf,
+          (i & 2) ? "face" : "car", x, y, w, hh);
+    }
+  }
   GST_BUFFER_PTS (buf) = f->n * 40 * GST_MSECOND;
   GST_BUFFER_DURATION (buf) = 40 * GST_MSECOND;
   f->n++;
@@ -274,7 +296,8 @@ set_property (Fuzz * f, FuzzReader * r)
     g_value_set_enum (&v, k < 240 ? e->values[k % e->n_values].value
         : (gint) fuzz_u32 (r));
   } else if (G_IS_PARAM_SPEC_STRING (p)) {
-    g_value_set_string (&v, (fuzz_u8 (r) & 1) ? "" : "0");
+    static const gchar *strings[] = { "", "0", "face", "car" };
+    g_value_set_string (&v, strings[fuzz_u8 (r) % 4]);
   } else {
     g_value_unset (&v);
     return;
@@ -291,17 +314,19 @@ navigate (Fuzz * f, FuzzReader * r)
   gint button = k % 6;
   gdouble x = fuzz_double (r, -100.0, 1100.0);
   gdouble y = fuzz_double (r, -100.0, 1100.0);
+  GstNavigationModifierType mods = (k & 0x40) ?
+      GST_NAVIGATION_MODIFIER_SHIFT_MASK : 0;
   GstEvent *e;
 
   switch ((k >> 3) % 3) {
     case 0:
-      e = gst_navigation_event_new_mouse_button_press (button, x, y, 0);
+      e = gst_navigation_event_new_mouse_button_press (button, x, y, mods);
       break;
     case 1:
-      e = gst_navigation_event_new_mouse_button_release (button, x, y, 0);
+      e = gst_navigation_event_new_mouse_button_release (button, x, y, mods);
       break;
     default:
-      e = gst_navigation_event_new_mouse_move (x, y, 0);
+      e = gst_navigation_event_new_mouse_move (x, y, mods);
       break;
   }
   gst_harness_push_upstream_event (f->h, e);
@@ -383,12 +408,25 @@ LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
         push_event (&f, &r);
         break;
       case 7:
-        if (op & 0x10) {
+        if ((op & 0x30) == 0x10) {
           g_signal_emit_by_name (f.h->element, "clear-target");
+        } else if ((op & 0x30) == 0x20) {
+          gboolean ok;
+          guint id = fuzz_u8 (&r);
+          g_signal_emit_by_name (f.h->element, "remove-target", id, &ok);
         } else {
           gint x = fuzz_int (&r, -100, 1100), y = fuzz_int (&r, -100, 1100);
           gint w = fuzz_int (&r, -2, 1100), h = fuzz_int (&r, -2, 1100);
-          g_signal_emit_by_name (f.h->element, "set-target", x, y, w, h);
+          gint id;
+
+          if (op & 0x30) {
+            g_signal_emit_by_name (f.h->element, "add-target", x, y, w, h,
+                &id);
+            if (id != -1 && id < 1)
+              abort ();
+          } else {
+            g_signal_emit_by_name (f.h->element, "set-target", x, y, w, h);
+          }
         }
         break;
       case 8:

@@ -917,6 +917,204 @@ GST_START_TEST (test_concurrency)
 
 GST_END_TEST;
 
+/* ---- several targets ---- */
+
+typedef struct
+{
+  GstHarness *h;
+  volatile gint stop;
+  gint frames;
+} TargetsShared;
+
+/* Frames with ROI metas on most of them: a few plausible boxes and some
+ * hostile ones (outside, empty, huge). */
+static gpointer
+targets_stream_thread (gpointer data)
+{
+  TargetsShared *s = data;
+  GstVideoInfo info;
+  guint32 seed = 20;
+  gint i, k;
+
+  lspf_harness_set_caps (s->h, "I420", 96, 72, &info);
+  for (i = 0; i < s->frames; i++) {
+    GstBuffer *buf;
+
+    if (i % 150 == 149)
+      lspf_harness_set_caps (s->h, formats[i / 150 % N_FORMATS], 96 - i / 150,
+          72 - i / 150, &info);
+    buf = make_frame (&info, &seed, i);
+    for (k = 0; i % 4 != 0 && k < (gint) (rnd (&seed) % 12); k++)
+      gst_buffer_add_video_region_of_interest_meta (buf,
+          (rnd (&seed) & 1) ? "face" : "car", rnd (&seed) % 120,
+          rnd (&seed) % 90, rnd (&seed) % 50, rnd (&seed) % 50);
+    if (i % 7 == 0)
+      gst_buffer_add_video_region_of_interest_meta (buf, "face", G_MAXUINT,
+          5, G_MAXUINT, G_MAXUINT);
+    push_pull (s->h, buf);
+  }
+  g_atomic_int_set (&s->stop, 1);
+  return NULL;
+}
+
+static gpointer
+targets_control_thread (gpointer data)
+{
+  TargetsShared *s = data;
+  guint32 seed = 21;
+  GObject *e = G_OBJECT (s->h->element);
+
+  while (!g_atomic_int_get (&s->stop)) {
+    gint id = -1;
+    gboolean ok;
+
+    switch (rnd (&seed) % 8) {
+      case 0:
+        g_object_set (e, "max-targets", 1 + (gint) (rnd (&seed) % 8), NULL);
+        break;
+      case 1:
+        g_object_set (e, "target-timeout", (gint) (rnd (&seed) % 5),
+            "roi-meta-input", (gint) (rnd (&seed) % 3), NULL);
+        break;
+      case 2:
+        gst_util_set_object_arg (e, "roi-meta-type",
+            (rnd (&seed) & 1) ? "face" : "");
+        break;
+      case 3:
+      case 4:
+        g_signal_emit_by_name (e, "add-target", (gint) (rnd (&seed) % 110) -
+            10, (gint) (rnd (&seed) % 80) - 10, (gint) (rnd (&seed) % 30) - 2,
+            (gint) (rnd (&seed) % 30) - 2, &id);
+        fail_unless (id == -1 || id >= 1);
+        break;
+      case 5:
+        g_signal_emit_by_name (e, "remove-target", rnd (&seed) % 40, &ok);
+        break;
+      case 6:
+        g_signal_emit_by_name (e, "clear-target");
+        break;
+      default:
+        g_signal_emit_by_name (e, "set-target", (gint) (rnd (&seed) % 100),
+            (gint) (rnd (&seed) % 80), 16, 16);
+        break;
+    }
+    g_usleep (150);
+  }
+  return NULL;
+}
+
+static gpointer
+targets_navigation_thread (gpointer data)
+{
+  TargetsShared *s = data;
+  guint32 seed = 22;
+
+  while (!g_atomic_int_get (&s->stop)) {
+    gdouble x = (gint) (rnd (&seed) % 120) - 10;
+    gdouble y = (gint) (rnd (&seed) % 90) - 10;
+    gint button = (rnd (&seed) & 1) ? 1 : 3;
+    GstNavigationModifierType mods = (rnd (&seed) % 3) ?
+        GST_NAVIGATION_MODIFIER_SHIFT_MASK : 0;
+
+    gst_harness_push_upstream_event (s->h,
+        gst_navigation_event_new_mouse_button_press (button, x, y, mods));
+    gst_harness_push_upstream_event (s->h,
+        gst_navigation_event_new_mouse_button_release (button, x + 1, y,
+            mods));
+    g_usleep (300);
+  }
+  return NULL;
+}
+
+/* Several targets: adds, removals, Shift + clicks and settings from three
+ * threads while a fourth streams frames with ROI metas (some hostile):
+ * boxes in the frame, no error, and under tools/sanitize.sh no race and
+ * no leak. */
+GST_START_TEST (test_concurrency_targets)
+{
+  TargetsShared s = { 0 };
+  GstBus *bus;
+  GThread *threads[3];
+  GstEvent *ev;
+  gint i;
+
+  s.h = lspf_harness_new ("I420", 96, 72, NULL, &bus);
+  s.frames = 600;
+  g_object_set (s.h->element, "max-targets", 4, "roi-meta-input", 2,
+      "num-particles", 60, "draw-particles", TRUE, NULL);
+  threads[0] = g_thread_new ("control", targets_control_thread, &s);
+  threads[1] = g_thread_new ("nav", targets_navigation_thread, &s);
+  threads[2] = g_thread_new ("stream", targets_stream_thread, &s);
+  for (i = 2; i >= 0; i--)
+    g_thread_join (threads[i]);
+  while ((ev = gst_harness_try_pull_upstream_event (s.h)))
+    gst_event_unref (ev);
+  drain (bus, G_MAXINT / 2, G_MAXINT / 2, NULL, NULL);
+  lspf_harness_free (s.h, bus);
+}
+
+GST_END_TEST;
+
+/* Thousands of boxes on every frame, most of them hostile, with 64
+ * targets allowed: the frames flow, the targets stay within the limit and
+ * every message's boxes lie in the frame. */
+GST_START_TEST (test_hostile_metas)
+{
+  GstVideoInfo info;
+  GstBus *bus;
+  GstHarness *h = lspf_harness_new ("NV12", 80, 60, &info, &bus);
+  guint32 seed = 23;
+  gint n, k, mode;
+
+  g_object_set (h->element, "max-targets", 64, "num-particles", 30,
+      "target-timeout", 2, NULL);
+  for (mode = 1; mode <= 2; mode++) {
+    g_object_set (h->element, "roi-meta-input", mode, NULL);
+    for (n = 0; n < 30; n++) {
+      GstBuffer *buf = make_frame (&info, &seed, n);
+      GstMessage *msg;
+
+      for (k = 0; k < 2000; k++) {
+        guint x = rnd (&seed), y = rnd (&seed);
+        guint w = rnd (&seed), hh = rnd (&seed);
+
+        /* a quarter plausible, the rest any guint */
+        if (k % 4 == 0) {
+          x %= 100;
+          y %= 80;
+          w %= 40;
+          hh %= 40;
+        }
+        gst_buffer_add_video_region_of_interest_meta (buf, "x", x, y, w, hh);
+      }
+      push_pull (h, buf);
+      while ((msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ELEMENT))) {
+        const GstStructure *s = gst_message_get_structure (msg);
+        const GValue *list = gst_structure_get_value (s, "targets");
+        guint i;
+
+        fail_unless (list != NULL);
+        fail_unless (gst_value_list_get_size (list) <= 64);
+        for (i = 0; i < gst_value_list_get_size (list); i++) {
+          const GstStructure *t =
+              gst_value_get_structure (gst_value_list_get_value (list, i));
+          gint x, y, w, hh;
+
+          fail_unless (gst_structure_get (t, "x", G_TYPE_INT, &x, "y",
+                  G_TYPE_INT, &y, "width", G_TYPE_INT, &w, "height",
+                  G_TYPE_INT, &hh, NULL));
+          fail_unless (x >= 0 && y >= 0 && x + w <= 80 && y + hh <= 60);
+        }
+        gst_message_unref (msg);
+      }
+    }
+  }
+  drain (bus, 80, 60, NULL, NULL);
+  lspf_harness_free (h, bus);
+}
+
+GST_END_TEST;
+
 typedef struct
 {
   const gchar *format;
@@ -992,6 +1190,7 @@ lspftracker_stress_suite (void)
   tcase_add_test (tc, test_hostile_properties);
   tcase_add_test (tc, test_hostile_boxes);
   tcase_add_test (tc, test_navigation_anywhere);
+  tcase_add_test (tc, test_hostile_metas);
   suite_add_tcase (s, tl);
   tcase_add_test (tl, test_state_storm);
   tcase_add_test (tl, test_caps_storm);
@@ -1003,6 +1202,7 @@ lspftracker_stress_suite (void)
   tcase_add_test (ti, test_draw_integrity);
   suite_add_tcase (s, tt);
   tcase_add_test (tt, test_concurrency);
+  tcase_add_test (tt, test_concurrency_targets);
   tcase_add_test (tt, test_parallel_instances);
   return s;
 }
