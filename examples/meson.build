@@ -3,3 +3,6 @@
 executable('track', 'track.c',
   dependencies : [gst_dep],
   install : false)
+executable('detect-track', 'detect-track.c',
+  dependencies : [gst_dep, gstvideo_dep],
+  install : false)

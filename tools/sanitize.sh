@@ -66,7 +66,7 @@ case "$mode" in
     export TSAN_OPTIONS="halt_on_error=1 detect_deadlocks=0 report_signal_unsafe=0 suppressions=$PWD/tests/stress/tsan.supp"
     export G_SLICE=always-malloc
     # gst-check forks each test: keep it in one process for TSan
-    GST_CHECKS=test_concurrency,test_parallel_instances CK_FORK=no \
+    GST_CHECKS=test_concurrency,test_concurrency_targets,test_parallel_instances CK_FORK=no \
       meson test -C "$B" --no-rebuild --print-errorlogs stress "$@"
     ;;
   leaks)
@@ -83,7 +83,7 @@ case "$mode" in
     GST_PLUGIN_PATH_1_0="$PWD/$B/gst:$logs/tracers" \
       GST_TRACERS=leaks GST_DEBUG=GST_TRACER:7 GST_DEBUG_NO_COLOR=1 \
       GST_DEBUG_FILE="$logs/%p.log" CK_FORK=no \
-      meson test -C "$B" --no-rebuild --print-errorlogs lspftracker stress \
+      meson test -C "$B" --no-rebuild --print-errorlogs lspftracker lspftracker-targets stress \
       "$@"
     n=$(cat "$logs"/*.log | grep -c 'object-alive, type-name=(string)[A-Za-z]' || true)
     t=$(cat "$logs"/*.log | grep -c 'GST_TRACER' || true)
@@ -95,7 +95,7 @@ case "$mode" in
       G_SLICE=always-malloc G_DEBUG=gc-friendly CK_FORK=no \
         meson test -C "$B" --no-rebuild --print-errorlogs \
         --wrapper "valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite --undef-value-errors=no --suppressions=$PWD/tests/stress/gst.supp -q" \
-        --timeout-multiplier 10 lspftracker stress
+        --timeout-multiplier 10 lspftracker lspftracker-targets stress
     fi
     ;;
   *)
