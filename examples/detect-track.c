@@ -92,6 +92,36 @@ add_face_metas (GstPad * pad, GstPadProbeInfo * info, gpointer user_data)
   return GST_PAD_PROBE_OK;
 }
 
+/* The message's `targets`: a GValueArray of `target` structures. */
+G_GNUC_BEGIN_IGNORE_DEPRECATIONS;
+/* g_value_array_get_type (): the G_TYPE_VALUE_ARRAY macro warns even
+ * here. */
+static gboolean
+targets_holds (const GValue * v)
+{
+  return v && G_VALUE_HOLDS (v, g_value_array_get_type ());
+}
+
+static guint
+targets_len (const GValue * v)
+{
+  GValueArray *a;
+
+  if (!targets_holds (v))
+    return 0;
+  a = g_value_get_boxed (v);
+  return a ? a->n_values : 0;
+}
+
+static const GstStructure *
+targets_nth (const GValue * v, guint i)
+{
+  GValueArray *a = g_value_get_boxed (v);
+
+  return gst_value_get_structure (&a->values[i]);
+}
+G_GNUC_END_IGNORE_DEPRECATIONS;
+
 static void
 print_targets (const GstStructure * s)
 {
@@ -101,9 +131,8 @@ print_targets (const GstStructure * s)
 
   gst_structure_get_uint64 (s, "timestamp", &ts);
   printf ("%9.3f", (gdouble) ts / GST_SECOND);
-  for (i = 0; list && i < gst_value_list_get_size (list); i++) {
-    const GstStructure *t =
-        gst_value_get_structure (gst_value_list_get_value (list, i));
+  for (i = 0; i < targets_len (list); i++) {
+    const GstStructure *t = targets_nth (list, i);
     guint id;
     gint x, y, w, h;
     gdouble c;

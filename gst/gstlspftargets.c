@@ -631,14 +631,18 @@ gst_lspf_targets_update (GstLspfTargets * t, const LspfFrame * view,
   return LSPF_OK;
 }
 
-/* Sets `targets` on @s: one `target` structure per target. */
+/* Sets `targets` on @s: one `target` structure per target, in a
+ * GValueArray as level's rms and peak, so that bindings without
+ * GStreamer's own overrides (PyGObject alone) read it as a list. */
 void
 gst_lspf_targets_set_message_list (const GstLspfTargets * t, GstStructure * s)
 {
   GValue list = G_VALUE_INIT, item = G_VALUE_INIT;
+  GValueArray *arr;
   guint i;
 
-  g_value_init (&list, GST_TYPE_LIST);
+  G_GNUC_BEGIN_IGNORE_DEPRECATIONS;
+  arr = g_value_array_new (t->list->len);
   for (i = 0; i < t->list->len; i++) {
     const GstLspfTarget *target = gst_lspf_targets_get (t, i);
 
@@ -654,8 +658,12 @@ gst_lspf_targets_set_message_list (const GstLspfTargets * t, GstStructure * s)
             "confidence", G_TYPE_DOUBLE, target->res.confidence,
             "state", G_TYPE_STRING, gst_lspf_state_name (target->res.state),
             NULL));
-    gst_value_list_append_and_take_value (&list, &item);
+    g_value_array_append (arr, &item);
+    g_value_unset (&item);
   }
+  g_value_init (&list, g_value_array_get_type ());
+  g_value_take_boxed (&list, arr);
+  G_GNUC_END_IGNORE_DEPRECATIONS;
   gst_structure_take_value (s, "targets", &list);
 }
 

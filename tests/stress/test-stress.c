@@ -919,6 +919,37 @@ GST_END_TEST;
 
 /* ---- several targets ---- */
 
+/* The message's `targets`: a GValueArray of `target` structures. */
+G_GNUC_BEGIN_IGNORE_DEPRECATIONS;
+/* g_value_array_get_type (): the G_TYPE_VALUE_ARRAY macro warns even
+ * here. */
+static gboolean
+targets_holds (const GValue * v)
+{
+  return v && G_VALUE_HOLDS (v, g_value_array_get_type ());
+}
+
+static guint
+targets_len (const GValue * v)
+{
+  GValueArray *a;
+
+  if (!targets_holds (v))
+    return 0;
+  a = g_value_get_boxed (v);
+  return a ? a->n_values : 0;
+}
+
+static const GstStructure *
+targets_nth (const GValue * v, guint i)
+{
+  GValueArray *a = g_value_get_boxed (v);
+
+  return gst_value_get_structure (&a->values[i]);
+}
+G_GNUC_END_IGNORE_DEPRECATIONS;
+
+
 typedef struct
 {
   GstHarness *h;
@@ -1094,10 +1125,10 @@ GST_START_TEST (test_hostile_metas)
         guint i;
 
         fail_unless (list != NULL);
-        fail_unless (gst_value_list_get_size (list) <= 64);
-        for (i = 0; i < gst_value_list_get_size (list); i++) {
-          const GstStructure *t =
-              gst_value_get_structure (gst_value_list_get_value (list, i));
+        fail_unless (targets_holds (list));
+        fail_unless (targets_len (list) <= 64);
+        for (i = 0; i < targets_len (list); i++) {
+          const GstStructure *t = targets_nth (list, i);
           gint x, y, w, hh;
 
           fail_unless (gst_structure_get (t, "x", G_TYPE_INT, &x, "y",

@@ -98,6 +98,36 @@ typedef struct
   Target t[MAX_T];
 } Result;
 
+/* The message's `targets`: a GValueArray of `target` structures. */
+G_GNUC_BEGIN_IGNORE_DEPRECATIONS;
+/* g_value_array_get_type (): the G_TYPE_VALUE_ARRAY macro warns even
+ * here. */
+static gboolean
+targets_holds (const GValue * v)
+{
+  return v && G_VALUE_HOLDS (v, g_value_array_get_type ());
+}
+
+static guint
+targets_len (const GValue * v)
+{
+  GValueArray *a;
+
+  if (!targets_holds (v))
+    return 0;
+  a = g_value_get_boxed (v);
+  return a ? a->n_values : 0;
+}
+
+static const GstStructure *
+targets_nth (const GValue * v, guint i)
+{
+  GValueArray *a = g_value_get_boxed (v);
+
+  return gst_value_get_structure (&a->values[i]);
+}
+G_GNUC_END_IGNORE_DEPRECATIONS;
+
 static void
 read_target (const GstStructure * s, Target * t)
 {
@@ -141,12 +171,11 @@ pop_result (GstBus * bus, Result * r)
   g_strlcpy (r->state, gst_structure_get_string (s, "state"),
       sizeof (r->state));
   list = gst_structure_get_value (s, "targets");
-  fail_unless (list != NULL && GST_VALUE_HOLDS_LIST (list));
-  r->n = gst_value_list_get_size (list);
+  fail_unless (targets_holds (list));
+  r->n = targets_len (list);
   fail_unless (r->n >= 1 && r->n <= MAX_T);
   for (i = 0; i < r->n; i++)
-    read_target (gst_value_get_structure (gst_value_list_get_value (list, i)),
-        &r->t[i]);
+    read_target (targets_nth (list, i), &r->t[i]);
   /* The first target's fields are today's fields. */
   fail_unless_equals_int (r->t[0].x, r->x);
   fail_unless_equals_int (r->t[0].y, r->y);
