@@ -6,34 +6,44 @@
  * SECTION:element-lspftracker
  * @title: lspftracker
  *
- * Tracks one target through a video stream with the local-search particle
- * filter (LSPF): particles spread around the last estimate are weighed by
- * how well their HSV colour histogram matches the target's, the best one
- * is refined by hill climbing, and the particles are resampled.
+ * Tracks one target, or up to #GstLspfTracker:max-targets of them, through
+ * a video stream with the local-search particle filter (LSPF): particles
+ * spread around the last estimate are weighed by how well their HSV
+ * colour histogram matches the target's, the best one is refined by hill
+ * climbing, and the particles are resampled.  Each target has its own
+ * particles, model, state and id (from 1, never reused in a stream).
  *
  * The target is chosen by the object-initial-x, -y, -width and -height
- * properties (at any time: setting them while playing re-targets), by the
- * #GstLspfTracker::set-target action signal, or with the mouse in a video
- * sink window: a left click selects a box of template-width x
- * template-height pixels centred on the point, a left press, drag and
- * release selects the dragged rectangle, a right click stops tracking.
- * Navigation events are always passed on upstream.
+ * properties (at any time: setting them while playing re-targets the
+ * first target), by the #GstLspfTracker::set-target action signal, or with
+ * the mouse in a video sink window: a left click selects a box of
+ * template-width x template-height pixels centred on the point, a left
+ * press, drag and release selects the dragged rectangle, a right click
+ * stops tracking.  With Shift held a click or drag adds a target
+ * (#GstLspfTracker::add-target does so from code) and a right click
+ * removes the target under it (#GstLspfTracker::remove-target).  With
+ * #GstLspfTracker:roi-meta-input, the #GstVideoRegionOfInterestMeta of an
+ * upstream detector start and correct targets.  Navigation events are
+ * always passed on upstream.
  *
- * For every frame while a target is set the element attaches a
- * #GstVideoRegionOfInterestMeta of type "lspftracker" (with a "lspftracker"
- * parameter structure holding `confidence` and `state`) and, as
+ * For every frame while a target is set the element attaches one
+ * #GstVideoRegionOfInterestMeta per target, its id the target's, of type
+ * "object" or the upstream meta's (with a "lspftracker" parameter
+ * structure holding `id`, `confidence` and `state`) and, as
  * #GstLspfTracker:post-messages and #GstLspfTracker:message-mode choose,
- * posts an element message named
- * `lspftracker`:
+ * posts an element message named `lspftracker` with the first target's
+ * box:
  *
  * - `timestamp`, `stream-time`, `running-time`, `duration` (#guint64):
  *   the frame's times, as facedetect posts them
  * - `x`, `y`, `width`, `height` (#gint): the box, in frame pixels
  * - `confidence` (#gdouble, 0..1)
  * - `state` (#gchararray): "tracking" or "lost"
+ * - `targets` (#GValueArray of #GstStructure `target` with `id`, `x`, `y`,
+ *   `width`, `height`, `confidence` and `state`): every target
  *
- * With draw-rect the box is drawn into the frame (dashed in lost-color
- * when the target is lost).  When nothing is drawn the element runs in
+ * With draw-rect the boxes are drawn into the frame (dashed in lost-color
+ * when the target is lost; with several targets, each with its id).  When nothing is drawn the element runs in
  * passthrough and only reads the frame.
  *
  * ## Example launch lines
@@ -53,6 +63,11 @@
  *     lspftracker draw-rect=false object-initial-x=160 object-initial-y=90 \
  *     object-initial-width=50 object-initial-height=60 ! fakesink
  * ]| Headless: prints one `lspftracker` message per frame.
+ * |[
+ * gst-launch-1.0 v4l2src ! lspftracker max-targets=4 ! videoconvert ! \
+ *     autovideosink
+ * ]| Several targets: click the first, Shift + click the others, Shift +
+ * right click one to drop it.  Each box carries its id.
  *
  * Since: 0.1
  */
