@@ -6,12 +6,14 @@ through `appsrc ! lspftracker max-targets=K ! fakesink` with K targets
 (K = 1, 2, 4, 8, 16) added by `add-target` before the first frame, timing
 the element alone between buffer probes on its pads (as tools/benchmark.py
 does).  Target 1 is david's first box; the others are boxes of the same
-size on a grid over the frame.  Each K runs --repeats times, interleaved,
+size on a grid over the frame, or with --same all on david's box (the same
+work K times: what the count alone costs).  Each K runs --repeats times, interleaved,
 and the median of each run's median is printed, with the states the
 targets ended in.  Prints a markdown table; writes nothing.
 
 Usage: GST_PLUGIN_PATH=build/gst /usr/bin/python3 tools/benchmark-targets.py
        [--frames N] [--repeats R] [--dsp auto|none|simd] [--targets 1,2,4]
+       [--same]
 """
 import argparse
 import os
@@ -50,7 +52,7 @@ def boxes(k, first, w, h):
     return out[:k]
 
 
-def run(frames, w, h, k, first, dsp):
+def run(frames, w, h, k, first, dsp, same):
     p = Gst.parse_launch(
         f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
         f"width={w},height={h},framerate=30/1 ! lspftracker name=t "
@@ -73,7 +75,7 @@ def run(frames, w, h, k, first, dsp):
     t.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
     t.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
     p.set_state(Gst.State.PAUSED)
-    for b in boxes(k, first, w, h):
+    for b in [first] * k if same else boxes(k, first, w, h):
         if t.emit("add-target", *b) < 1:
             raise SystemExit(f"add-target {b} refused")
     p.set_state(Gst.State.PLAYING)
@@ -111,6 +113,7 @@ def main():
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--dsp", default="auto")
     ap.add_argument("--targets", default="1,2,4,8,16")
+    ap.add_argument("--same", action="store_true")
     a = ap.parse_args()
 
     Gst.init(None)
@@ -126,13 +129,13 @@ def main():
     info = {}
     for _ in range(a.repeats):
         for k in ks:
-            med, in_use, states = run(frames, w, h, k, first, a.dsp)
+            med, in_use, states = run(frames, w, h, k, first, a.dsp, a.same)
             meds[k].append(med)
             info[k] = (in_use, states)
     base = statistics.median(meds[ks[0]])
     print(f"david {w}x{h}, {len(frames)} frames, box {first[2]}x{first[3]},"
           f" dsp={a.dsp} ({info[ks[0]][0]}), median of {a.repeats} runs'"
-          " medians")
+          f" medians, {'all on that box' if a.same else 'a grid of boxes'}")
     print()
     print("| targets | ms per frame | per target | vs 1 target |"
           " targets at the end |")

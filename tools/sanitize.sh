@@ -35,8 +35,13 @@ case "$mode" in
     need_clang
     B=${SAN_BUILD:-build-asan}
     if [ ! -f "$B/build.ninja" ]; then
+      # -fno-sanitize=function in C++: clang 14 makes the simd kernels call
+      # __ubsan_handle_function_type_mismatch_v1, which only the C++ UBSan
+      # runtime has; the C test programs link the C one, and could not
+      # load the plugin.
       CC=clang CXX=clang++ meson setup "$B" -Dgst=enabled \
-        -Db_sanitize=address,undefined -Db_lundef=false >/dev/null
+        -Db_sanitize=address,undefined -Db_lundef=false \
+        -Dcpp_args=-fno-sanitize=function >/dev/null
     fi
     ninja -C "$B"
     # accuracy measures the tracker, not memory safety: too slow here
