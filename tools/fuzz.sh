@@ -26,10 +26,14 @@ if ! command -v clang >/dev/null || \
     --no-install-recommends clang libclang-rt-14-dev >/dev/null
 fi
 
+# -fno-sanitize=function in C++, as tools/sanitize.sh says why: without it
+# the C test programs that check.sh runs on this build cannot load the
+# plugin.
 if [ ! -f "$B/build.ninja" ]; then
   CC=clang CXX=clang++ meson setup "$B" -Dgst=enabled \
     -Db_sanitize=address,undefined -Db_lundef=false \
-    -Dc_args=-fsanitize=fuzzer-no-link -Dcpp_args=-fsanitize=fuzzer-no-link \
+    -Dc_args=-fsanitize=fuzzer-no-link \
+    "-Dcpp_args=-fsanitize=fuzzer-no-link -fno-sanitize=function" \
     >/dev/null
 fi
 ninja -C "$B" $(printf 'tests/fuzz/%s ' "${targets[@]}")
