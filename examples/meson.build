@@ -3,3 +3,6 @@
 track_exe = executable('track', 'track.c',
   dependencies : [gst_dep],
   install : false)
+executable('detect-track', 'detect-track.c',
+  dependencies : [gst_dep, gstvideo_dep],
+  install : false)

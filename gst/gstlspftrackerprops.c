@@ -32,28 +32,33 @@ enum
   PROP_DRAW_RECT,
   PROP_DRAW_PARTICLES,
   PROP_POST_MESSAGES,
+  PROP_MESSAGE_MODE,
   PROP_BOX_COLOR,
   PROP_LOST_COLOR,
   PROP_LINE_THICKNESS,
+  PROP_MAX_TARGETS,
+  PROP_TARGET_TIMEOUT,
+  PROP_ROI_META_INPUT,
+  PROP_ROI_META_TYPE,
   PROP_LAST
 };
 
-#define GST_TYPE_LSPF_POST_MESSAGES (gst_lspf_post_messages_get_type ())
+#define GST_TYPE_LSPF_TRACKER_MESSAGE_MODE \
+  (gst_lspf_tracker_message_mode_get_type ())
 static GType
-gst_lspf_post_messages_get_type (void)
+gst_lspf_tracker_message_mode_get_type (void)
 {
   static GType type = 0;
   static const GEnumValue values[] = {
-    {GST_LSPF_POST_MESSAGES_EVERY_FRAME, "Every frame with a target",
+    {GST_LSPF_TRACKER_MESSAGE_MODE_EVERY_FRAME, "Every frame with a target",
         "every-frame"},
-    {GST_LSPF_POST_MESSAGES_STATE_CHANGE,
-        "When a target is set, lost or found again", "state-change"},
-    {GST_LSPF_POST_MESSAGES_NEVER, "Never", "never"},
+    {GST_LSPF_TRACKER_MESSAGE_MODE_STATE_CHANGE,
+        "When a target is set, lost, found again or removed", "state-change"},
     {0, NULL, NULL},
   };
 
   if (g_once_init_enter (&type)) {
-    GType t = g_enum_register_static ("GstLspfPostMessages", values);
+    GType t = g_enum_register_static ("GstLspfTrackerMessageMode", values);
     g_once_init_leave (&type, t);
   }
   return type;
@@ -62,19 +67,25 @@ gst_lspf_post_messages_get_type (void)
 /* ---- properties ---- */
 
 /* Call with the object lock held.  Takes @cfg when the core accepts it;
- * else warns and keeps the previous value. */
-static void
-try_config (GstLspfTracker * self, const LspfConfig * cfg, GParamSpec * pspec)
+ * else keeps the previous value and returns why (to free), for a warning
+ * posted once the lock is released. */
+static gchar *
+try_config (GstLspfTracker * self, const LspfConfig * cfg)
 {
+  const LspfBinning *b = &cfg->binning;
   const char *why = NULL;
 
   if (lspf_config_validate (cfg, &why) != LSPF_OK) {
-    GST_WARNING_OBJECT (self, "%s: invalid setting (%s), keeping the "
-        "previous value", pspec->name, why ? why : "out of range");
-    return;
+    /* The usual one, in numbers: a bin index must fit a byte. */
+    if (lspf_binning_n_bins (b) == 0 && b->h_bins * b->s_bins + b->v_bins >
+        LSPF_MAX_BINS)
+      return g_strdup_printf ("h-bins * s-bins + v-bins = %d * %d + %d "
+          "exceeds %d", b->h_bins, b->s_bins, b->v_bins, LSPF_MAX_BINS);
+    return g_strdup (why ? why : "out of range");
   }
   self->settings.config = *cfg;
   self->config_changed = TRUE;
+  return NULL;
 }
 
 void
@@ -83,6 +94,7 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
 {
   GstLspfTracker *self = GST_LSPF_TRACKER (object);
   GstLspfSettings *s = &self->settings;
+  gchar *refused = NULL;
 
   GST_OBJECT_LOCK (self);
   switch (prop_id) {
@@ -117,7 +129,10 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
       s->draw_particles = g_value_get_boolean (value);
       break;
     case PROP_POST_MESSAGES:
-      s->post_messages = g_value_get_enum (value);
+      s->post_messages = g_value_get_boolean (value);
+      break;
+    case PROP_MESSAGE_MODE:
+      s->message_mode = g_value_get_enum (value);
       break;
     case PROP_BOX_COLOR:
       s->box_color = g_value_get_uint (value);
@@ -128,24 +143,48 @@ gst_lspf_tracker_set_property (GObject * object, guint prop_id,
     case PROP_LINE_THICKNESS:
       s->line_thickness = g_value_get_int (value);
       break;
+    case PROP_MAX_TARGETS:
+      s->max_targets = g_value_get_int (value);
+      break;
+    case PROP_TARGET_TIMEOUT:
+      s->target_timeout = g_value_get_int (value);
+      break;
+    case PROP_ROI_META_INPUT:
+      s->roi_meta_input = g_value_get_enum (value);
+      break;
+    case PROP_ROI_META_TYPE:
+      g_free (self->roi_meta_type);
+      self->roi_meta_type = g_value_dup_string (value);
+      s->roi_meta_type = self->roi_meta_type && *self->roi_meta_type ?
+          g_quark_from_string (self->roi_meta_type) : 0;
+      break;
     default:{
       LspfConfig cfg = s->config;
 
       if (prop_id >= PROP_LAST
           && gst_lspf_params_set (&cfg, prop_id - PROP_LAST, value))
-        try_config (self, &cfg, pspec);
+        refused = try_config (self, &cfg);
       else
         G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
       break;
     }
   }
 
-  /* A complete box (re)targets from the next frame. */
+  /* A complete box (re)targets the first target from the next frame. */
   if (prop_id >= PROP_OBJECT_INITIAL_X && prop_id <= PROP_OBJECT_INITIAL_HEIGHT
       && self->initial.width > 0 && self->initial.height > 0)
-    gst_lspf_tracker_queue_command (self, GST_LSPF_COMMAND_SET, &self->initial);
+    gst_lspf_tracker_queue_command (self, GST_LSPF_TARGET_COMMAND_FIRST,
+        &self->initial, 0);
 
   GST_OBJECT_UNLOCK (self);
+
+  /* Posting takes the object lock: after releasing it. */
+  if (refused)
+    GST_ELEMENT_WARNING (self, LIBRARY, SETTINGS,
+        ("The setting of %s is refused: %s", pspec->name, refused),
+        ("%s: invalid setting (%s), keeping the previous value",
+            pspec->name, refused));
+  g_free (refused);
 }
 
 void
@@ -188,7 +227,10 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
       g_value_set_boolean (value, s->draw_particles);
       break;
     case PROP_POST_MESSAGES:
-      g_value_set_enum (value, s->post_messages);
+      g_value_set_boolean (value, s->post_messages);
+      break;
+    case PROP_MESSAGE_MODE:
+      g_value_set_enum (value, s->message_mode);
       break;
     case PROP_BOX_COLOR:
       g_value_set_uint (value, s->box_color);
@@ -198,6 +240,19 @@ gst_lspf_tracker_get_property (GObject * object, guint prop_id,
       break;
     case PROP_LINE_THICKNESS:
       g_value_set_int (value, s->line_thickness);
+      break;
+    case PROP_MAX_TARGETS:
+      g_value_set_int (value, s->max_targets);
+      break;
+    case PROP_TARGET_TIMEOUT:
+      g_value_set_int (value, s->target_timeout);
+      break;
+    case PROP_ROI_META_INPUT:
+      g_value_set_enum (value, s->roi_meta_input);
+      break;
+    case PROP_ROI_META_TYPE:
+      g_value_set_string (value, self->roi_meta_type ? self->roi_meta_type :
+          "");
       break;
     default:
       if (prop_id < PROP_LAST
@@ -228,7 +283,9 @@ install_target_properties (GObjectClass * gobject_class)
    * Left edge of the box to track, in frame pixels.  The box is tracked
    * from the next frame once object-initial-width and
    * object-initial-height are both greater than 0; setting any of the four
-   * while playing re-targets, and every start tracks it anew.
+   * while playing re-targets, and every start tracks it anew.  With
+   * several targets it sets the first target (re-targeting it keeps its
+   * id) and leaves the others.
    *
    * Since: 0.1
    */
@@ -349,14 +406,31 @@ install_output_properties (GObjectClass * gobject_class)
   /**
    * GstLspfTracker:post-messages:
    *
-   * When to post the `lspftracker` element message.
+   * Post the `lspftracker` element message, when
+   * #GstLspfTracker:message-mode says.  Before 0.2 this property was an
+   * enum of three modes: `never` is now `false`, `state-change` is
+   * #GstLspfTracker:message-mode=state-change, `every-frame` the default.
    *
    * Since: 0.1
    */
   g_object_class_install_property (gobject_class, PROP_POST_MESSAGES,
-      g_param_spec_enum ("post-messages", "Post messages",
+      g_param_spec_boolean ("post-messages", "Post messages",
+          "Post lspftracker element messages", DEFAULT_POST_MESSAGES,
+          PROP_FLAGS));
+  /**
+   * GstLspfTracker:message-mode:
+   *
+   * When to post the `lspftracker` element message: on every frame with a
+   * target, or only when a target is set, lost, found again or removed
+   * (as facedetect's `updates`).
+   *
+   * Since: 0.2
+   */
+  g_object_class_install_property (gobject_class, PROP_MESSAGE_MODE,
+      g_param_spec_enum ("message-mode", "Message mode",
           "When to post lspftracker element messages",
-          GST_TYPE_LSPF_POST_MESSAGES, DEFAULT_POST_MESSAGES, PROP_FLAGS));
+          GST_TYPE_LSPF_TRACKER_MESSAGE_MODE, DEFAULT_MESSAGE_MODE,
+          PROP_FLAGS));
   /**
    * GstLspfTracker:box-color:
    *
@@ -399,15 +473,78 @@ install_output_properties (GObjectClass * gobject_class)
  *
  * Installs the element's own properties, then the tracker's parameters.
  */
+/* Several targets, and targets from upstream ROI metas. */
+static void
+install_targets_properties (GObjectClass * gobject_class)
+{
+  /**
+   * GstLspfTracker:max-targets:
+   *
+   * How many targets are tracked at once, each with its own particles,
+   * model, state and id.  With 1 the element tracks one target as it
+   * always did.  Lowering it while playing drops the latest targets at
+   * the next frame.
+   *
+   * Since: 0.2
+   */
+  install_int (gobject_class, PROP_MAX_TARGETS, "max-targets",
+      "Max targets", "How many targets are tracked at once", 1,
+      GST_LSPF_TARGETS_MAX, DEFAULT_MAX_TARGETS);
+  /**
+   * GstLspfTracker:target-timeout:
+   *
+   * Frames a target may stay lost: a target reported lost for this many
+   * frames in a row is dropped at the next (its id is not used again).
+   * 0 keeps lost targets for ever, searched for in every frame.
+   *
+   * Since: 0.2
+   */
+  install_int (gobject_class, PROP_TARGET_TIMEOUT, "target-timeout",
+      "Target timeout", "Frames lost after which a target is dropped "
+      "(0: never)", 0, G_MAXINT, DEFAULT_TARGET_TIMEOUT);
+  /**
+   * GstLspfTracker:roi-meta-input:
+   *
+   * What to do with the #GstVideoRegionOfInterestMeta of incoming buffers
+   * (a detector's boxes), compared with the frame's tracked boxes: ignore
+   * them; start a target from each box that overlaps no tracked target
+   * (IoU below 0.3) while fewer than #GstLspfTracker:max-targets are
+   * tracked; or also re-initialise the target a box overlaps most (its
+   * box and model, keeping its id; a lost target, matched where it was
+   * last tracked, is found again).  A target takes the roi_type of the
+   * meta it came from.
+   *
+   * Since: 0.2
+   */
+  g_object_class_install_property (gobject_class, PROP_ROI_META_INPUT,
+      g_param_spec_enum ("roi-meta-input", "ROI meta input",
+          "What incoming ROI metas do", GST_TYPE_LSPF_TRACKER_ROI_META_INPUT,
+          DEFAULT_ROI_META_INPUT, PROP_FLAGS));
+  /**
+   * GstLspfTracker:roi-meta-type:
+   *
+   * Only incoming ROI metas of this roi_type (e.g. "face") are read;
+   * empty reads every one.
+   *
+   * Since: 0.2
+   */
+  g_object_class_install_property (gobject_class, PROP_ROI_META_TYPE,
+      g_param_spec_string ("roi-meta-type", "ROI meta type",
+          "roi_type of the incoming ROI metas to read (empty: any)", "",
+          PROP_FLAGS));
+}
+
 void
 gst_lspf_tracker_install_properties (GObjectClass * gobject_class)
 {
   install_target_properties (gobject_class);
   install_dsp_properties (gobject_class);
   install_output_properties (gobject_class);
+  install_targets_properties (gobject_class);
   /* The tracker's parameters, from the core's table. */
   gst_lspf_params_install (gobject_class, PROP_LAST);
 
-  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_POST_MESSAGES, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_TRACKER_MESSAGE_MODE, 0);
   gst_type_mark_as_plugin_api (GST_TYPE_LSPF_DSP, 0);
+  gst_type_mark_as_plugin_api (GST_TYPE_LSPF_TRACKER_ROI_META_INPUT, 0);
 }

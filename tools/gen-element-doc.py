@@ -245,7 +245,8 @@ def generate(Gst, GObject, extra):
     w("")
     meta = extra["meta"]
     w("## Buffer meta\n")
-    w(f"`{meta['api']}` with roi type `{meta['roi_type']}`.  "
+    w(f"`{meta['api']}` with roi type `{meta['roi_type']}` (or that of "
+      "the upstream meta a target came from).  "
       f"{meta['when']}\n")
     for par in meta["params"]:
         w(f"Parameter structure `{par['name']}`:\n")

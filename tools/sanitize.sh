@@ -35,8 +35,13 @@ case "$mode" in
     need_clang
     B=${SAN_BUILD:-build-asan}
     if [ ! -f "$B/build.ninja" ]; then
+      # -fno-sanitize=function in C++: clang 14 makes the simd kernels call
+      # __ubsan_handle_function_type_mismatch_v1, which only the C++ UBSan
+      # runtime has; the C test programs link the C one, and could not
+      # load the plugin.
       CC=clang CXX=clang++ meson setup "$B" -Dgst=enabled \
-        -Db_sanitize=address,undefined -Db_lundef=false >/dev/null
+        -Db_sanitize=address,undefined -Db_lundef=false \
+        -Dcpp_args=-fno-sanitize=function >/dev/null
     fi
     ninja -C "$B"
     # accuracy measures the tracker, not memory safety: too slow here
@@ -66,7 +71,7 @@ case "$mode" in
     export TSAN_OPTIONS="halt_on_error=1 detect_deadlocks=0 report_signal_unsafe=0 suppressions=$PWD/tests/stress/tsan.supp"
     export G_SLICE=always-malloc
     # gst-check forks each test: keep it in one process for TSan
-    GST_CHECKS=test_concurrency,test_parallel_instances CK_FORK=no \
+    GST_CHECKS=test_concurrency,test_concurrency_targets,test_parallel_instances CK_FORK=no \
       meson test -C "$B" --no-rebuild --print-errorlogs stress "$@"
     ;;
   leaks)
@@ -83,7 +88,7 @@ case "$mode" in
     GST_PLUGIN_PATH_1_0="$PWD/$B/gst:$logs/tracers" \
       GST_TRACERS=leaks GST_DEBUG=GST_TRACER:7 GST_DEBUG_NO_COLOR=1 \
       GST_DEBUG_FILE="$logs/%p.log" CK_FORK=no \
-      meson test -C "$B" --no-rebuild --print-errorlogs lspftracker stress \
+      meson test -C "$B" --no-rebuild --print-errorlogs lspftracker lspftracker-targets stress \
       "$@"
     n=$(cat "$logs"/*.log | grep -c 'object-alive, type-name=(string)[A-Za-z]' || true)
     t=$(cat "$logs"/*.log | grep -c 'GST_TRACER' || true)
@@ -95,7 +100,7 @@ case "$mode" in
       G_SLICE=always-malloc G_DEBUG=gc-friendly CK_FORK=no \
         meson test -C "$B" --no-rebuild --print-errorlogs \
         --wrapper "valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite --undef-value-errors=no --suppressions=$PWD/tests/stress/gst.supp -q" \
-        --timeout-multiplier 10 lspftracker stress
+        --timeout-multiplier 10 lspftracker lspftracker-targets stress
     fi
     ;;
   *)
