@@ -182,6 +182,23 @@ flush16 (uint32_t * acc32, uint16_t * acc16, int cstride)
   std::memset (acc16, 0, cstride * sizeof (uint16_t));
 }
 
+/* hist[0 .. n_bins) = acc16's counts, widened. */
+inline void
+widen16 (uint32_t * hist, const uint16_t * acc16, int n_bins)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 8 <= n_bins; i += 8) {
+    cv::v_uint32x4 a, b;
+    cv::v_expand (cv::v_load (acc16 + i), a, b);
+    cv::v_store (hist + i, a);
+    cv::v_store (hist + i + 4, b);
+  }
+#endif
+  for (; i < n_bins; i++)
+    hist[i] = acc16[i];
+}
+
 /* The map was written by this table's last bin_map and is read with the
  * same geometry: then histograms counted on it since stay valid (the
  * tracker never writes its map but through bin_map). */
@@ -444,16 +461,14 @@ strip_histogram (Strips & s, uint16_t * acc16, uint32_t * acc32,
       sub_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
       add_col (acc16, s.cols + (size_t) (x + w - span0) * cstride, cstride);
     }
-    for (int i = 0; i < n_bins; i++)
-      hist[i] = acc16[i];
+    widen16 (hist, acc16, n_bins);
     return &b;
   }
   if (area < 65536) {
     std::memset (acc16, 0, cstride * sizeof (uint16_t));
     for (int x = b.x0; x < b.x1; x++)
       add_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
-    for (int i = 0; i < n_bins; i++)
-      hist[i] = acc16[i];
+    widen16 (hist, acc16, n_bins);
     return &b;
   }
   /* 16-bit partial sums of as many columns as cannot overflow */
@@ -490,10 +505,9 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
   if (known)
     reset_seen (st, n_bins, n + 1);
 
-  std::memset (hists, 0, (size_t) n * n_bins * sizeof (uint32_t));
-  std::memset (totals, 0, (size_t) n * sizeof (uint32_t));
-
   if (n <= SMALL_BATCH) {
+    std::memset (hists, 0, (size_t) n * n_bins * sizeof (uint32_t));
+    std::memset (totals, 0, (size_t) n * sizeof (uint32_t));
     count_batch_direct (st, map, stride, region, boxes, n, n_bins, hists,
         totals, known);
     return;
@@ -501,6 +515,21 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
 
   int span0, span1;
   int m = sort_boxes (st, region, boxes, n, &span0, &span1);
+  /* every box left out of the sorted ones (empty, or outside the region)
+   * gets zero counts; the others are written in full below */
+  if (m < n) {
+    std::vector<uint8_t> &kept = st->kept;
+    grow (kept, (size_t) n);
+    std::memset (kept.data (), 0, (size_t) n);
+    for (int k = 0; k < m; k++)
+      kept[st->boxes[k].idx] = 1;
+    for (int k = 0; k < n; k++)
+      if (!kept[k]) {
+        std::memset (hists + (size_t) k * n_bins, 0,
+            n_bins * sizeof (uint32_t));
+        totals[k] = 0;
+      }
+  }
   if (m == 0)
     return;
 
@@ -508,9 +537,10 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
    * for map values >= n_bins (a caller bug, but no overrun) */
   int cstride = (n_bins + 7) & ~7;
   int span = span1 - span0;
+  /* no clearing here: the first window move finds its rows disjoint
+   * from the empty window [0, 0) and clears the strips it uses; the
+   * padding is only ever written by invalid map values */
   grow (st->cols, (size_t) span * cstride + 256);
-  std::memset (st->cols.data (), 0,
-      ((size_t) span * cstride + 256) * sizeof (uint16_t));
   grow (st->acc16, (size_t) cstride);
   grow (st->acc32, (size_t) cstride);
   Strips s = { st->cols.data (), cstride, span0, span1, 0, 0, map, stride };

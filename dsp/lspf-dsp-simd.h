@@ -55,6 +55,7 @@ struct Simd
   std::vector<uint16_t> cols;   /* per map column: cstride counts */
   std::vector<uint16_t> acc16;
   std::vector<uint32_t> acc32, tmp32;
+  std::vector<uint8_t> kept;    /* per box of a batch: sorted (counted) */
 
   /* histograms counted on the current map, for single-box requests */
   std::vector<LspfRect> seen_boxes;   /* clipped, map coordinates */
