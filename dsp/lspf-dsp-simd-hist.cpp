@@ -158,10 +158,109 @@ add_col (uint16_t * acc, const uint16_t * col, int cstride)
   acc_col<1> (acc, col, cstride);
 }
 
-inline void
-sub_col (uint16_t * acc, const uint16_t * col, int cstride)
+/* The strip sums with the accumulator in registers, V vectors (8 bins
+ * each) at a time: one load and one add a vector and column instead of
+ * the accumulator's load and store too.  Modulo 2^16 like add_col, so
+ * the same counts in any order. */
+#if CV_SIMD128
+template<int V> inline void
+sum_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
 {
-  acc_col<-1> (acc, col, cstride);
+  cv::v_uint16x8 a[V];
+  for (int j = 0; j < V; j++)
+    a[j] = cv::v_setzero_u16 ();
+  for (int x = 0; x < n_cols; x++, col += cstride)
+    for (int j = 0; j < V; j++)
+      a[j] = cv::v_add_wrap (a[j], cv::v_load (col + 8 * j));
+  for (int j = 0; j < V; j++)
+    cv::v_store (acc + 8 * j, a[j]);
+}
+
+/* acc += the strips of columns [x + w) minus those of [x), n_cols of
+ * each: a slide by n_cols along a row of boxes of width w. */
+template<int V> inline void
+slide_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int w,
+    int cstride)
+{
+  cv::v_uint16x8 a[V];
+  const uint16_t *in = col + (size_t) w * cstride;
+  for (int j = 0; j < V; j++)
+    a[j] = cv::v_load (acc + 8 * j);
+  for (int x = 0; x < n_cols; x++, col += cstride, in += cstride)
+    for (int j = 0; j < V; j++)
+      a[j] = cv::v_add_wrap (cv::v_sub_wrap (a[j], cv::v_load (col + 8 * j)),
+          cv::v_load (in + 8 * j));
+  for (int j = 0; j < V; j++)
+    cv::v_store (acc + 8 * j, a[j]);
+}
+#endif
+
+/* acc[0 .. cstride) = the sum of the n_cols strips from @col. */
+inline void
+sum_cols (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 32 <= cstride; i += 32)
+    sum_cols_v<4> (acc + i, col + i, n_cols, cstride);
+  switch ((cstride - i) / 8) {
+    case 3:
+      sum_cols_v<3> (acc + i, col + i, n_cols, cstride);
+      i += 24;
+      break;
+    case 2:
+      sum_cols_v<2> (acc + i, col + i, n_cols, cstride);
+      i += 16;
+      break;
+    case 1:
+      sum_cols_v<1> (acc + i, col + i, n_cols, cstride);
+      i += 8;
+      break;
+    default:
+      break;
+  }
+#endif
+  for (; i < cstride; i++) {
+    uint16_t t = 0;
+    for (int x = 0; x < n_cols; x++)
+      t = (uint16_t) (t + col[(size_t) x * cstride + i]);
+    acc[i] = t;
+  }
+}
+
+/* slide_cols_v for all of acc[0 .. cstride). */
+inline void
+slide_cols (uint16_t * acc, const uint16_t * col, int n_cols, int w,
+    int cstride)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 32 <= cstride; i += 32)
+    slide_cols_v<4> (acc + i, col + i, n_cols, w, cstride);
+  switch ((cstride - i) / 8) {
+    case 3:
+      slide_cols_v<3> (acc + i, col + i, n_cols, w, cstride);
+      i += 24;
+      break;
+    case 2:
+      slide_cols_v<2> (acc + i, col + i, n_cols, w, cstride);
+      i += 16;
+      break;
+    case 1:
+      slide_cols_v<1> (acc + i, col + i, n_cols, w, cstride);
+      i += 8;
+      break;
+    default:
+      break;
+  }
+#endif
+  for (; i < cstride; i++) {
+    uint16_t t = acc[i];
+    for (int x = 0; x < n_cols; x++)
+      t = (uint16_t) (t - col[(size_t) x * cstride + i]
+          + col[(size_t) (x + w) * cstride + i]);
+    acc[i] = t;
+  }
 }
 
 /* acc32 += acc16, widened. */
@@ -457,17 +556,14 @@ strip_histogram (Strips & s, uint16_t * acc16, uint32_t * acc32,
       && 2 * (b.x0 - prev->x0) < w) {
     /* slide along the row: modulo 2^16, exact as the true count fits 16
      * bits */
-    for (int x = prev->x0; x < b.x0; x++) {
-      sub_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
-      add_col (acc16, s.cols + (size_t) (x + w - span0) * cstride, cstride);
-    }
+    slide_cols (acc16, s.cols + (size_t) (prev->x0 - span0) * cstride,
+        b.x0 - prev->x0, w, cstride);
     widen16 (hist, acc16, n_bins);
     return &b;
   }
   if (area < 65536) {
-    std::memset (acc16, 0, cstride * sizeof (uint16_t));
-    for (int x = b.x0; x < b.x1; x++)
-      add_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
+    sum_cols (acc16, s.cols + (size_t) (b.x0 - span0) * cstride, w,
+        cstride);
     widen16 (hist, acc16, n_bins);
     return &b;
   }
