@@ -116,6 +116,18 @@ struct Strips
         c[(size_t) x * cstride + r[x]]--;
   }
 
+  /* row (ya, 1) and row (yr, -1) in one pass over the span */
+  void swap_rows (int ya, int yr)
+  {
+    const uint8_t *ra = map + (size_t) ya * stride;
+    const uint8_t *rr = map + (size_t) yr * stride;
+    uint16_t *c = cols - (size_t) span0 * cstride;
+    for (int x = span0; x < span1; x++) {
+      c[(size_t) x * cstride + ra[x]]++;
+      c[(size_t) x * cstride + rr[x]]--;
+    }
+  }
+
   void move (int y0, int y1)
   {
     if (!(y0 < wy1 && wy0 < y1)) {
@@ -124,6 +136,10 @@ struct Strips
           sizeof (uint16_t));
       wy0 = wy1 = y0;
     }
+    /* down the map, the usual way between sorted boxes: a row in and a
+     * row out together (modulo 2^16, the same counts in the end) */
+    while (wy1 < y1 && wy0 < y0)
+      swap_rows (wy1++, wy0++);
     while (wy0 > y0)
       row (--wy0, 1);
     while (wy1 < y1)
