@@ -116,6 +116,18 @@ struct Strips
         c[(size_t) x * cstride + r[x]]--;
   }
 
+  /* row (ya, 1) and row (yr, -1) in one pass over the span */
+  void swap_rows (int ya, int yr)
+  {
+    const uint8_t *ra = map + (size_t) ya * stride;
+    const uint8_t *rr = map + (size_t) yr * stride;
+    uint16_t *c = cols - (size_t) span0 * cstride;
+    for (int x = span0; x < span1; x++) {
+      c[(size_t) x * cstride + ra[x]]++;
+      c[(size_t) x * cstride + rr[x]]--;
+    }
+  }
+
   void move (int y0, int y1)
   {
     if (!(y0 < wy1 && wy0 < y1)) {
@@ -124,6 +136,10 @@ struct Strips
           sizeof (uint16_t));
       wy0 = wy1 = y0;
     }
+    /* down the map, the usual way between sorted boxes: a row in and a
+     * row out together (modulo 2^16, the same counts in the end) */
+    while (wy1 < y1 && wy0 < y0)
+      swap_rows (wy1++, wy0++);
     while (wy0 > y0)
       row (--wy0, 1);
     while (wy1 < y1)
@@ -158,10 +174,109 @@ add_col (uint16_t * acc, const uint16_t * col, int cstride)
   acc_col<1> (acc, col, cstride);
 }
 
-inline void
-sub_col (uint16_t * acc, const uint16_t * col, int cstride)
+/* The strip sums with the accumulator in registers, V vectors (8 bins
+ * each) at a time: one load and one add a vector and column instead of
+ * the accumulator's load and store too.  Modulo 2^16 like add_col, so
+ * the same counts in any order. */
+#if CV_SIMD128
+template<int V> inline void
+sum_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
 {
-  acc_col<-1> (acc, col, cstride);
+  cv::v_uint16x8 a[V];
+  for (int j = 0; j < V; j++)
+    a[j] = cv::v_setzero_u16 ();
+  for (int x = 0; x < n_cols; x++, col += cstride)
+    for (int j = 0; j < V; j++)
+      a[j] = cv::v_add_wrap (a[j], cv::v_load (col + 8 * j));
+  for (int j = 0; j < V; j++)
+    cv::v_store (acc + 8 * j, a[j]);
+}
+
+/* acc += the strips of columns [x + w) minus those of [x), n_cols of
+ * each: a slide by n_cols along a row of boxes of width w. */
+template<int V> inline void
+slide_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int w,
+    int cstride)
+{
+  cv::v_uint16x8 a[V];
+  const uint16_t *in = col + (size_t) w * cstride;
+  for (int j = 0; j < V; j++)
+    a[j] = cv::v_load (acc + 8 * j);
+  for (int x = 0; x < n_cols; x++, col += cstride, in += cstride)
+    for (int j = 0; j < V; j++)
+      a[j] = cv::v_add_wrap (cv::v_sub_wrap (a[j], cv::v_load (col + 8 * j)),
+          cv::v_load (in + 8 * j));
+  for (int j = 0; j < V; j++)
+    cv::v_store (acc + 8 * j, a[j]);
+}
+#endif
+
+/* acc[0 .. cstride) = the sum of the n_cols strips from @col. */
+inline void
+sum_cols (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 32 <= cstride; i += 32)
+    sum_cols_v<4> (acc + i, col + i, n_cols, cstride);
+  switch ((cstride - i) / 8) {
+    case 3:
+      sum_cols_v<3> (acc + i, col + i, n_cols, cstride);
+      i += 24;
+      break;
+    case 2:
+      sum_cols_v<2> (acc + i, col + i, n_cols, cstride);
+      i += 16;
+      break;
+    case 1:
+      sum_cols_v<1> (acc + i, col + i, n_cols, cstride);
+      i += 8;
+      break;
+    default:
+      break;
+  }
+#endif
+  for (; i < cstride; i++) {
+    uint16_t t = 0;
+    for (int x = 0; x < n_cols; x++)
+      t = (uint16_t) (t + col[(size_t) x * cstride + i]);
+    acc[i] = t;
+  }
+}
+
+/* slide_cols_v for all of acc[0 .. cstride). */
+inline void
+slide_cols (uint16_t * acc, const uint16_t * col, int n_cols, int w,
+    int cstride)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 32 <= cstride; i += 32)
+    slide_cols_v<4> (acc + i, col + i, n_cols, w, cstride);
+  switch ((cstride - i) / 8) {
+    case 3:
+      slide_cols_v<3> (acc + i, col + i, n_cols, w, cstride);
+      i += 24;
+      break;
+    case 2:
+      slide_cols_v<2> (acc + i, col + i, n_cols, w, cstride);
+      i += 16;
+      break;
+    case 1:
+      slide_cols_v<1> (acc + i, col + i, n_cols, w, cstride);
+      i += 8;
+      break;
+    default:
+      break;
+  }
+#endif
+  for (; i < cstride; i++) {
+    uint16_t t = acc[i];
+    for (int x = 0; x < n_cols; x++)
+      t = (uint16_t) (t - col[(size_t) x * cstride + i]
+          + col[(size_t) (x + w) * cstride + i]);
+    acc[i] = t;
+  }
 }
 
 /* acc32 += acc16, widened. */
@@ -180,6 +295,23 @@ flush16 (uint32_t * acc32, uint16_t * acc16, int cstride)
   for (; i < cstride; i++)
     acc32[i] += acc16[i];
   std::memset (acc16, 0, cstride * sizeof (uint16_t));
+}
+
+/* hist[0 .. n_bins) = acc16's counts, widened. */
+inline void
+widen16 (uint32_t * hist, const uint16_t * acc16, int n_bins)
+{
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 8 <= n_bins; i += 8) {
+    cv::v_uint32x4 a, b;
+    cv::v_expand (cv::v_load (acc16 + i), a, b);
+    cv::v_store (hist + i, a);
+    cv::v_store (hist + i + 4, b);
+  }
+#endif
+  for (; i < n_bins; i++)
+    hist[i] = acc16[i];
 }
 
 /* The map was written by this table's last bin_map and is read with the
@@ -440,20 +572,15 @@ strip_histogram (Strips & s, uint16_t * acc16, uint32_t * acc32,
       && 2 * (b.x0 - prev->x0) < w) {
     /* slide along the row: modulo 2^16, exact as the true count fits 16
      * bits */
-    for (int x = prev->x0; x < b.x0; x++) {
-      sub_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
-      add_col (acc16, s.cols + (size_t) (x + w - span0) * cstride, cstride);
-    }
-    for (int i = 0; i < n_bins; i++)
-      hist[i] = acc16[i];
+    slide_cols (acc16, s.cols + (size_t) (prev->x0 - span0) * cstride,
+        b.x0 - prev->x0, w, cstride);
+    widen16 (hist, acc16, n_bins);
     return &b;
   }
   if (area < 65536) {
-    std::memset (acc16, 0, cstride * sizeof (uint16_t));
-    for (int x = b.x0; x < b.x1; x++)
-      add_col (acc16, s.cols + (size_t) (x - span0) * cstride, cstride);
-    for (int i = 0; i < n_bins; i++)
-      hist[i] = acc16[i];
+    sum_cols (acc16, s.cols + (size_t) (b.x0 - span0) * cstride, w,
+        cstride);
+    widen16 (hist, acc16, n_bins);
     return &b;
   }
   /* 16-bit partial sums of as many columns as cannot overflow */
@@ -490,10 +617,9 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
   if (known)
     reset_seen (st, n_bins, n + 1);
 
-  std::memset (hists, 0, (size_t) n * n_bins * sizeof (uint32_t));
-  std::memset (totals, 0, (size_t) n * sizeof (uint32_t));
-
   if (n <= SMALL_BATCH) {
+    std::memset (hists, 0, (size_t) n * n_bins * sizeof (uint32_t));
+    std::memset (totals, 0, (size_t) n * sizeof (uint32_t));
     count_batch_direct (st, map, stride, region, boxes, n, n_bins, hists,
         totals, known);
     return;
@@ -501,6 +627,21 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
 
   int span0, span1;
   int m = sort_boxes (st, region, boxes, n, &span0, &span1);
+  /* every box left out of the sorted ones (empty, or outside the region)
+   * gets zero counts; the others are written in full below */
+  if (m < n) {
+    std::vector<uint8_t> &kept = st->kept;
+    grow (kept, (size_t) n);
+    std::memset (kept.data (), 0, (size_t) n);
+    for (int k = 0; k < m; k++)
+      kept[st->boxes[k].idx] = 1;
+    for (int k = 0; k < n; k++)
+      if (!kept[k]) {
+        std::memset (hists + (size_t) k * n_bins, 0,
+            n_bins * sizeof (uint32_t));
+        totals[k] = 0;
+      }
+  }
   if (m == 0)
     return;
 
@@ -508,9 +649,10 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
    * for map values >= n_bins (a caller bug, but no overrun) */
   int cstride = (n_bins + 7) & ~7;
   int span = span1 - span0;
+  /* no clearing here: the first window move finds its rows disjoint
+   * from the empty window [0, 0) and clears the strips it uses; the
+   * padding is only ever written by invalid map values */
   grow (st->cols, (size_t) span * cstride + 256);
-  std::memset (st->cols.data (), 0,
-      ((size_t) span * cstride + 256) * sizeof (uint16_t));
   grow (st->acc16, (size_t) cstride);
   grow (st->acc32, (size_t) cstride);
   Strips s = { st->cols.data (), cstride, span0, span1, 0, 0, map, stride };
