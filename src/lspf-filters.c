@@ -93,5 +93,4 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
   if (t->use_tf)
     lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
         t->th * t->es, LSPF_TEMPLATE_RATE);
-  t->use_tf = 0;
 }

@@ -19,7 +19,6 @@ import argparse
 import os
 import statistics
 import sys
-import time
 
 import gi
 
@@ -28,7 +27,7 @@ from gi.repository import Gst  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from benchmark import decode  # noqa: E402
+from benchmark import decode, timing_probes  # noqa: E402
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 
@@ -60,20 +59,7 @@ def run(frames, w, h, k, first, dsp, same):
     t = p.get_by_name("t")
     src = p.get_by_name("src")
     bus = p.get_bus()
-    start, times = {}, []
-
-    def on_sink(pad, info):
-        start[info.get_buffer().pts] = time.perf_counter_ns()
-        return Gst.PadProbeReturn.OK
-
-    def on_src(pad, info):
-        t0 = start.pop(info.get_buffer().pts, None)
-        if t0 is not None:
-            times.append((time.perf_counter_ns() - t0) / 1e6)
-        return Gst.PadProbeReturn.OK
-
-    t.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
-    t.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
+    times = timing_probes(t)
     p.set_state(Gst.State.PAUSED)
     for b in [first] * k if same else boxes(k, first, w, h):
         if t.emit("add-target", *b) < 1:

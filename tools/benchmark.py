@@ -55,14 +55,9 @@ def decode(path, width=0, height=0, max_frames=0):
     return frames, st.get_value("width"), st.get_value("height")
 
 
-def time_element(frames, w, h, element):
-    """Per-frame processing times (ms) of @element, first frame excluded."""
-    p = Gst.parse_launch(
-        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
-        f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
-        "fakesink sync=false")
-    t = p.get_by_name("t")
-    src = p.get_by_name("src")
+def timing_probes(element):
+    """Times each buffer from @element's sink pad to its src pad: returns
+    the list the milliseconds are appended to."""
     start, times = {}, []
 
     def on_sink(pad, info):
@@ -75,8 +70,20 @@ def time_element(frames, w, h, element):
             times.append((time.perf_counter_ns() - t0) / 1e6)
         return Gst.PadProbeReturn.OK
 
-    t.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
-    t.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
+    element.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
+    element.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
+    return times
+
+
+def time_element(frames, w, h, element):
+    """Per-frame processing times (ms) of @element, first frame excluded."""
+    p = Gst.parse_launch(
+        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
+        f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
+        "fakesink sync=false")
+    t = p.get_by_name("t")
+    src = p.get_by_name("src")
+    times = timing_probes(t)
     p.set_state(Gst.State.PLAYING)
     for i, f in enumerate(frames):
         b = Gst.Buffer.new_wrapped(f)
