@@ -18,6 +18,7 @@
 #include <CL/cl.h>
 
 #include "lspf-dsp-impl.h"
+#include "lspf-dsp-pixel.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -51,6 +52,7 @@ static const char kernel_source[] =
     "    int s0, int s1, int s2, int kind, int bpp, int o0, int o1, int o2,\n"
     "    int cstep, int x0, int y0, int w, int h, int cy0,\n"
     "    int h_bins, int s_bins, int v_bins, int s_min, int v_min,\n"
+    "    int yoff, int cy, int cvr, int cvg, int cug, int cub,\n"
     "    __global uchar *map) {\n"
     "  int i = get_global_id (0), j = get_global_id (1);\n"
     "  if (i >= w || j >= h) return;\n"
@@ -70,11 +72,11 @@ static const char kernel_source[] =
     "      __global const uchar *m = row + (size_t) (x / 2) * 4;\n"
     "      Y = m[o0 + 2 * (x & 1)]; U = m[o1]; V = m[o2];\n"
     "    }\n"
-    "    int yy = (Y > 16 ? Y - 16 : 0) * 1220542;\n"
+    "    int yy = (Y > yoff ? Y - yoff : 0) * cy;\n"
     "    U -= 128; V -= 128;\n"
-    "    r = descale (yy + 1673527 * V + (1 << 19));\n"
-    "    g = descale (yy - 852492 * V - 409993 * U + (1 << 19));\n"
-    "    b = descale (yy + 2116026 * U + (1 << 19));\n"
+    "    r = descale (yy + cvr * V + (1 << 19));\n"
+    "    g = descale (yy + cvg * V + cug * U + (1 << 19));\n"
+    "    b = descale (yy + cub * U + (1 << 19));\n"
     "  }\n"
     "  int v = max (max (r, g), b), vmin = min (min (r, g), b);\n"
     "  int d = v - vmin, hh;\n"
@@ -442,9 +444,11 @@ ocl_bin_map (const LspfDspOps * ops, const LspfFrame * f,
 
   {
     cl_kernel k = o->k_bin;
+    const LspfYuvCoeffs *c = frame_coeffs (f);
     cl_int a[] = { f->strides[0], s1, s2, l.kind, l.bpp, l.o0, l.o1, l.o2,
       l.cstep, r->x, r->y, r->width, r->height, l.cy0, bn->h_bins,
-      bn->s_bins, bn->v_bins, bn->s_min, bn->v_min
+      bn->s_bins, bn->v_bins, bn->s_min, bn->v_min, c->y_offset, c->cy,
+      c->cvr, c->cvg, c->cug, c->cub
     };
     int i = 0;
 

@@ -39,15 +39,69 @@ lspf_rgb_to_hsv (int r, int g, int b, uint8_t * h, uint8_t * s, uint8_t * v)
   *v = (uint8_t) vv;
 }
 
+/* BT.601 limited range is OpenCV's (the decimal 1.164, 1.596, 0.813,
+ * 0.391, 2.018 of the classic formula, within 0.2 % of the exact matrix)
+ * so that its results stay cvtColor's.  The others are the exact matrix
+ * rounded to 20 bits: for Kr, Kb, Kg = 1 - Kr - Kb, and the range's
+ * scales ys (255/219 limited, 1 full) and cs (255/224, 1):
+ *   cy = ys, cvr = 2 (1 - Kr) cs, cub = 2 (1 - Kb) cs,
+ *   cvg = -2 Kr (1 - Kr) / Kg cs, cug = -2 Kb (1 - Kb) / Kg cs.
+ * No sum overflows: |Y'| + |terms| < 0.28 * 2^31. */
+const LspfYuvCoeffs
+    lspf_yuv_coeff_table[LSPF_YUV_MATRIX_COUNT][LSPF_YUV_RANGE_COUNT] = {
+  [LSPF_YUV_BT601] = {
+        {16, 1220542, 1673527, -852492, -409993, 2116026},
+        {0, 1048576, 1470104, -748826, -360853, 1858077}},
+  [LSPF_YUV_BT709] = {
+        {16, 1220945, 1879825, -558796, -223607, 2215014},
+        {0, 1048576, 1651297, -490864, -196424, 1945738}},
+  [LSPF_YUV_BT2020] = {
+        {16, 1220945, 1760217, -682019, -196426, 2245811},
+        {0, 1048576, 1546230, -599107, -172546, 1972791}},
+  [LSPF_YUV_SMPTE240M] = {
+        {16, 1220945, 1881258, -568940, -270517, 2179681},
+        {0, 1048576, 1652556, -499774, -237630, 1914700}},
+  [LSPF_YUV_FCC] = {
+        {16, 1220945, 1671168, -849746, -396144, 2124771},
+        {0, 1048576, 1468006, -746444, -347985, 1866465}},
+};
+
+const LspfName lspf_yuv_matrix_names[LSPF_YUV_MATRIX_COUNT + 1] = {
+  {"bt601", "ITU-R BT.601"},
+  {"bt709", "ITU-R BT.709"},
+  {"bt2020", "ITU-R BT.2020"},
+  {"smpte240m", "SMPTE 240M"},
+  {"fcc", "FCC (NTSC 1953)"},
+  {NULL, NULL}
+};
+
+const LspfYuvCoeffs *
+lspf_yuv_coeffs (LspfYuvMatrix matrix, LspfYuvRange range)
+{
+  if ((int) matrix < 0 || matrix >= LSPF_YUV_MATRIX_COUNT)
+    matrix = LSPF_YUV_BT601;
+  if ((int) range < 0 || range >= LSPF_YUV_RANGE_COUNT)
+    range = LSPF_YUV_LIMITED;
+  return &lspf_yuv_coeff_table[matrix][range];
+}
+
 void
-lspf_yuv_to_rgb (int y, int u, int v, uint8_t * r, uint8_t * g, uint8_t * b)
+lspf_yuv_to_rgb_with (const LspfYuvCoeffs * c, int y, int u, int v,
+    uint8_t * r, uint8_t * g, uint8_t * b)
 {
   int rr, gg, bb;
 
-  yuv_to_rgb_inl (y & 255, u & 255, v & 255, &rr, &gg, &bb);
+  yuv_to_rgb_inl (c, y & 255, u & 255, v & 255, &rr, &gg, &bb);
   *r = (uint8_t) rr;
   *g = (uint8_t) gg;
   *b = (uint8_t) bb;
+}
+
+void
+lspf_yuv_to_rgb (int y, int u, int v, uint8_t * r, uint8_t * g, uint8_t * b)
+{
+  lspf_yuv_to_rgb_with (&lspf_yuv_coeff_table[LSPF_YUV_BT601]
+      [LSPF_YUV_LIMITED], y, u, v, r, g, b);
 }
 
 const PackedLayout lspf_packed_layouts[LSPF_FORMAT_I420] = {
@@ -83,6 +137,9 @@ lspf_frame_is_valid (const LspfFrame * f)
   if (f == NULL || (int) f->format < 0 || f->format >= LSPF_FORMAT_COUNT)
     return 0;
   if (f->width < 1 || f->height < 1 || f->planes[0] == NULL)
+    return 0;
+  if ((int) f->matrix < 0 || f->matrix >= LSPF_YUV_MATRIX_COUNT
+      || (int) f->range < 0 || f->range >= LSPF_YUV_RANGE_COUNT)
     return 0;
 
   /* 64-bit so that huge widths cannot overflow the row size */
@@ -126,12 +183,14 @@ lspf_frame_get_rgb (const LspfFrame * f, int x, int y, uint8_t * r,
     Yuv422Layout l = yuv422_layout (f->format);
     const uint8_t *m = row + (size_t) (x / 2) * 4;
 
-    lspf_yuv_to_rgb (m[l.y0 + 2 * (x & 1)], m[l.u], m[l.v], r, g, b);
+    lspf_yuv_to_rgb_with (frame_coeffs (f), m[l.y0 + 2 * (x & 1)], m[l.u],
+        m[l.v], r, g, b);
   } else {
     ChromaRow c = chroma_row_420 (f, y);
     size_t ci = (size_t) (x / 2) * c.step;
 
-    lspf_yuv_to_rgb (row[x], c.u[ci], c.v[ci], r, g, b);
+    lspf_yuv_to_rgb_with (frame_coeffs (f), row[x], c.u[ci], c.v[ci], r, g,
+        b);
   }
 }
 

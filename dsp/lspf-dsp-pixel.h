@@ -11,6 +11,10 @@
 
 #include "lspf-dsp.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* ---------------------------------------------------------------------- */
 /* RGB -> HSV                                                               */
 
@@ -71,14 +75,9 @@ rgb_to_bin (const LspfBinning * bn, int r, int g, int b)
 }
 
 /* ---------------------------------------------------------------------- */
-/* YUV -> RGB (BT.601 limited range, 20-bit fixed point)                    */
+/* YUV -> RGB (20-bit fixed point, LspfYuvCoeffs)                           */
 
 #define YUV_SHIFT 20
-#define YUV_CY 1220542
-#define YUV_CUB 2116026
-#define YUV_CUG (-409993)
-#define YUV_CVG (-852492)
-#define YUV_CVR 1673527
 #define YUV_HALF (1 << (YUV_SHIFT - 1))
 
 /* (x >> 20) saturated to 0..255; a negative x gives 0 whether the shift
@@ -93,15 +92,27 @@ yuv_descale (int x)
 }
 
 static inline void
-yuv_to_rgb_inl (int y, int u, int v, int *r, int *g, int *b)
+yuv_to_rgb_inl (const LspfYuvCoeffs * c, int y, int u, int v, int *r,
+    int *g, int *b)
 {
-  int yy = (y > 16 ? y - 16 : 0) * YUV_CY;
+  int yy = (y > c->y_offset ? y - c->y_offset : 0) * c->cy;
 
   u -= 128;
   v -= 128;
-  *r = yuv_descale (yy + YUV_CVR * v + YUV_HALF);
-  *g = yuv_descale (yy + YUV_CVG * v + YUV_CUG * u + YUV_HALF);
-  *b = yuv_descale (yy + YUV_CUB * u + YUV_HALF);
+  *r = yuv_descale (yy + c->cvr * v + YUV_HALF);
+  *g = yuv_descale (yy + c->cvg * v + c->cug * u + YUV_HALF);
+  *b = yuv_descale (yy + c->cub * u + YUV_HALF);
+}
+
+/* By matrix and range; lspf_yuv_coeffs() reads it. */
+extern const LspfYuvCoeffs
+    lspf_yuv_coeff_table[LSPF_YUV_MATRIX_COUNT][LSPF_YUV_RANGE_COUNT];
+
+/* The conversion a (valid) YUV view names. */
+static inline const LspfYuvCoeffs *
+frame_coeffs (const LspfFrame * f)
+{
+  return &lspf_yuv_coeff_table[f->matrix][f->range];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -175,4 +186,7 @@ chroma_row_420 (const LspfFrame * f, int y)
   return c;
 }
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* LSPF_DSP_PIXEL_H */

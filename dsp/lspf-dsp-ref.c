@@ -39,22 +39,25 @@ ref_bin_map (const LspfDspOps * ops, const LspfFrame * f,
     } else if (f->format == LSPF_FORMAT_YUY2
         || f->format == LSPF_FORMAT_UYVY) {
       const Yuv422Layout l = yuv422_layout (f->format);
+      const LspfYuvCoeffs *cf = frame_coeffs (f);
 
       for (i = 0; i < w; i++) {
         int x = x0 + i, r, g, b;
         const uint8_t *m = row + (size_t) (x / 2) * 4;
 
-        yuv_to_rgb_inl (m[l.y0 + 2 * (x & 1)], m[l.u], m[l.v], &r, &g, &b);
+        yuv_to_rgb_inl (cf, m[l.y0 + 2 * (x & 1)], m[l.u], m[l.v], &r, &g,
+            &b);
         out[i] = rgb_to_bin (bn, r, g, b);
       }
     } else {
       const ChromaRow c = chroma_row_420 (f, y);
+      const LspfYuvCoeffs *cf = frame_coeffs (f);
 
       for (i = 0; i < w; i++) {
         int x = x0 + i, r, g, b;
         size_t ci = (size_t) (x / 2) * c.step;
 
-        yuv_to_rgb_inl (row[x], c.u[ci], c.v[ci], &r, &g, &b);
+        yuv_to_rgb_inl (cf, row[x], c.u[ci], c.v[ci], &r, &g, &b);
         out[i] = rgb_to_bin (bn, r, g, b);
       }
     }

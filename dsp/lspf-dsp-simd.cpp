@@ -22,6 +22,7 @@
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
 #include "lspf-dsp-simd.h"
+#include "lspf-dsp-pixel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -186,10 +187,66 @@ bin_map_packed (Simd * st, const LspfFrame * f, const LspfRect * r,
   }
 }
 
+/* cvtColor converts YUV as BT.601 limited range only; other matrices and
+ * ranges go through these, the reference's arithmetic with each chroma
+ * sample's terms found once for its pixels. */
+inline void
+yuv_pair_to_rgb (const LspfYuvCoeffs * c, const uint8_t * y2, int u, int v,
+    uint8_t * out)
+{
+  int ru = c->cvr * (v - 128) + YUV_HALF;
+  int gu = c->cvg * (v - 128) + c->cug * (u - 128) + YUV_HALF;
+  int bu = c->cub * (u - 128) + YUV_HALF;
+
+  for (int k = 0; k < 2; k++, out += 3) {
+    int yy = (y2[k] > c->y_offset ? y2[k] - c->y_offset : 0) * c->cy;
+    out[0] = yuv_descale (yy + ru);
+    out[1] = yuv_descale (yy + gu);
+    out[2] = yuv_descale (yy + bu);
+  }
+}
+
+/* Packed I420 (aw even, ah rows, chroma rows of aw / 2) to RGB. */
+void
+i420_to_rgb (const LspfYuvCoeffs * c, const uint8_t * yp, int aw, int ah,
+    uint8_t * rgb)
+{
+  const uint8_t *up = yp + (size_t) aw * ah, *vp = up + (size_t) aw * ah / 4;
+
+  for (int j = 0; j < ah; j++) {
+    const uint8_t *y = yp + (size_t) j * aw;
+    const uint8_t *u = up + (size_t) (j / 2) * (aw / 2);
+    const uint8_t *v = vp + (size_t) (j / 2) * (aw / 2);
+    uint8_t *out = rgb + (size_t) j * aw * 3;
+
+    for (int i = 0; i < aw; i += 2)
+      yuv_pair_to_rgb (c, y + i, u[i / 2], v[i / 2], out + 3 * i);
+  }
+}
+
+/* 4:2:2 rows (aw even pixels from @src, @stride apart) to RGB. */
+void
+yuv422_to_rgb (const LspfYuvCoeffs * c, LspfFormat fmt, const uint8_t * src,
+    int stride, int aw, int ah, uint8_t * rgb)
+{
+  Yuv422Layout l = yuv422_layout (fmt);
+
+  for (int j = 0; j < ah; j++) {
+    const uint8_t *m = src + (size_t) j * stride;
+    uint8_t *out = rgb + (size_t) j * aw * 3;
+
+    for (int i = 0; i < aw; i += 2, m += 4) {
+      uint8_t y2[2] = { m[l.y0], m[l.y0 + 2] };
+      yuv_pair_to_rgb (c, y2, m[l.u], m[l.v], out + 3 * i);
+    }
+  }
+}
+
 /* YUV: the region, widened to whole chroma pairs, is converted to RGB by
- * cvtColor from a copy in the layout OpenCV wants (4:2:0: packed I420,
- * odd edges padded by repeating the last sample, whose result is not
- * used; 4:2:2 is read in place), then to HSV. */
+ * cvtColor (or the functions above) from a copy in the layout OpenCV
+ * wants (4:2:0: packed I420, odd edges padded by repeating the last
+ * sample, whose result is not used; 4:2:2 is read in place), then to
+ * HSV. */
 void
 bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
     const Binner & bn, uint8_t * map, int map_stride)
@@ -199,6 +256,8 @@ bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
   int aw = ax1 - ax0, dx = r->x - ax0;
   int strip = std::max (2, (STRIP_PIXELS / aw) & ~1);
   int yend = r->y + r->height;
+  const LspfYuvCoeffs *cf = frame_coeffs (f);
+  bool opencv = cf == lspf_yuv_coeffs (LSPF_YUV_BT601, LSPF_YUV_LIMITED);
 
   grow (st->rgb, (size_t) strip * aw * 3);
   grow (st->hsv, (size_t) strip * r->width * 3);
@@ -215,9 +274,14 @@ bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
     if (is422) {
       const uint8_t *src = f->planes[0] + (size_t) y0 * f->strides[0] +
           (size_t) ax0 * 2;
-      cv::Mat in (ah, aw, CV_8UC2, (void *) src, f->strides[0]);
-      cv::cvtColor (in, rgb, f->format == LSPF_FORMAT_YUY2 ?
-          cv::COLOR_YUV2RGB_YUY2 : cv::COLOR_YUV2RGB_UYVY);
+      if (opencv) {
+        cv::Mat in (ah, aw, CV_8UC2, (void *) src, f->strides[0]);
+        cv::cvtColor (in, rgb, f->format == LSPF_FORMAT_YUY2 ?
+            cv::COLOR_YUV2RGB_YUY2 : cv::COLOR_YUV2RGB_UYVY);
+      } else {
+        yuv422_to_rgb (cf, f->format, src, f->strides[0], aw, ah,
+            st->rgb.data ());
+      }
     } else {
       uint8_t *yp = st->yuv.data ();
       uint8_t *up = yp + (size_t) aw * ah, *vp = up + (size_t) aw * ah / 4;
@@ -250,8 +314,12 @@ bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
           }
         }
       }
-      cv::Mat in (ah * 3 / 2, aw, CV_8UC1, yp);
-      cv::cvtColor (in, rgb, cv::COLOR_YUV2RGB_I420);
+      if (opencv) {
+        cv::Mat in (ah * 3 / 2, aw, CV_8UC1, yp);
+        cv::cvtColor (in, rgb, cv::COLOR_YUV2RGB_I420);
+      } else {
+        i420_to_rgb (cf, yp, aw, ah, st->rgb.data ());
+      }
     }
 
     /* HSV of the rows and columns of the region only */

@@ -19,12 +19,28 @@ extern "C" {
 #endif
 
 /**
+ * LspfName:
+ * @nick: the short name: the element's enum value nick, the tools' keys
+ * @desc: a few words for people
+ *
+ * The names of one value of an enumeration.  Lists of them are indexed by
+ * the value and end with a {NULL, NULL} entry; they are the one place the
+ * names are written (element, tools and tests read them).
+ */
+typedef struct
+{
+  const char *nick;
+  const char *desc;
+} LspfName;
+
+/**
  * LspfFormat:
  *
  * Pixel layouts a frame view may have.  Packed RGB formats name their bytes
  * in memory order (as GStreamer does: RGBx is R,G,B,x).  YUV formats are
- * 8-bit BT.601 limited range; chroma is subsampled 2x2 (I420, YV12, NV12,
- * NV21) or 2x1 (YUY2, UYVY).
+ * 8-bit, of the matrix and range a frame names (LspfYuvMatrix,
+ * LspfYuvRange); chroma is subsampled 2x2 (I420, YV12, NV12, NV21) or 2x1
+ * (YUY2, UYVY).
  */
 typedef enum
 {
@@ -48,16 +64,53 @@ typedef enum
 } LspfFormat;
 
 /**
+ * LspfYuvMatrix:
+ *
+ * The YUV -> RGB matrices (GStreamer's GstVideoColorMatrix values that
+ * have one), by their luma weights Kr and Kb: BT.601 (0.299, 0.114),
+ * BT.709 (0.2126, 0.0722), BT.2020 (0.2627, 0.0593), SMPTE 240M (0.212,
+ * 0.087), FCC (0.30, 0.11).  0 is BT.601, the matrix of SD video and of
+ * OpenCV's cvtColor.
+ */
+typedef enum
+{
+  LSPF_YUV_BT601 = 0,
+  LSPF_YUV_BT709,
+  LSPF_YUV_BT2020,
+  LSPF_YUV_SMPTE240M,
+  LSPF_YUV_FCC,
+  LSPF_YUV_MATRIX_COUNT
+} LspfYuvMatrix;
+
+/* The names of the matrices, by LspfYuvMatrix ("bt601", ...). */
+extern const LspfName lspf_yuv_matrix_names[LSPF_YUV_MATRIX_COUNT + 1];
+
+/**
+ * LspfYuvRange:
+ * @LSPF_YUV_LIMITED: Y in 16..235, U and V in 16..240 (0 is this one)
+ * @LSPF_YUV_FULL: Y, U and V in 0..255 (JPEG, many webcams' MJPEG)
+ */
+typedef enum
+{
+  LSPF_YUV_LIMITED = 0,
+  LSPF_YUV_FULL,
+  LSPF_YUV_RANGE_COUNT
+} LspfYuvRange;
+
+/**
  * LspfFrame:
  * @format: pixel layout
  * @width: width in pixels (>= 1)
  * @height: height in pixels (>= 1)
  * @planes: first byte of each plane (unused ones NULL)
  * @strides: bytes from one row to the next in each plane
+ * @matrix: YUV formats: the YUV -> RGB matrix (ignored for RGB)
+ * @range: YUV formats: the range of the samples (ignored for RGB)
  *
  * A view of a frame owned by the caller: never copied.  For YUV formats
  * with subsampled chroma the chroma planes have ceil(width/2) (and
- * ceil(height/2)) samples, as GStreamer lays them out for odd sizes.
+ * ceil(height/2)) samples, as GStreamer lays them out for odd sizes.  A
+ * view filled with zeros past its strides is BT.601 limited range.
  */
 typedef struct
 {
@@ -66,6 +119,8 @@ typedef struct
   int height;
   const uint8_t *planes[3];
   int strides[3];
+  LspfYuvMatrix matrix;
+  LspfYuvRange range;
 } LspfFrame;
 
 /**
@@ -96,21 +151,6 @@ typedef enum
   LSPF_MEASURE_INTERSECTION,
   LSPF_MEASURE_COUNT
 } LspfMeasure;
-
-/**
- * LspfName:
- * @nick: the short name: the element's enum value nick, the tools' keys
- * @desc: a few words for people
- *
- * The names of one value of an enumeration.  Lists of them are indexed by
- * the value and end with a {NULL, NULL} entry; they are the one place the
- * names are written (element, tools and tests read them).
- */
-typedef struct
-{
-  const char *nick;
-  const char *desc;
-} LspfName;
 
 /* The names of the measures, by LspfMeasure. */
 extern const LspfName lspf_measure_names[LSPF_MEASURE_COUNT + 1];
@@ -201,8 +241,36 @@ void lspf_rgb_to_hsv (int r, int g, int b, uint8_t * h, uint8_t * s,
 void lspf_yuv_to_rgb (int y, int u, int v, uint8_t * r, uint8_t * g,
     uint8_t * b);
 
-/* TRUE when @f is a usable view: known format, size >= 1, planes set,
- * strides large enough.  Kernels assume a valid frame. */
+/**
+ * LspfYuvCoeffs:
+ * @y_offset: subtracted from Y first, which is clamped at 0 (16 or 0)
+ * @cy: Y scale
+ * @cvr, @cvg, @cug, @cub: the V and U terms of R, G and B
+ *
+ * An integer YUV -> RGB conversion, 20-bit fixed point:
+ *   Y' = max(0, Y - y_offset) * cy, u = U-128, v = V-128
+ *   R = clamp((Y' + cvr v + 2^19) >> 20)
+ *   G = clamp((Y' + cvg v + cug u + 2^19) >> 20)
+ *   B = clamp((Y' + cub u + 2^19) >> 20)
+ * BT.601 limited range has OpenCV's coefficients (lspf_yuv_to_rgb); the
+ * others are the matrix's exact values, rounded (docs/kernels.md).
+ */
+typedef struct
+{
+  int y_offset;
+  int cy, cvr, cvg, cug, cub;
+} LspfYuvCoeffs;
+
+/* The conversion of @matrix and @range (both must be in range). */
+const LspfYuvCoeffs *lspf_yuv_coeffs (LspfYuvMatrix matrix,
+    LspfYuvRange range);
+
+/* YUV -> RGB by @c, as above. */
+void lspf_yuv_to_rgb_with (const LspfYuvCoeffs * c, int y, int u, int v,
+    uint8_t * r, uint8_t * g, uint8_t * b);
+
+/* TRUE when @f is a usable view: known format, matrix and range, size
+ * >= 1, planes set, strides large enough.  Kernels assume a valid frame. */
 int lspf_frame_is_valid (const LspfFrame * f);
 
 /* For packed RGB formats: bytes per pixel and the byte offsets of R, G
@@ -210,9 +278,10 @@ int lspf_frame_is_valid (const LspfFrame * f);
 int lspf_format_rgb_layout (LspfFormat format, int *bpp, int *r, int *g,
     int *b);
 
-/* Reads pixel (x, y) of @f as RGB (YUV converted as lspf_yuv_to_rgb; with
- * an odd width the last pixel of a row uses the chroma of its pair, as if
- * the pair were complete).  @f must be valid and (x, y) inside it. */
+/* Reads pixel (x, y) of @f as RGB (YUV converted by the frame's matrix and
+ * range, lspf_yuv_to_rgb_with; with an odd width the last pixel of a row
+ * uses the chroma of its pair, as if the pair were complete).  @f must be
+ * valid and (x, y) inside it. */
 void lspf_frame_get_rgb (const LspfFrame * f, int x, int y, uint8_t * r,
     uint8_t * g, uint8_t * b);
 

@@ -297,6 +297,9 @@ test_random_frames (void)
       for (int k = 0; k < 12; k++) {
         LspfRect rg;
         random_region (&rng, w, h, k, &rg);
+        /* YUV: every matrix and range in turn (ignored for RGB) */
+        t.f.matrix = (LspfYuvMatrix) (k % LSPF_YUV_MATRIX_COUNT);
+        t.f.range = (LspfYuvRange) ((k / LSPF_YUV_MATRIX_COUNT) % 2);
         bad += compare_bin_map (&t.f, &rg, &bn[k % 4], "random");
       }
       tframe_free (&t);
@@ -304,8 +307,29 @@ test_random_frames (void)
   CHECK (bad == 0, "%d bin map bytes differ on random frames", bad);
 }
 
-/* Every RGB colour (packed formats) and every YUV triple (I420, NV21,
- * YUY2): the vector binning and the conversions on all inputs. */
+/* The bin map of @f read by every other matrix and range. */
+static int
+all_matrices (LspfFrame * f, const LspfRect * rg, const LspfBinning * bn,
+    const char *what)
+{
+  int bad = 0;
+
+  for (int m = 0; m < LSPF_YUV_MATRIX_COUNT; m++)
+    for (int r = 0; r < LSPF_YUV_RANGE_COUNT; r++) {
+      if (m == LSPF_YUV_BT601 && r == LSPF_YUV_LIMITED)
+        continue;
+      f->matrix = (LspfYuvMatrix) m;
+      f->range = (LspfYuvRange) r;
+      bad += compare_bin_map (f, rg, bn, what);
+    }
+  f->matrix = LSPF_YUV_BT601;
+  f->range = LSPF_YUV_LIMITED;
+  return bad;
+}
+
+/* Every RGB colour (packed formats) and every YUV triple (I420, YUY2) by
+ * every matrix and range: the vector binning and the conversions on all
+ * inputs. */
 static void
 test_all_colours (void)
 {
@@ -357,6 +381,7 @@ test_all_colours (void)
     }
   bad += compare_bin_map (&t.f, &all, &bn[0], "all I420");
   bad += compare_bin_map (&t.f, &all, &bn[1], "all I420");
+  bad += all_matrices (&t.f, &all, &bn[0], "all I420");
   tframe_free (&t);
 
   /* 4:2:2: macropixel m has chroma (m & 0xffff), lumas 2 (m >> 16) + 0..1 */
@@ -370,6 +395,7 @@ test_all_colours (void)
     p[3] = (uint8_t) uv;
   }
   bad += compare_bin_map (&t.f, &all, &bn[0], "all YUY2");
+  bad += all_matrices (&t.f, &all, &bn[0], "all YUY2");
   bad += compare_grad_map (&t.f, &all, 16, 0, "all YUY2");
   tframe_free (&t);
   CHECK (bad == 0, "%d bin map bytes differ on all colours", bad);

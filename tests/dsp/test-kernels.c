@@ -184,6 +184,125 @@ test_yuv_float (void)
   CHECK (r == 128 && g == 128 && b == 128, "grey: %d %d %d", r, g, b);
 }
 
+/* Every matrix and range: the table's coefficients are the exact matrix
+ * rounded to 20 bits (BT.601 limited range: OpenCV's), and the integer
+ * conversion is within 1 of the exact one on a grid of triples; for
+ * limited range over the whole byte range, clamped. */
+static void
+test_yuv_matrices (void)
+{
+  static const double krkb[LSPF_YUV_MATRIX_COUNT][2] = {
+    {0.299, 0.114}, {0.2126, 0.0722}, {0.2627, 0.0593}, {0.212, 0.087},
+    {0.30, 0.11}
+  };
+  int bad = 0;
+
+  for (int m = 0; m < LSPF_YUV_MATRIX_COUNT; m++)
+    for (int rg = 0; rg < LSPF_YUV_RANGE_COUNT; rg++) {
+      const LspfYuvCoeffs *c = lspf_yuv_coeffs (m, rg);
+      double kr = krkb[m][0], kb = krkb[m][1], kg = 1.0 - kr - kb;
+      double ys = rg ? 1.0 : 255.0 / 219.0, cs = rg ? 1.0 : 255.0 / 224.0;
+      double e[5] = { ys, 2 * (1 - kr) * cs, -2 * kr * (1 - kr) / kg * cs,
+        -2 * kb * (1 - kb) / kg * cs, 2 * (1 - kb) * cs
+      };
+      int got[5] = { c->cy, c->cvr, c->cvg, c->cug, c->cub };
+      int opencv = m == LSPF_YUV_BT601 && rg == LSPF_YUV_LIMITED;
+
+      CHECK (lspf_yuv_matrix_names[m].nick != NULL, "matrix %d unnamed", m);
+      CHECK (c->y_offset == (rg ? 0 : 16), "%s range %d: offset %d",
+          lspf_yuv_matrix_names[m].nick, rg, c->y_offset);
+      for (int k = 0; k < 5; k++) {
+        /* OpenCV's 1.164, 1.596 ... are within 0.2 % */
+        double want = e[k] * (1 << 20), tol = opencv ? 2e-3 * fabs (want) :
+            0.5;
+        CHECK (fabs (got[k] - want) <= tol, "%s range %d: coefficient %d "
+            "is %d, the matrix gives %.1f", lspf_yuv_matrix_names[m].nick,
+            rg, k, got[k], want);
+      }
+      for (int y = 0; y < 256; y++)
+        for (int u = 0; u < 256; u += 5)
+          for (int v = 0; v < 256; v += 3) {
+            uint8_t r, g, b;
+            double yy = ys * (y > c->y_offset ? y - c->y_offset : 0);
+            double f[3] = { yy + e[1] * (v - 128),
+              yy + e[2] * (v - 128) + e[3] * (u - 128),
+              yy + e[4] * (u - 128)
+            };
+
+            lspf_yuv_to_rgb_with (c, y, u, v, &r, &g, &b);
+            for (int k = 0; k < 3; k++)
+              f[k] = f[k] < 0 ? 0 : f[k] > 255 ? 255 : f[k];
+            if (fabs (r - f[0]) > 1 || fabs (g - f[1]) > 1
+                || fabs (b - f[2]) > 1)
+              MISMATCH (bad, "%s range %d: yuv (%d,%d,%d) gives (%d,%d,%d), "
+                  "exact (%.2f,%.2f,%.2f)", lspf_yuv_matrix_names[m].nick, rg,
+                  y, u, v, r, g, b, f[0], f[1], f[2]);
+          }
+    }
+  CHECK (bad == 0, "%d conversions off by more than 1", bad);
+  /* full range keeps black and white at 0 and 255 */
+  {
+    uint8_t r, g, b;
+    lspf_yuv_to_rgb_with (lspf_yuv_coeffs (LSPF_YUV_BT709, LSPF_YUV_FULL),
+        255, 128, 128, &r, &g, &b);
+    CHECK (r == 255 && g == 255 && b == 255, "full white: %d %d %d", r, g, b);
+    lspf_yuv_to_rgb_with (lspf_yuv_coeffs (LSPF_YUV_BT709, LSPF_YUV_FULL),
+        0, 128, 128, &r, &g, &b);
+    CHECK (r == 0 && g == 0 && b == 0, "full black: %d %d %d", r, g, b);
+  }
+}
+
+/* A frame reads by its own matrix and range: lspf_frame_get_rgb and the
+ * bin map of each YUV format agree with lspf_yuv_to_rgb_with. */
+static void
+test_frame_matrix (void)
+{
+  /* one 2x2 I420 frame and one 2x1 YUY2 frame of the same pixel */
+  uint8_t yp[4] = { 120, 120, 120, 120 }, up[1] = { 100 }, vp[1] = { 180 };
+  uint8_t yuy2[4] = { 120, 100, 120, 180 };
+  LspfFrame fi = { LSPF_FORMAT_I420, 2, 2, {yp, up, vp}, {2, 1, 1} };
+  LspfFrame fy = { LSPF_FORMAT_YUY2, 2, 1, {yuy2, NULL, NULL}, {4, 0, 0} };
+  const LspfDspOps *ops = lspf_dsp_ref_ops ();
+  LspfBinning bn;
+  LspfRect all = { 0, 0, 2, 1 };
+  int differ = 0;
+
+  lspf_binning_init_default (&bn);
+  for (int m = 0; m < LSPF_YUV_MATRIX_COUNT; m++)
+    for (int rg = 0; rg < LSPF_YUV_RANGE_COUNT; rg++) {
+      uint8_t r, g, b, r2, g2, b2, h, s, v, map[2];
+      uint8_t r601, g601, b601;
+
+      fi.matrix = fy.matrix = m;
+      fi.range = fy.range = rg;
+      CHECK (lspf_frame_is_valid (&fi) && lspf_frame_is_valid (&fy),
+          "matrix %d range %d refused", m, rg);
+      lspf_yuv_to_rgb_with (lspf_yuv_coeffs (m, rg), 120, 100, 180, &r, &g,
+          &b);
+      lspf_frame_get_rgb (&fi, 1, 1, &r2, &g2, &b2);
+      CHECK (r == r2 && g == g2 && b == b2, "I420 %d/%d get_rgb", m, rg);
+      lspf_frame_get_rgb (&fy, 1, 0, &r2, &g2, &b2);
+      CHECK (r == r2 && g == g2 && b == b2, "YUY2 %d/%d get_rgb", m, rg);
+      lspf_rgb_to_hsv (r, g, b, &h, &s, &v);
+      ops->bin_map (ops, &fi, &all, &bn, map, 2);
+      CHECK (map[1] == lspf_hsv_to_bin (&bn, h, s, v), "I420 %d/%d bin", m,
+          rg);
+      ops->bin_map (ops, &fy, &all, &bn, map, 2);
+      CHECK (map[1] == lspf_hsv_to_bin (&bn, h, s, v), "YUY2 %d/%d bin", m,
+          rg);
+      lspf_yuv_to_rgb (120, 100, 180, &r601, &g601, &b601);
+      differ += r != r601 || g != g601 || b != b601;
+    }
+  /* the choice matters: every other conversion reads this pixel otherwise */
+  CHECK (differ == LSPF_YUV_MATRIX_COUNT * LSPF_YUV_RANGE_COUNT - 1,
+      "%d conversions differ from BT.601 limited", differ);
+  fi.matrix = LSPF_YUV_MATRIX_COUNT;
+  CHECK (!lspf_frame_is_valid (&fi), "unknown matrix accepted");
+  fi.matrix = 0;
+  fi.range = (LspfYuvRange) - 1;
+  CHECK (!lspf_frame_is_valid (&fi), "unknown range accepted");
+}
+
 /* ---------------------------------------------------------------------- */
 /* Bins                                                                     */
 
@@ -833,6 +952,8 @@ main (void)
   test_hsv_all_vs_formula ();
   test_hsv_float ();
   test_yuv_float ();
+  test_yuv_matrices ();
+  test_frame_matrix ();
   test_binning ();
   test_bins ();
   test_measures ();
