@@ -13,25 +13,38 @@
 #endif
 
 #include "gstlspfdraw.h"
+#include "gstlspfvideo.h"
 
 /* Dashes of lost boxes: this many pixels on, then as many off. */
 #define DASH 6
 
+static guint8
+round_clamp (gdouble x)
+{
+  return (guint8) CLAMP (x + 0.5, 0.0, 255.0);
+}
+
 /**
  * gst_lspf_draw_rgb_to_yuv:
  *
- * BT.601 limited range, the integer approximation of ITU-R BT.601 with
- * 8-bit coefficients (Y in 16..235, U and V in 16..240).
+ * @r, @g, @b in YUV of @matrix and @range, rounded: what the tracker reads
+ * back as the same colour.
  */
 void
-gst_lspf_draw_rgb_to_yuv (guint8 r, guint8 g, guint8 b, guint8 * y,
-    guint8 * u, guint8 * v)
+gst_lspf_draw_rgb_to_yuv (guint8 r, guint8 g, guint8 b, LspfYuvMatrix matrix,
+    LspfYuvRange range, guint8 * y, guint8 * u, guint8 * v)
 {
-  /* >> of a negative int is an arithmetic shift with GCC and Clang:
-   * floor division, as the formula wants. */
-  *y = (guint8) (((66 * r + 129 * g + 25 * b + 128) >> 8) + 16);
-  *u = (guint8) (((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128);
-  *v = (guint8) (((112 * r - 94 * g - 18 * b + 128) >> 8) + 128);
+  gdouble kr = 0.299, kb = 0.114, luma, pb, pr;
+  gboolean full = range == LSPF_YUV_FULL;
+
+  gst_video_color_matrix_get_Kr_Kb (gst_lspf_video_color_matrix (matrix),
+      &kr, &kb);
+  luma = (kr * r + (1.0 - kr - kb) * g + kb * b) / 255.0;
+  pb = (b / 255.0 - luma) / (2.0 * (1.0 - kb));
+  pr = (r / 255.0 - luma) / (2.0 * (1.0 - kr));
+  *y = round_clamp (full ? 255.0 * luma : 16.0 + 219.0 * luma);
+  *u = round_clamp (128.0 + (full ? 255.0 : 224.0) * pb);
+  *v = round_clamp (128.0 + (full ? 255.0 : 224.0) * pr);
 }
 
 /**
@@ -47,8 +60,13 @@ gst_lspf_draw_color_init (GstLspfDrawColor * color, const GstVideoInfo * info,
 
   memset (color, 0, sizeof (*color));
   if (GST_VIDEO_INFO_IS_YUV (info)) {
-    gst_lspf_draw_rgb_to_yuv (r, g, b, &color->comp[0], &color->comp[1],
-        &color->comp[2]);
+    LspfYuvMatrix matrix;
+    LspfYuvRange range;
+
+    /* the colorimetry the tracker reads the frame with */
+    gst_lspf_video_yuv (info, &matrix, &range);
+    gst_lspf_draw_rgb_to_yuv (r, g, b, matrix, range, &color->comp[0],
+        &color->comp[1], &color->comp[2]);
     color->comp[3] = a;
   } else {
     color->comp[GST_VIDEO_COMP_R] = r;

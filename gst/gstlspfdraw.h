@@ -6,6 +6,7 @@
 #define __GST_LSPF_DRAW_H__
 
 #include <gst/video/video.h>
+#include "lspf.h"
 
 G_BEGIN_DECLS
 
@@ -20,8 +21,9 @@ typedef struct
 void gst_lspf_draw_color_init (GstLspfDrawColor * color,
     const GstVideoInfo * info, guint32 argb);
 
-void gst_lspf_draw_rgb_to_yuv (guint8 r, guint8 g, guint8 b, guint8 * y,
-    guint8 * u, guint8 * v);
+void gst_lspf_draw_rgb_to_yuv (guint8 r, guint8 g, guint8 b,
+    LspfYuvMatrix matrix, LspfYuvRange range, guint8 * y, guint8 * u,
+    guint8 * v);
 
 void gst_lspf_draw_fill_rect (GstVideoFrame * frame,
     const GstLspfDrawColor * color, gint x, gint y, gint width, gint height);

@@ -493,6 +493,19 @@ gst_lspf_tracker_set_info (GstVideoFilter * filter, GstCaps * incaps,
         gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (in_info)));
     return FALSE;
   }
+  if (!gst_lspf_video_yuv (in_info, &self->yuv_matrix, &self->yuv_range)
+      && GST_VIDEO_INFO_IS_YUV (in_info)) {
+    gchar *c = gst_video_colorimetry_to_string (&in_info->colorimetry);
+
+    GST_ELEMENT_WARNING (self, STREAM, FORMAT, (NULL),
+        ("colorimetry %s: its colour matrix has no conversion here, the "
+            "frames are read as %s and their colours will be wrong",
+            GST_STR_NULL (c), lspf_yuv_matrix_names[self->yuv_matrix].desc));
+    g_free (c);
+  }
+  GST_DEBUG_OBJECT (self, "YUV read as %s, %s range",
+      lspf_yuv_matrix_names[self->yuv_matrix].nick,
+      self->yuv_range == LSPF_YUV_FULL ? "full" : "limited");
   return TRUE;
 }
 
@@ -809,7 +822,8 @@ gst_lspf_tracker_transform_frame_ip (GstVideoFilter * filter,
     goto done;
   }
 
-  if (!gst_lspf_video_frame_view (&view, self->format, frame)) {
+  if (!gst_lspf_video_frame_view (&view, self->format, self->yuv_matrix,
+          self->yuv_range, frame)) {
     GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL),
         ("unusable frame %dx%d %s", GST_VIDEO_FRAME_WIDTH (frame),
             GST_VIDEO_FRAME_HEIGHT (frame),

@@ -152,6 +152,8 @@ struct _GstLspfTracker
 
   /* Streaming thread only. */
   LspfFormat format;            /* of the caps, from set_info */
+  LspfYuvMatrix yuv_matrix;     /* how the caps' YUV is read, likewise */
+  LspfYuvRange yuv_range;
   GstLspfTargets targets;
   gboolean started;
   gboolean active;

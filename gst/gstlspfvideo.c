@@ -59,10 +59,85 @@ gst_lspf_video_format (GstVideoFormat format)
 }
 
 /**
+ * gst_lspf_video_yuv:
+ * @info: the caps' video info
+ * @matrix: (out): the YUV -> RGB matrix to convert with
+ * @range: (out): the range of the samples
+ *
+ * How the core reads @info's YUV samples: by its colorimetry's matrix and
+ * range.  What the caps leave unknown is read as GStreamer's video info
+ * fills in caps without colorimetry: BT.601 up to 576 lines, BT.709 up
+ * to 2159, BT.2020 from 2160; limited range.
+ *
+ * Returns: %FALSE when @info names a matrix the core has no conversion
+ * for (GST_VIDEO_COLOR_MATRIX_RGB, planes of G, B, R in a YUV format):
+ * it is then read by the default for its size, and colours are wrong.
+ */
+gboolean
+gst_lspf_video_yuv (const GstVideoInfo * info, LspfYuvMatrix * matrix,
+    LspfYuvRange * range)
+{
+  gboolean known = TRUE;
+  gint height = GST_VIDEO_INFO_HEIGHT (info);
+
+  *range = info->colorimetry.range == GST_VIDEO_COLOR_RANGE_0_255 ?
+      LSPF_YUV_FULL : LSPF_YUV_LIMITED;
+  switch (info->colorimetry.matrix) {
+    case GST_VIDEO_COLOR_MATRIX_BT601:
+      *matrix = LSPF_YUV_BT601;
+      return TRUE;
+    case GST_VIDEO_COLOR_MATRIX_BT709:
+      *matrix = LSPF_YUV_BT709;
+      return TRUE;
+    case GST_VIDEO_COLOR_MATRIX_BT2020:
+      *matrix = LSPF_YUV_BT2020;
+      return TRUE;
+    case GST_VIDEO_COLOR_MATRIX_SMPTE240M:
+      *matrix = LSPF_YUV_SMPTE240M;
+      return TRUE;
+    case GST_VIDEO_COLOR_MATRIX_FCC:
+      *matrix = LSPF_YUV_FCC;
+      return TRUE;
+    case GST_VIDEO_COLOR_MATRIX_UNKNOWN:
+      break;
+    default:
+      known = FALSE;
+      break;
+  }
+  *matrix = height >= 2160 ? LSPF_YUV_BT2020 : height > 576 ?
+      LSPF_YUV_BT709 : LSPF_YUV_BT601;
+  return known;
+}
+
+/**
+ * gst_lspf_video_color_matrix:
+ *
+ * Returns: GStreamer's name of @matrix.
+ */
+GstVideoColorMatrix
+gst_lspf_video_color_matrix (LspfYuvMatrix matrix)
+{
+  switch (matrix) {
+    case LSPF_YUV_BT709:
+      return GST_VIDEO_COLOR_MATRIX_BT709;
+    case LSPF_YUV_BT2020:
+      return GST_VIDEO_COLOR_MATRIX_BT2020;
+    case LSPF_YUV_SMPTE240M:
+      return GST_VIDEO_COLOR_MATRIX_SMPTE240M;
+    case LSPF_YUV_FCC:
+      return GST_VIDEO_COLOR_MATRIX_FCC;
+    default:
+      return GST_VIDEO_COLOR_MATRIX_BT601;
+  }
+}
+
+/**
  * gst_lspf_video_frame_view:
  * @view: (out): the view
  * @format: the frame's format, as gst_lspf_video_format() gave it in
  *   set_info
+ * @matrix: @range: how YUV samples are read, as gst_lspf_video_yuv()
+ *   gave them in set_info
  * @frame: a mapped frame
  *
  * A view of @frame: the mapped planes with their strides, no copy.  The
@@ -72,12 +147,14 @@ gst_lspf_video_format (GstVideoFormat format)
  */
 gboolean
 gst_lspf_video_frame_view (LspfFrame * view, LspfFormat format,
-    const GstVideoFrame * frame)
+    LspfYuvMatrix matrix, LspfYuvRange range, const GstVideoFrame * frame)
 {
   guint i;
 
   memset (view, 0, sizeof (*view));
   view->format = format;
+  view->matrix = matrix;
+  view->range = range;
   view->width = GST_VIDEO_FRAME_WIDTH (frame);
   view->height = GST_VIDEO_FRAME_HEIGHT (frame);
   for (i = 0; i < GST_VIDEO_FRAME_N_PLANES (frame) && i < 3; i++) {

@@ -12,8 +12,13 @@ G_BEGIN_DECLS
 
 LspfFormat gst_lspf_video_format (GstVideoFormat format);
 
+gboolean gst_lspf_video_yuv (const GstVideoInfo * info,
+    LspfYuvMatrix * matrix, LspfYuvRange * range);
+
+GstVideoColorMatrix gst_lspf_video_color_matrix (LspfYuvMatrix matrix);
+
 gboolean gst_lspf_video_frame_view (LspfFrame * view, LspfFormat format,
-    const GstVideoFrame * frame);
+    LspfYuvMatrix matrix, LspfYuvRange range, const GstVideoFrame * frame);
 
 gboolean gst_lspf_video_frame_fits (const GstVideoFrame * frame);
 

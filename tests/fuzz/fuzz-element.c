@@ -1,8 +1,8 @@
 /* gst-lspf: libFuzzer target for the lspftracker element
  *
  * The input is a script for a GstHarness around the element: caps (any
- * of its formats, formats it does not take, sizes 1x1..1024x1024),
- * buffers of the right size, of wrong sizes and with padded strides,
+ * of its formats, formats it does not take, sizes 1x1..1024x1024,
+ * colorimetries), buffers of the right size, of wrong sizes and with padded strides,
  * serialized and flush events, navigation at any coordinate (NaN and
  * infinities included, with and without Shift), property values in and
  * out of range, the action signals (several targets: add, remove), ROI
@@ -106,8 +106,14 @@ send_caps (Fuzz * f)
 static void
 set_caps (Fuzz * f, FuzzReader * r)
 {
+  /* no colorimetry (the default for the size), or one of each matrix and
+   * range: from the framerate's byte, so that older scripts read alike */
+  static const gchar *cms[] = { NULL, "bt709", "1:4:0:0", "bt2020",
+    "2:5:0:0"
+  };
   const gchar *format = formats[fuzz_u8 (r) % G_N_ELEMENTS (formats)];
   gint w = 1 + fuzz_u16 (r) % 1024, h = 1 + fuzz_u16 (r) % 1024;
+  guint8 b;
 
   if (fuzz_u8 (r) & 1) {
     w = 1 + w % 48;
@@ -115,10 +121,14 @@ set_caps (Fuzz * f, FuzzReader * r)
   }
   while (w * h > MAX_PIXELS)
     h = (h + 1) / 2;
+  b = fuzz_u8 (r);
   gst_clear_caps (&f->caps);
   f->caps = gst_caps_new_simple ("video/x-raw", "format", G_TYPE_STRING,
       format, "width", G_TYPE_INT, w, "height", G_TYPE_INT, h, "framerate",
-      GST_TYPE_FRACTION, fuzz_u8 (r) % 61, 1, NULL);
+      GST_TYPE_FRACTION, b % 61, 1, NULL);
+  if (cms[b / 61])
+    gst_caps_set_simple (f->caps, "colorimetry", G_TYPE_STRING, cms[b / 61],
+        NULL);
   /* Buffers follow the caps the element took: a GstVideoMeta of another
    * format than the caps is a precondition failure in libgstvideo. */
   send_caps (f);

@@ -852,54 +852,226 @@ GST_START_TEST (test_draw_box_rgb)
 
 GST_END_TEST;
 
+/* Y, U, V of @argb's colour in @info's format and colorimetry, as
+ * GStreamer's own converter gives them. */
+static void
+yuv_of (const GstVideoInfo * info, guint32 argb, guint8 yuv[3])
+{
+  GstVideoInfo rgb_info, small = *info;
+  GstVideoFrame src, dst;
+  GstVideoConverter *conv;
+  GstBuffer *a, *b;
+  gint c;
+
+  gst_video_info_set_format (&rgb_info, GST_VIDEO_FORMAT_RGB, 2, 2);
+  gst_video_info_set_interlaced_format (&small, GST_VIDEO_INFO_FORMAT (info),
+      GST_VIDEO_INTERLACE_MODE_PROGRESSIVE, 2, 2);
+  small.colorimetry = info->colorimetry;
+  a = gst_buffer_new_allocate (NULL, rgb_info.size, NULL);
+  b = gst_buffer_new_allocate (NULL, small.size, NULL);
+  fail_unless (gst_video_frame_map (&src, &rgb_info, a, GST_MAP_WRITE));
+  fail_unless (gst_video_frame_map (&dst, &small, b, GST_MAP_READWRITE));
+  for (c = 0; c < 4; c++) {
+    guint8 *p = (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&src, 0) +
+        (c / 2) * GST_VIDEO_FRAME_PLANE_STRIDE (&src, 0) + (c % 2) * 3;
+    p[0] = argb >> 16;
+    p[1] = argb >> 8;
+    p[2] = argb;
+  }
+  conv = gst_video_converter_new (&rgb_info, &small,
+      gst_structure_new ("options",
+          GST_VIDEO_CONVERTER_OPT_DITHER_METHOD, GST_TYPE_VIDEO_DITHER_METHOD,
+          GST_VIDEO_DITHER_NONE, NULL));
+  gst_video_converter_frame (conv, &src, &dst);
+  gst_video_converter_free (conv);
+  for (c = 0; c < 3; c++)
+    yuv[c] = *(guint8 *) GST_VIDEO_FRAME_COMP_DATA (&dst, c);
+  gst_video_frame_unmap (&dst);
+  gst_video_frame_unmap (&src);
+  gst_buffer_unref (a);
+  gst_buffer_unref (b);
+}
+
+/* Sets @format caps of colorimetry @cm on @h; fills @info. */
+static void
+set_caps_colorimetry (GstHarness * h, const gchar * format,
+    const gchar * cm, GstVideoInfo * info)
+{
+  GstCaps *caps = gst_caps_new_simple ("video/x-raw", "format",
+      G_TYPE_STRING, format, "width", G_TYPE_INT, W, "height", G_TYPE_INT,
+      H, "framerate", GST_TYPE_FRACTION, 25, 1, "colorimetry", G_TYPE_STRING,
+      cm, NULL);
+
+  fail_unless (gst_video_info_from_caps (info, caps));
+  gst_harness_set_src_caps (h, caps);
+}
+
 GST_START_TEST (test_draw_box_yuv)
 {
   static const gchar *yuv[] = { "I420", "NV21", "UYVY" };
-  guint i;
+  /* BT.601, BT.709, BT.709 full range, BT.2020 */
+  static const gchar *cms[] = { "bt601", "bt709", "1:3:5:1", "bt2020" };
+  guint i, k;
 
-  for (i = 0; i < G_N_ELEMENTS (yuv); i++) {
-    GstVideoInfo info;
-    GstBus *bus;
-    GstHarness *h = lspf_harness_new (yuv[i], W, H, &info, &bus);
-    GstVideoFrame f;
-    GstBuffer *out;
-    const guint8 *yp, *up, *vp;
-    gint tx, ty, xs, ys;
+  for (i = 0; i < G_N_ELEMENTS (yuv); i++)
+    for (k = 0; k < G_N_ELEMENTS (cms); k++) {
+      GstVideoInfo info;
+      GstBus *bus;
+      GstHarness *h = lspf_harness_new (yuv[i], W, H, &info, &bus);
+      GstVideoFrame f;
+      GstBuffer *out;
+      const guint8 *yp, *up, *vp;
+      guint8 want[3];
+      gint tx, ty, xs, ys;
 
-    g_object_set (h->element, "box-color", 0xff00ff00, NULL);
-    target_pos (0, &tx, &ty);
-    set_initial_box (h, tx, ty, SQ, SQ);
-    out = gst_harness_push_and_pull (h, make_frame (&info, 0));
-    fail_unless (gst_video_frame_map (&f, &info, out, GST_MAP_READ));
+      set_caps_colorimetry (h, yuv[i], cms[k], &info);
+      g_object_set (h->element, "box-color", 0xff00ff00, NULL);
+      target_pos (0, &tx, &ty);
+      set_initial_box (h, tx, ty, SQ, SQ);
+      out = gst_harness_push_and_pull (h, make_frame (&info, 0));
+      fail_unless (gst_video_frame_map (&f, &info, out, GST_MAP_READ));
 
-    /* Green in BT.601 limited range: Y 144, U 54, V 34, at the left edge. */
-    xs = tx;
-    ys = ty + SQ / 2;
-    yp = GST_VIDEO_FRAME_COMP_DATA (&f, 0) +
-        ys * GST_VIDEO_FRAME_COMP_STRIDE (&f, 0) +
-        xs * GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 0);
-    up = GST_VIDEO_FRAME_COMP_DATA (&f, 1) +
-        (ys >> GST_VIDEO_FORMAT_INFO_H_SUB (f.info.finfo, 1)) *
-        GST_VIDEO_FRAME_COMP_STRIDE (&f, 1) +
-        (xs >> GST_VIDEO_FORMAT_INFO_W_SUB (f.info.finfo, 1)) *
-        GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 1);
-    vp = GST_VIDEO_FRAME_COMP_DATA (&f, 2) +
-        (ys >> GST_VIDEO_FORMAT_INFO_H_SUB (f.info.finfo, 2)) *
-        GST_VIDEO_FRAME_COMP_STRIDE (&f, 2) +
-        (xs >> GST_VIDEO_FORMAT_INFO_W_SUB (f.info.finfo, 2)) *
-        GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 2);
-    fail_unless_equals_int (*yp, 144);
-    fail_unless_equals_int (*up, 54);
-    fail_unless_equals_int (*vp, 34);
-    /* The centre of the square is untouched (red, Y well below 144). */
-    yp = GST_VIDEO_FRAME_COMP_DATA (&f, 0) +
-        ys * GST_VIDEO_FRAME_COMP_STRIDE (&f, 0) +
-        (tx + SQ / 2) * GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 0);
-    fail_if (*yp == 144);
-    gst_video_frame_unmap (&f);
-    gst_buffer_unref (out);
-    lspf_harness_free (h, bus);
+      /* Green as videoconvert writes it in these caps (within 1: its
+       * integer matrices round otherwise), at the left edge. */
+      yuv_of (&info, 0xff00ff00, want);
+      xs = tx;
+      ys = ty + SQ / 2;
+      yp = GST_VIDEO_FRAME_COMP_DATA (&f, 0) +
+          ys * GST_VIDEO_FRAME_COMP_STRIDE (&f, 0) +
+          xs * GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 0);
+      up = GST_VIDEO_FRAME_COMP_DATA (&f, 1) +
+          (ys >> GST_VIDEO_FORMAT_INFO_H_SUB (f.info.finfo, 1)) *
+          GST_VIDEO_FRAME_COMP_STRIDE (&f, 1) +
+          (xs >> GST_VIDEO_FORMAT_INFO_W_SUB (f.info.finfo, 1)) *
+          GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 1);
+      vp = GST_VIDEO_FRAME_COMP_DATA (&f, 2) +
+          (ys >> GST_VIDEO_FORMAT_INFO_H_SUB (f.info.finfo, 2)) *
+          GST_VIDEO_FRAME_COMP_STRIDE (&f, 2) +
+          (xs >> GST_VIDEO_FORMAT_INFO_W_SUB (f.info.finfo, 2)) *
+          GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 2);
+      fail_unless (ABS (*yp - want[0]) <= 1 && ABS (*up - want[1]) <= 1
+          && ABS (*vp - want[2]) <= 1, "%s %s: drew %d %d %d, green is "
+          "%d %d %d", yuv[i], cms[k], *yp, *up, *vp, want[0], want[1],
+          want[2]);
+      /* The centre of the square is untouched (red, far from green). */
+      yp = GST_VIDEO_FRAME_COMP_DATA (&f, 0) +
+          ys * GST_VIDEO_FRAME_COMP_STRIDE (&f, 0) +
+          (tx + SQ / 2) * GST_VIDEO_FRAME_COMP_PSTRIDE (&f, 0);
+      fail_if (ABS (*yp - want[0]) <= 8);
+      gst_video_frame_unmap (&f);
+      gst_buffer_unref (out);
+      lspf_harness_free (h, bus);
+    }
+}
+
+GST_END_TEST;
+
+/* A patch of saturated colours, one per 2x2 block (so that 4:2:0 keeps
+ * them), on the usual background: many pixels near hue boundaries, where
+ * reading YUV by the wrong matrix moves them to other bins. */
+static GstBuffer *
+make_patch_frame (const GstVideoInfo * info, gint tx, gint ty)
+{
+  GstVideoInfo rgb_info;
+  GstVideoFrame src, dst;
+  GstVideoConverter *conv;
+  GstBuffer *rgb, *buf;
+  guint8 *d;
+  gint x, y, stride;
+
+  gst_video_info_set_format (&rgb_info, GST_VIDEO_FORMAT_RGB, W, H);
+  rgb_info.fps_n = info->fps_n;
+  rgb_info.fps_d = info->fps_d;
+  rgb = gst_buffer_new_allocate (NULL, rgb_info.size, NULL);
+  fail_unless (gst_video_frame_map (&src, &rgb_info, rgb, GST_MAP_WRITE));
+  d = GST_VIDEO_FRAME_PLANE_DATA (&src, 0);
+  stride = GST_VIDEO_FRAME_PLANE_STRIDE (&src, 0);
+  paint_scene (d, stride, W, H, -1, -1);
+  for (y = ty; y < ty + 2 * SQ; y++)
+    for (x = tx; x < tx + 2 * SQ; x++) {
+      guint32 k = ((x / 2) * 2654435761u) ^ ((y / 2) * 40503u);
+      guint8 *p = d + y * stride + x * 3;
+
+      k *= 2246822519u;
+      p[0] = 40 + (k >> 8) % 200;
+      p[1] = 40 + (k >> 16) % 200;
+      p[2] = 40 + (k >> 24) % 200;
+      p[(k >> 4) % 3] = 20;     /* saturated: one channel low */
+    }
+  if (GST_VIDEO_INFO_FORMAT (info) == GST_VIDEO_FORMAT_RGB) {
+    gst_video_frame_unmap (&src);
+    return rgb;
   }
+  buf = gst_buffer_new_allocate (NULL, info->size, NULL);
+  fail_unless (gst_video_frame_map (&dst, info, buf, GST_MAP_WRITE));
+  conv = gst_video_converter_new (&rgb_info, (GstVideoInfo *) info,
+      gst_structure_new ("options",
+          GST_VIDEO_CONVERTER_OPT_DITHER_METHOD, GST_TYPE_VIDEO_DITHER_METHOD,
+          GST_VIDEO_DITHER_NONE, NULL));
+  gst_video_converter_frame (conv, &src, &dst);
+  gst_video_converter_free (conv);
+  gst_video_frame_unmap (&dst);
+  gst_video_frame_unmap (&src);
+  gst_buffer_unref (rgb);
+  return buf;
+}
+
+/* The confidence on frame 2, @yuv_cm's YUV of the patch, of a target
+ * whose model was taken on frame 1, the patch in RGB; the YUV frame's caps
+ * say @caps_cm. */
+static gdouble
+confidence_after_rgb (const gchar * format, const gchar * yuv_cm,
+    const gchar * caps_cm)
+{
+  GstVideoInfo rgb_info, yuv_info, caps_info;
+  GstBus *bus;
+  GstHarness *h = lspf_harness_new ("RGB", W, H, &rgb_info, &bus);
+  GstBuffer *b;
+  Result r;
+
+  /* the colour model alone (edges are luma, the same under any matrix),
+   * with fine hue bins: 11.25 degrees, a few times the shift a wrong
+   * matrix gives a saturated colour */
+  g_object_set (h->element, "edge-weight", 0.0, "h-bins", 16, "s-bins", 8,
+      NULL);
+  set_initial_box (h, 40, 30, 2 * SQ, 2 * SQ);
+  push_and_pull (h, make_patch_frame (&rgb_info, 40, 30));
+  fail_unless (pop_result (bus, &r));
+
+  /* the same picture, converted by videoconvert's own code to YUV of
+   * @yuv_cm, under caps that name @caps_cm */
+  set_caps_colorimetry (h, format, yuv_cm, &yuv_info);
+  b = make_patch_frame (&yuv_info, 40, 30);
+  set_caps_colorimetry (h, format, caps_cm, &caps_info);
+  push_and_pull (h, b);
+  fail_unless (pop_result (bus, &r));
+  lspf_harness_free (h, bus);
+  return r.confidence;
+}
+
+/* A camera's BT.709 frames give the model their RGB gives, when the caps
+ * say BT.709 (and not when they say BT.601); likewise full range. */
+GST_START_TEST (test_colorimetry_model)
+{
+  static const gchar *fmts[] = { "I420", "NV12", "YUY2" };
+  static const gchar *cms[][2] = {
+    {"bt709", "bt601"}, {"1:3:5:1", "bt709"}, {"bt2020", "bt601"},
+    {"bt601", "bt709"}
+  };
+  guint i, k;
+
+  for (i = 0; i < G_N_ELEMENTS (fmts); i++)
+    for (k = 0; k < G_N_ELEMENTS (cms); k++) {
+      gdouble right = confidence_after_rgb (fmts[i], cms[k][0], cms[k][0]);
+      gdouble wrong = confidence_after_rgb (fmts[i], cms[k][0], cms[k][1]);
+
+      GST_INFO ("%s %s: %.3f read as such, %.3f as %s", fmts[i], cms[k][0],
+          right, wrong, cms[k][1]);
+      fail_unless (right >= 0.9, "%s %s: confidence %.3f", fmts[i],
+          cms[k][0], right);
+      fail_unless (right > wrong + 0.1, "%s %s: confidence %.3f, as %s "
+          "%.3f", fmts[i], cms[k][0], right, cms[k][1], wrong);
+    }
 }
 
 GST_END_TEST;
@@ -1238,6 +1410,7 @@ lspftracker_suite (void)
   tcase_add_test (tc, test_passthrough_identical_bytes);
   tcase_add_test (tc, test_draw_box_rgb);
   tcase_add_test (tc, test_draw_box_yuv);
+  tcase_add_test (tc, test_colorimetry_model);
   tcase_add_test (tc, test_draw_particles);
   tcase_add_test (tc, test_flush_reacquires);
   tcase_add_test (tc, test_caps_change);
