@@ -38,6 +38,7 @@ lspf_clip_decode (LspfClip * clip, const char *path, const char *format,
   GError *err = NULL;
   gchar *desc, *size = NULL;
   GstElement *pipe, *sink;
+  GstBus *bus;
   GstSample *s;
   size_t cap = 0;
 
@@ -58,12 +59,31 @@ lspf_clip_decode (LspfClip * clip, const char *path, const char *format,
     return -1;
   }
   sink = gst_bin_get_by_name (GST_BIN (pipe), "s");
+  bus = gst_element_get_bus (pipe);
   gst_element_set_state (pipe, GST_STATE_PLAYING);
-  while ((max_frames == 0 || clip->n < max_frames)
-      && (s = gst_app_sink_pull_sample (GST_APP_SINK (sink)))) {
+  while (max_frames == 0 || clip->n < max_frames) {
     GstVideoInfo info;
-    GstBuffer *buf = gst_sample_get_buffer (s);
+    GstBuffer *buf;
     GstMapInfo map;
+    GstMessage *msg;
+
+    /* an error (no decoder, a broken file) never brings EOS to the sink:
+     * wait for a sample a while at a time and look at the bus between */
+    s = gst_app_sink_try_pull_sample (GST_APP_SINK (sink), GST_SECOND / 10);
+    if (!s) {
+      if (gst_app_sink_is_eos (GST_APP_SINK (sink)))
+        break;
+      msg = gst_bus_pop_filtered (bus, GST_MESSAGE_ERROR);
+      if (msg) {
+        gst_message_parse_error (msg, &err, NULL);
+        fprintf (stderr, "decode: %s: %s\n", path, err->message);
+        g_clear_error (&err);
+        gst_message_unref (msg);
+        break;
+      }
+      continue;
+    }
+    buf = gst_sample_get_buffer (s);
 
     gst_video_info_from_caps (&info, gst_sample_get_caps (s));
     if (clip->n == 0) {
@@ -88,6 +108,7 @@ lspf_clip_decode (LspfClip * clip, const char *path, const char *format,
     clip->n++;
   }
   gst_element_set_state (pipe, GST_STATE_NULL);
+  gst_object_unref (bus);
   gst_object_unref (sink);
   gst_object_unref (pipe);
   if (clip->n == 0) {

@@ -89,7 +89,7 @@ main (int argc, char **argv)
   GError *err = NULL;
   gint n_gt, n = 0, scored = 0;
   gdouble sum = 0, mean;
-  gboolean done = FALSE, ok = TRUE;
+  gboolean done = FALSE, ok = TRUE, no_decoder = FALSE;
   GstClockTime last_ts = GST_CLOCK_TIME_NONE;
 
   gst_init (&argc, &argv);
@@ -169,9 +169,19 @@ main (int argc, char **argv)
         GError *e = NULL;
 
         gst_message_parse_error (msg, &e, NULL);
-        g_printerr ("FAIL: %s\n", e->message);
+        /* decodebin without a decoder for the file: this machine cannot
+         * run the test, which is not the element failing it */
+        if (n == 0 && (g_error_matches (e, GST_STREAM_ERROR,
+                    GST_STREAM_ERROR_CODEC_NOT_FOUND)
+                || g_error_matches (e, GST_CORE_ERROR,
+                    GST_CORE_ERROR_MISSING_PLUGIN))) {
+          g_printerr ("SKIP: no decoder for %s: %s\n", video, e->message);
+          no_decoder = TRUE;
+        } else {
+          g_printerr ("FAIL: %s\n", e->message);
+          ok = FALSE;
+        }
         g_clear_error (&e);
-        ok = FALSE;
         done = TRUE;
         break;
       }
@@ -184,6 +194,13 @@ main (int argc, char **argv)
   gst_element_set_state (pipeline, GST_STATE_NULL);
   gst_object_unref (bus);
   gst_object_unref (pipeline);
+  if (no_decoder) {
+    g_free (dir);
+    g_free (video);
+    g_free (gt_path);
+    g_free (init_path);
+    return SKIP;
+  }
 
   mean = scored ? sum / scored : 0;
   g_printerr ("%s: %d frames, %d scored, mean IoU %.3f (floor %.2f)\n",
