@@ -370,6 +370,22 @@ static const LspfParam params[] = {
     .since = "0.2",
   },
   {
+    INT_ROW ("threads", threads, 1, 64, 1),
+    .nick = "Threads",
+    .blurb = "Threads counting the particles' histograms and scores (1: "
+        "the streaming thread alone)",
+    .doc = "Threads counting the particles' histograms and scoring them: "
+        "the batch of every frame is cut into one part a thread, the "
+        "streaming thread doing one, each with its own kernel table (none "
+        "and simd paths; with opencl the device works alone).  The boxes "
+        "are the same for any value: each box's counts and score do not "
+        "depend on who computes them.  Worth it with many particles "
+        "(docs/benchmarks.md, \"Threads\"); batches under 1024 cell boxes "
+        "stay on the streaming thread.",
+    .invalid = "threads out of range",
+    .since = "0.2",
+  },
+  {
     ENUM_ROW ("estimate", estimate, lspf_estimate_names,
         LSPF_ESTIMATE_BEST),
     .nick = "Estimate",

@@ -103,6 +103,40 @@ feat_slot (LspfTracker * t, int g, size_t slot)
   return g ? (size_t) t->n_cap * t->cell_cap + slot : slot;
 }
 
+/* Batches of fewer cell boxes than this are not worth waking threads
+ * for (the local search's single boxes, small particle sets). */
+#define PARALLEL_MIN_BOXES 1024
+
+/* The boxes [n * part / parts, n * (part + 1) / parts) of a batch. */
+static void
+part_range (int n, int part, int parts, int *a, int *b)
+{
+  *a = (int) ((long long) n * part / parts);
+  *b = (int) ((long long) n * (part + 1) / parts);
+}
+
+typedef struct
+{
+  LspfTracker *t;
+  const uint8_t *map;
+  const LspfRect *cells;
+  int n, nb;
+  uint32_t *hists, *totals;
+} HistJob;
+
+static void
+hist_part (void *data, int part, int parts, const LspfDspOps * ops)
+{
+  HistJob *j = data;
+  int a, b;
+
+  part_range (j->n, part, parts, &a, &b);
+  if (b > a)
+    ops->histograms (ops, j->map, j->t->region.width, &j->t->region,
+        j->cells + a, b - a, j->nb, j->hists + (size_t) a * j->nb,
+        j->totals + a);
+}
+
 /* Histograms of feature @g of the cells of @n boxes on the current maps,
  * into the buffers at particle slot @base (0 for the particles, n_cap - 1
  * for a single box).  Feature g's histograms are bins(g) apart. */
@@ -112,14 +146,48 @@ cell_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base,
 {
   int k = t->n_cells, nb = g ? t->g_bins : t->n_bins;
   size_t off = (size_t) base * k;
-  uint32_t *h = feat_hists (t, g, off);
+  HistJob j = { t, g ? t->gmap : t->map, t->cells + off, n * k, nb,
+    feat_hists (t, g, off), t->totals + feat_slot (t, g, off)
+  };
 
   /* The edge call (g = 1) reuses the cells its colour call split. */
   if (g == 0)
     split_cells (t, boxes, n, t->cells + off);
-  t->ops->histograms (t->ops, g ? t->gmap : t->map, t->region.width,
-      &t->region, t->cells + off, n * k, nb, h,
-      t->totals + feat_slot (t, g, off));
+  if (t->workers && j.n >= PARALLEL_MIN_BOXES)
+    lspf_workers_run (t->workers, t->ops, hist_part, &j);
+  else
+    hist_part (&j, 0, 1, t->ops);
+}
+
+typedef struct
+{
+  LspfTracker *t;
+  const LspfRefHist *ref, *gref;
+  int n, base;
+} ScoreJob;
+
+/* The scores of part of the boxes, every cell and feature. */
+static void
+score_part (void *data, int part, int parts, const LspfDspOps * ops)
+{
+  ScoreJob *j = data;
+  LspfTracker *t = j->t;
+  int k = t->n_cells, c, g, a, b;
+  size_t off = (size_t) j->base * k;
+
+  part_range (j->n, part, parts, &a, &b);
+  if (b <= a)
+    return;
+  for (g = 0; g < (t->g_bins ? 2 : 1); g++) {
+    int nb = g ? t->g_bins : t->n_bins;
+    for (c = 0; c < k; c++) {
+      size_t o = off + (size_t) c * j->n + a;
+      ops->scores (ops, t->cfg.measure, g ? &j->gref[c] : &j->ref[c],
+          feat_hists (t, g, off) + ((size_t) c * j->n + a) * nb,
+          t->totals + feat_slot (t, g, o), b - a,
+          t->cell_scores + feat_slot (t, g, o));
+    }
+  }
 }
 
 /* Scores of the @n boxes at slot @base, whose cell histograms are made,
@@ -130,20 +198,15 @@ void
 lspf_match_boxes (LspfTracker * t, const LspfRefHist * ref,
     const LspfRefHist * gref, int n, int base, double *scores)
 {
-  int k = t->n_cells, c, i, g, n_feat = t->g_bins ? 2 : 1;
+  int k = t->n_cells, c, i;
   size_t off = (size_t) base * k;
   double wg = t->g_bins ? t->cfg.grad_weight : 0.0;
+  ScoreJob j = { t, ref, gref, n, base };
 
-  for (g = 0; g < n_feat; g++) {
-    int nb = g ? t->g_bins : t->n_bins;
-    for (c = 0; c < k; c++) {
-      size_t o = off + (size_t) c * n;
-      t->ops->scores (t->ops, t->cfg.measure, g ? &gref[c] : &ref[c],
-          feat_hists (t, g, off) + (size_t) c * n * nb,
-          t->totals + feat_slot (t, g, o), n,
-          t->cell_scores + feat_slot (t, g, o));
-    }
-  }
+  if (t->workers && n * k >= PARALLEL_MIN_BOXES)
+    lspf_workers_run (t->workers, t->ops, score_part, &j);
+  else
+    score_part (&j, 0, 1, t->ops);
   for (i = 0; i < n; i++) {
     double sum = 0.0, gsum = 0.0;
     for (c = 0; c < k; c++) {

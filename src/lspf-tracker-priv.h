@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "lspf.h"
+#include "lspf-workers.h"
 
 /* A place where the target was lost: background that matched it. */
 typedef struct
@@ -26,6 +27,11 @@ struct _LspfTracker
 {
   LspfConfig cfg;
   const LspfDspOps *ops;
+  /* cfg.threads - 1 threads with tables like ops, or NULL (lspf-workers.h);
+   * made for workers_asked threads like workers_like */
+  LspfWorkers *workers;
+  int workers_asked;
+  const LspfDspOps *workers_like;
   int n_bins;
   LspfRng rng;
 

@@ -157,6 +157,20 @@ fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
   res->global = global;
 }
 
+/* The threads cfg.threads asks for, with tables like the tracker's.  No
+ * threads (when they cannot be had) only costs speed: results are the
+ * same. */
+static void
+sync_workers (LspfTracker * t)
+{
+  if (t->workers_asked == t->cfg.threads && t->workers_like == t->ops)
+    return;
+  lspf_workers_free (t->workers);
+  t->workers = lspf_workers_new (t->cfg.threads, t->ops);
+  t->workers_asked = t->cfg.threads;
+  t->workers_like = t->ops;
+}
+
 /* ---- public API ---- */
 
 LspfTracker *
@@ -182,6 +196,7 @@ lspf_tracker_new (const LspfConfig * cfg, const LspfDspOps * ops)
     return NULL;
   }
   t->state = LSPF_STATE_IDLE;
+  sync_workers (t);
   return t;
 }
 
@@ -199,6 +214,7 @@ lspf_tracker_free (LspfTracker * t)
   free (t->gmap);
   free (t->scratch);
   lspf_filters_free (t);
+  lspf_workers_free (t->workers);
   free (t);
 }
 
@@ -240,6 +256,7 @@ lspf_tracker_configure (LspfTracker * t, const LspfConfig * cfg)
     t->n_dis = cfg->distractors;
   t->cfg = *cfg;
   t->n_bins = n_bins;
+  sync_workers (t);
   return LSPF_OK;
 }
 
@@ -253,6 +270,8 @@ void
 lspf_tracker_set_ops (LspfTracker * t, const LspfDspOps * ops)
 {
   t->ops = ops ? ops : lspf_dsp_ref_ops ();
+  t->workers_like = NULL;       /* a new table, if at the same address */
+  sync_workers (t);
 }
 
 int

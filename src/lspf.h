@@ -99,6 +99,7 @@ typedef struct
   int distractors;
   double scale_rate;
   double template_weight;
+  int threads;
   uint64_t seed;
 } LspfConfig;
 

@@ -180,6 +180,78 @@ test_determinism (void)
   }
 }
 
+/* @n frames of the loop with @ops and @threads (changed to @threads2 at
+ * frame @switch_at); each frame's result and particles into @res, @parts. */
+static void
+run_threads (const LspfDspOps * ops, int n_particles, int threads,
+    int threads2, int switch_at, int n, LspfResult * res, LspfParticle * parts)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  LspfConfig c;
+  LspfTracker *t;
+  LspfRect init;
+  const LspfParticle *p;
+  int i, x, y, np;
+
+  lspf_config_init (&c);
+  c.n_particles = n_particles;
+  c.threads = threads;
+  t = lspf_tracker_new (&c, ops);
+  path (0, &x, &y);
+  make_frame (rgb, x, y);
+  init = (LspfRect) { x, y, TW, TH };
+  lspf_tracker_set_target (t, &f, &init, NULL);
+  for (i = 0; i < n; i++) {
+    if (i == switch_at) {
+      c.threads = threads2;
+      CHECK (lspf_tracker_configure (t, &c) == LSPF_OK, "threads %d",
+          threads2);
+    }
+    /* frames 20..29 the target is gone: the whole-frame search too */
+    path (i + 1, &x, &y);
+    make_frame (rgb, i >= 20 && i < 30 ? -1000 : x, y);
+    lspf_tracker_update (t, &f, &res[i]);
+    p = lspf_tracker_get_particles (t, &np);
+    CHECK (np == n_particles, "%d particles", np);
+    memcpy (parts + (size_t) i * n_particles, p, sizeof (LspfParticle) * np);
+  }
+  lspf_tracker_free (t);
+}
+
+/* Threads change nothing but the time: every result and particle the
+ * same for 1, 2 and 3 threads, also when the count changes mid-stream,
+ * on the reference and simd tables; with few particles the batch stays
+ * on the calling thread (also the same). */
+static void
+test_threads (void)
+{
+  enum { N = 40, P = 2000 };
+  static LspfResult r1[N], r2[N];
+  static LspfParticle p1[N * P], p2[N * P];
+  LspfDspOps *simd = lspf_dsp_new (LSPF_DSP_PATH_SIMD, NULL, NULL);
+  const LspfDspOps *tables[2] = { NULL, simd };
+  static const int cases[][4] = {
+    /* particles, threads, then threads from frame 15 */
+    {P, 2, 2}, {P, 3, 3}, {P, 1, 3}, {P, 3, 1}, {100, 3, 3}
+  };
+
+  for (int o = 0; o < 2; o++)
+    for (size_t k = 0; k < sizeof (cases) / sizeof (cases[0]); k++) {
+      int np = cases[k][0];
+
+      run_threads (tables[o], np, 1, 1, -1, N, r1, p1);
+      run_threads (tables[o], np, cases[k][1], cases[k][2], 15, N, r2, p2);
+      CHECK (memcmp (r1, r2, sizeof (r1)) == 0, "%s, %d particles, threads "
+          "%d then %d: results differ", o ? "simd" : "none", np,
+          cases[k][1], cases[k][2]);
+      CHECK (memcmp (p1, p2, sizeof (LspfParticle) * N * np) == 0,
+          "%s, %d particles, threads %d then %d: particles differ",
+          o ? "simd" : "none", np, cases[k][1], cases[k][2]);
+    }
+  lspf_dsp_free (simd);
+}
+
 /* The target walks out to the right, stays out, comes back. */
 static void
 test_lost_and_found (void)
@@ -722,5 +794,6 @@ main (void)
   test_model_update ();
   test_formats ();
   test_edges ();
+  test_threads ();
   return test_summary ("tracker");
 }
