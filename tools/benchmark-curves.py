@@ -1,0 +1,245 @@
+#!/usr/bin/python3
+"""gst-lspf benchmark curves: lspftracker's time per frame against the
+frame's size (at a fixed target) and against the particle count.
+
+The frames of a sequence (david by default, 320x240) are decoded once into
+memory as RGB and pasted, unscaled, into the centre of larger grey frames
+(320x240 up to 3840x2160), so that the target, its motion and its
+surroundings stay the same and only the frame grows.  Each configuration
+goes through `appsrc ! lspftracker ! fakesink` (and `cvtracker` MOSSE for
+reference), timed per buffer between the element's sink and src pad
+probes, both in wall time and in the streaming thread's CPU time
+(time.thread_time_ns(): both probes run in that thread).  OpenCV's own
+threads are turned off (OPENCV_FOR_THREADS_NUM=1), so that every element
+works on one core and that thread's CPU time is all its work, whatever
+else the machine runs.
+
+Usage: /usr/bin/python3 tools/benchmark-curves.py [--build DIR]
+       [--frames N] [--sizes WxH,...] [--particles N,...] [--no-cv]
+       [--out FILE.md] [--plot FILE.png]
+"""
+import argparse
+import os
+import statistics
+import sys
+import time
+
+# before any OpenCV is loaded: one core for every element
+os.environ["OPENCV_FOR_THREADS_NUM"] = "1"
+
+import gi  # noqa: E402
+import numpy as np  # noqa: E402
+
+gi.require_version("Gst", "1.0")
+from gi.repository import Gst  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from eval import machine  # noqa: E402
+import importlib.util  # noqa: E402
+
+_spec = importlib.util.spec_from_file_location(
+    "benchmark", os.path.join(ROOT, "tools", "benchmark.py"))
+benchmark = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(benchmark)
+
+SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
+SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
+PARTICLES = "50,100,250,500,1000,2000,5000"
+
+
+def probes(element):
+    """Per buffer from @element's sink pad to its src pad: (wall ms, CPU
+    ms of the streaming thread) appended to the returned list."""
+    start, times = {}, []
+
+    def on_sink(pad, info):
+        start[info.get_buffer().pts] = (time.perf_counter_ns(),
+                                        time.thread_time_ns())
+        return Gst.PadProbeReturn.OK
+
+    def on_src(pad, info):
+        t0 = start.pop(info.get_buffer().pts, None)
+        if t0 is not None:
+            times.append(((time.perf_counter_ns() - t0[0]) / 1e6,
+                          (time.thread_time_ns() - t0[1]) / 1e6))
+        return Gst.PadProbeReturn.OK
+
+    element.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
+    element.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
+    return times
+
+
+def time_element(frames, w, h, element):
+    """Median wall and CPU ms per frame (first frame left out)."""
+    p = Gst.parse_launch(
+        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
+        f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
+        "fakesink sync=false")
+    t = p.get_by_name("t")
+    src = p.get_by_name("src")
+    times = probes(t)
+    p.set_state(Gst.State.PLAYING)
+    for i, f in enumerate(frames):
+        b = Gst.Buffer.new_wrapped(f)
+        b.pts = i * Gst.SECOND // 30
+        b.duration = Gst.SECOND // 30
+        src.emit("push-buffer", b)
+    src.emit("end-of-stream")
+    msg = p.get_bus().timed_pop_filtered(
+        Gst.CLOCK_TIME_NONE, Gst.MessageType.EOS | Gst.MessageType.ERROR)
+    p.set_state(Gst.State.NULL)
+    if msg.type == Gst.MessageType.ERROR:
+        raise RuntimeError(f"{element}: {msg.parse_error()[0].message}")
+    times = times[1:]
+    return (statistics.median(x[0] for x in times),
+            statistics.median(x[1] for x in times))
+
+
+def paste(frames, w, h, W, H):
+    """@frames (w x h RGB) at the centre of W x H grey frames."""
+    x0, y0 = (W - w) // 2, (H - h) // 2
+    out = []
+    for f in frames:
+        canvas = np.full((H, W, 3), 128, np.uint8)
+        canvas[y0:y0 + h, x0:x0 + w] = np.frombuffer(f, np.uint8).reshape(
+            h, w, 3)
+        out.append(canvas.tobytes())
+    return out, x0, y0
+
+
+def sizes_arg(s):
+    return [tuple(int(v) for v in p.split("x")) for p in s.split(",")]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--seq", default=SEQ)
+    ap.add_argument("--frames", type=int, default=100)
+    ap.add_argument("--sizes", default=SIZES)
+    ap.add_argument("--particles", default=PARTICLES)
+    ap.add_argument("--threads", default="1,2",
+                    help="the particle sweep for each of these `threads`")
+    ap.add_argument("--no-cv", action="store_true")
+    ap.add_argument("--out", metavar="FILE.md")
+    ap.add_argument("--plot", metavar="FILE.png")
+    args = ap.parse_args()
+
+    os.environ["GST_PLUGIN_PATH"] = os.path.join(args.build, "gst")
+    Gst.init(None)
+    if Gst.ElementFactory.find("lspftracker") is None:
+        print("lspftracker not found in", args.build)
+        return 1
+    name = os.path.basename(os.path.normpath(args.seq))
+    video = os.path.join(args.seq, name + ".mpg")
+    if not os.path.exists(video):
+        print(f"SKIP: no sequence at {args.seq}")
+        return 77
+    with open(os.path.join(args.seq, "init.txt")) as f:
+        x1, y1, x2, y2 = [float(v) for v in
+                          f.read().replace(",", " ").split()[:4]]
+    frames, w, h = benchmark.decode(video, max_frames=args.frames)
+    box = (int(x1), int(y1), int(x2 - x1), int(y2 - y1))
+    cv = not args.no_cv and Gst.ElementFactory.find("cvtracker") is not None
+
+    def init(x0, y0):
+        return (f"object-initial-x={box[0] + x0} object-initial-y="
+                f"{box[1] + y0} object-initial-width={box[2]} "
+                f"object-initial-height={box[3]}")
+
+    by_size = []
+    for W, H in sizes_arg(args.sizes):
+        big, x0, y0 = paste(frames, w, h, W, H)
+        lw, lc = time_element(big, W, H, f"lspftracker {init(x0, y0)} "
+                              "dsp=auto draw-rect=false")
+        mw = mc = float("nan")
+        if cv:
+            mw, mc = time_element(big, W, H, "cvtracker algorithm=MOSSE "
+                                  f"{init(x0, y0)} draw-rect=false")
+        by_size.append((W, H, lw, lc, mw, mc))
+        print(f"{W}x{H}: lspftracker {lw:.3f} ms wall, {lc:.3f} ms CPU; "
+              f"MOSSE {mw:.3f} / {mc:.3f}", flush=True)
+        del big
+
+    threads = [int(v) for v in args.threads.split(",")]
+    by_n = []
+    for n in [int(v) for v in args.particles.split(",")]:
+        row = [n]
+        for th in threads:
+            lw, lc = time_element(frames, w, h, f"lspftracker {init(0, 0)} "
+                                  f"dsp=auto draw-rect=false "
+                                  f"num-particles={n} threads={th}")
+            row += [lw, lc]
+            print(f"{n} particles, {th} threads: {lw:.3f} ms wall, "
+                  f"{lc:.3f} ms CPU (streaming thread)", flush=True)
+        by_n.append(row)
+
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(1, 2, figsize=(8, 3.2), dpi=80)
+        px = [r[0] * r[1] / 1e6 for r in by_size]
+        ax[0].plot(px, [r[3] for r in by_size], "o-", label="lspftracker")
+        if cv:
+            ax[0].plot(px, [r[5] for r in by_size], "s--",
+                       label="cvtracker MOSSE")
+        ax[0].set_xscale("log")
+        ax[0].set_xlabel("frame (megapixels), target fixed")
+        ax[0].set_ylabel("CPU ms per frame")
+        ax[0].legend()
+        ax[0].grid(True, alpha=0.3)
+        for i, th in enumerate(threads):
+            # one thread: its CPU time; more: wall time (several CPUs)
+            ax[1].plot([r[0] for r in by_n],
+                       [r[2 + 2 * i] if th == 1 else r[1 + 2 * i]
+                        for r in by_n], "o-",
+                       label=f"threads={th}" + (" (CPU)" if th == 1
+                                                else " (wall)"))
+        ax[1].set_xscale("log")
+        ax[1].set_yscale("log")
+        ax[1].set_xlabel(f"particles ({w}x{h})")
+        ax[1].set_ylabel("ms per frame")
+        ax[1].legend()
+        ax[1].grid(True, alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(args.plot)
+        print("wrote", args.plot)
+
+    if args.out:
+        cmd = " ".join(["/usr/bin/python3", "tools/benchmark-curves.py"]
+                       + sys.argv[1:])
+        with open(args.out, "w") as f:
+            f.write(f"# Time per frame against frame size and particles\n\n"
+                    f"- command: `{cmd}`\n"
+                    f"- date: {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}\n"
+                    f"- machine: {machine.cpu_name()}, {os.cpu_count()} "
+                    f"cores, {Gst.version_string()}\n"
+                    f"- frames: {len(frames)} of {name} ({w}x{h}, box "
+                    f"{box[2]}x{box[3]}), pasted into the centre of grey "
+                    "frames of each size; defaults, `dsp=auto`, "
+                    "`draw-rect=false`; medians over the frames, the first "
+                    "left out; CPU: the streaming thread's CPU time between "
+                    "the element's pad probes, OpenCV's threads off "
+                    "(`OPENCV_FOR_THREADS_NUM=1`): one core\n\n")
+            f.write("| frame | lspftracker wall ms | lspftracker CPU ms | "
+                    "MOSSE wall ms | MOSSE CPU ms | lspftracker/MOSSE (CPU) "
+                    "| share of a core at 30 fps |\n"
+                    "|---|---:|---:|---:|---:|---:|---:|\n")
+            for W, H, lw, lc, mw, mc in by_size:
+                f.write(f"| {W}x{H} | {lw:.3f} | {lc:.3f} | {mw:.3f} | "
+                        f"{mc:.3f} | {lc / mc:.2f}x | {lc * 30 / 10:.1f} % |\n")
+            f.write("\n| particles | " + " | ".join(
+                f"threads={th} wall ms | threads={th} CPU ms (streaming "
+                "thread)" for th in threads) + " |\n|---:|" +
+                "---:|---:|" * len(threads) + "\n")
+            for r in by_n:
+                f.write(f"| {r[0]} | " + " | ".join(f"{v:.3f}" for v in r[1:])
+                        + " |\n")
+        print("wrote", args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
