@@ -44,8 +44,12 @@ benchmark = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(benchmark)
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
+REPEAT = 3
 SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
 PARTICLES = "50,100,250,500,1000,2000,5000"
+# the paper's colour model (docs/element.md)
+PAPER = ("grid-cols=1 grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 v-bins=8 "
+         "s-min=26")
 
 
 def probes(element):
@@ -71,6 +75,13 @@ def probes(element):
 
 
 def time_element(frames, w, h, element):
+    """The lowest over REPEAT runs of the median wall and CPU ms per
+    frame (first frame left out): the least disturbed run."""
+    runs = [time_element_once(frames, w, h, element) for _ in range(REPEAT)]
+    return min(r[0] for r in runs), min(r[1] for r in runs)
+
+
+def time_element_once(frames, w, h, element):
     """Median wall and CPU ms per frame (first frame left out)."""
     p = Gst.parse_launch(
         f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
@@ -113,18 +124,23 @@ def sizes_arg(s):
 
 
 def main():
+    global REPEAT
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--seq", default=SEQ)
-    ap.add_argument("--frames", type=int, default=100)
+    ap.add_argument("--frames", type=int, default=150)
     ap.add_argument("--sizes", default=SIZES)
     ap.add_argument("--particles", default=PARTICLES)
     ap.add_argument("--threads", default="1,2",
                     help="the particle sweep for each of these `threads`")
+    ap.add_argument("--repeat", type=int, default=REPEAT,
+                    help="runs of each configuration; the lowest median "
+                    "counts")
     ap.add_argument("--no-cv", action="store_true")
     ap.add_argument("--out", metavar="FILE.md")
     ap.add_argument("--plot", metavar="FILE.png")
     args = ap.parse_args()
+    REPEAT = max(1, args.repeat)
 
     os.environ["GST_PLUGIN_PATH"] = os.path.join(args.build, "gst")
     Gst.init(None)
@@ -140,7 +156,10 @@ def main():
         x1, y1, x2, y2 = [float(v) for v in
                           f.read().replace(",", " ").split()[:4]]
     frames, w, h = benchmark.decode(video, max_frames=args.frames)
-    box = (int(x1), int(y1), int(x2 - x1), int(y2 - y1))
+    # the paper's 40x80 template on the first box's centre, as
+    # tools/benchmark.py times it
+    cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
+    box = (int(cx - 20), int(cy - 40), 40, 80)
     cv = not args.no_cv and Gst.ElementFactory.find("cvtracker") is not None
 
     def init(x0, y0):
@@ -153,12 +172,15 @@ def main():
         big, x0, y0 = paste(frames, w, h, W, H)
         lw, lc = time_element(big, W, H, f"lspftracker {init(x0, y0)} "
                               "dsp=auto draw-rect=false")
+        pw, pc = time_element(big, W, H, f"lspftracker {init(x0, y0)} "
+                              f"dsp=auto draw-rect=false {PAPER}")
         mw = mc = float("nan")
         if cv:
             mw, mc = time_element(big, W, H, "cvtracker algorithm=MOSSE "
                                   f"{init(x0, y0)} draw-rect=false")
-        by_size.append((W, H, lw, lc, mw, mc))
+        by_size.append((W, H, lw, lc, mw, mc, pw, pc))
         print(f"{W}x{H}: lspftracker {lw:.3f} ms wall, {lc:.3f} ms CPU; "
+              f"paper's model {pw:.3f} / {pc:.3f}; "
               f"MOSSE {mw:.3f} / {mc:.3f}", flush=True)
         del big
 
@@ -182,6 +204,8 @@ def main():
         fig, ax = plt.subplots(1, 2, figsize=(8, 3.2), dpi=80)
         px = [r[0] * r[1] / 1e6 for r in by_size]
         ax[0].plot(px, [r[3] for r in by_size], "o-", label="lspftracker")
+        ax[0].plot(px, [r[7] for r in by_size], "^-",
+                   label="lspftracker, paper's model")
         if cv:
             ax[0].plot(px, [r[5] for r in by_size], "s--",
                        label="cvtracker MOSSE")
@@ -217,19 +241,25 @@ def main():
                     f"- machine: {machine.cpu_name()}, {os.cpu_count()} "
                     f"cores, {Gst.version_string()}\n"
                     f"- frames: {len(frames)} of {name} ({w}x{h}, box "
-                    f"{box[2]}x{box[3]}), pasted into the centre of grey "
+                    f"{box[2]}x{box[3]}, the paper's template on the first "
+                    "box's centre), pasted into the centre of grey "
                     "frames of each size; defaults, `dsp=auto`, "
                     "`draw-rect=false`; medians over the frames, the first "
-                    "left out; CPU: the streaming thread's CPU time between "
+                    f"left out, the lowest of {REPEAT} runs; CPU: the "
+                    "streaming thread's CPU time between "
                     "the element's pad probes, OpenCV's threads off "
                     "(`OPENCV_FOR_THREADS_NUM=1`): one core\n\n")
+            f.write(f"The paper's model: `{PAPER}`.\n\n")
             f.write("| frame | lspftracker wall ms | lspftracker CPU ms | "
+                    "paper's model wall ms | paper's model CPU ms | "
                     "MOSSE wall ms | MOSSE CPU ms | lspftracker/MOSSE (CPU) "
+                    "| paper's model/MOSSE (CPU) "
                     "| share of a core at 30 fps |\n"
-                    "|---|---:|---:|---:|---:|---:|---:|\n")
-            for W, H, lw, lc, mw, mc in by_size:
-                f.write(f"| {W}x{H} | {lw:.3f} | {lc:.3f} | {mw:.3f} | "
-                        f"{mc:.3f} | {lc / mc:.2f}x | {lc * 30 / 10:.1f} % |\n")
+                    "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n")
+            for W, H, lw, lc, mw, mc, pw, pc in by_size:
+                f.write(f"| {W}x{H} | {lw:.3f} | {lc:.3f} | {pw:.3f} | "
+                        f"{pc:.3f} | {mw:.3f} | {mc:.3f} | {lc / mc:.2f}x | "
+                        f"{pc / mc:.2f}x | {lc * 30 / 10:.1f} % |\n")
             f.write("\n| particles | " + " | ".join(
                 f"threads={th} wall ms | threads={th} CPU ms (streaming "
                 "thread)" for th in threads) + " |\n|---:|" +
