@@ -31,6 +31,9 @@
 #define NC (GRID * GRID)
 #define LAMBDA 0.01
 #define SIGMA_FACTOR (1.0 / 16.0)
+/* Bolme et al. 2010 (MOSSE), sec. 3.5: the sidelobe is the answer outside
+ * an 11 x 11 window around the peak. */
+#define PSR_HALF 5
 
 struct _LspfTemplate
 {
@@ -44,6 +47,7 @@ struct _LspfTemplate
   double x[CHANNELS * NC];      /* features, then their FFT in place */
   double xi[CHANNELS * NC];
   double resp[NC];              /* the last answer, circular */
+  double psr;                   /* its peak-to-sidelobe ratio */
   double tw_re[GRID / 2], tw_im[GRID / 2];
   int patch[SIDE * SIDE];
   double label_sigma;           /* of the answer, in cells */
@@ -190,6 +194,37 @@ lspf_template_update (LspfTemplate * f, const LspfFrame * frame, double cx,
   f->trained = 1;
 }
 
+/* Bolme's peak-to-sidelobe ratio of the answer @r: (peak - mean) / std
+ * of the sidelobe, the answer outside the (circular) 11 x 11 window around
+ * the peak.  0 for a flat answer. */
+static double
+psr (const double *r)
+{
+  double sum = 0.0, sum2 = 0.0, mean, var;
+  int k, best = 0, n = 0;
+
+  for (k = 1; k < NC; k++)
+    if (r[k] > r[best])
+      best = k;
+  for (k = 0; k < NC; k++) {
+    int di = abs (k % GRID - best % GRID), dj = abs (k / GRID - best / GRID);
+    if (di > GRID / 2)
+      di = GRID - di;
+    if (dj > GRID / 2)
+      dj = GRID - dj;
+    if (di <= PSR_HALF && dj <= PSR_HALF)
+      continue;
+    sum += r[k];
+    sum2 += r[k] * r[k];
+    n++;
+  }
+  mean = sum / n;
+  var = sum2 / n - mean * mean;
+  if (!(var > 1e-24))
+    return 0.0;
+  return (r[best] - mean) / sqrt (var);
+}
+
 int
 lspf_template_detect (LspfTemplate * f, const LspfFrame * frame, double cx,
     double cy, double w, double h)
@@ -198,6 +233,7 @@ lspf_template_detect (LspfTemplate * f, const LspfFrame * frame, double cx,
   int c, k, ret;
 
   memset (f->resp, 0, sizeof (f->resp));
+  f->psr = 0.0;
   f->wcx = cx;
   f->wcy = cy;
   if (!f->trained)
@@ -219,6 +255,7 @@ lspf_template_detect (LspfTemplate * f, const LspfFrame * frame, double cx,
   fft2 (f, re, im, 1);
   for (k = 0; k < NC; k++)
     f->resp[k] = re[k] / NC;
+  f->psr = psr (f->resp);
   return LSPF_OK;
 }
 
@@ -269,4 +306,10 @@ lspf_template_peak (const LspfTemplate * f, double *x, double *y)
     *y = f->wcy + j * f->cs;
   }
   return f->resp[best];
+}
+
+double
+lspf_template_psr (const LspfTemplate * f)
+{
+  return f->psr;
 }

@@ -34,6 +34,11 @@ double lspf_template_at (const LspfTemplate * f, double x, double y);
 /* Where the last detection answered most strongly: centre and answer. */
 double lspf_template_peak (const LspfTemplate * f, double *x, double *y);
 
+/* The peak-to-sidelobe ratio of the last detection (Bolme et al. 2010):
+ * 20 to 60 on a target tracked well, below about 7 on an occlusion or a
+ * failure; 0 without one. */
+double lspf_template_psr (const LspfTemplate * f);
+
 /* Blends the box centred on (@cx, @cy) into the filter at @rate. */
 void lspf_template_update (LspfTemplate * f, const LspfFrame * frame,
     double cx, double cy, double w, double h, double rate);

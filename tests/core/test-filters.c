@@ -3,7 +3,7 @@
  * The deterministic sine and cosine against libm, the FFT against a
  * direct DFT, the scale filter on a target that grows and shrinks, the
  * template term on a target that moves and beside a look-alike of the
- * same colours, and hostile sizes.
+ * same colours, its peak-to-sidelobe ratio, and hostile sizes.
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -179,6 +179,19 @@ test_template (void)
   b = lspf_template_at (t, 100, 80);
   CHECK (a > 0.4 && a > b + 0.2, "answer %.3f at the target, %.3f beside",
       a, b);
+  /* Bolme's peak-to-sidelobe ratio: in his tracking range on the target,
+   * under his failure cue of 7 on noise without it. */
+  a = lspf_template_psr (t);
+  CHECK (a >= 20.0, "PSR %.1f on the target", a);
+  {
+    uint64_t st = 11;
+    int i;
+    for (i = 0; i < W * H * 3; i++)
+      rgb[i] = (uint8_t) (test_rand (&st) >> 24);
+  }
+  lspf_template_detect (t, &f, 100, 80, 40, 40);
+  a = lspf_template_psr (t);
+  CHECK (a < 7.0, "PSR %.1f on noise", a);
   /* A look-alike with the same grey levels but another layout (rings
    * shifted by half a period) answers lower than the target. */
   draw_target (rgb, W, H, 100, 80, 20, 1);
