@@ -9,12 +9,20 @@
 #include "lspf-scale.h"
 #include "lspf-template.h"
 
+/* Bolme et al. 2010 (MOSSE), sec. 3.5: the peak-to-sidelobe ratio is 20
+ * to 60 on a target tracked well and drops to about 7 when it is occluded
+ * or the track fails. */
+#define PSR_TRACKING 20.0
+#define PSR_FAILURE 7.0
+
 int
 lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
 {
   int ret;
 
   t->use_tf = 0;
+  t->tf_cap = 1.0;
+  t->tf_armed = 0;
   if (t->cfg.template_weight > 0.0) {
     if (!t->tf && !(t->tf = lspf_template_new ()))
       return LSPF_ERROR_NO_MEMORY;
@@ -80,10 +88,51 @@ lspf_place_score (const LspfTracker * t, const LspfRect * box, double s)
       box->width * 0.5, box->y + box->height * 0.5);
 }
 
+/* The template's word on the estimate (t->ex, t->ey, t->es) and its
+ * confidence @conf, Bolme's failure cue: a PSR under 7 caps the
+ * confidence under lost_threshold, in proportion (PSR / 7 of it), so that
+ * the state says lost and nothing learns the box; the colour and edge
+ * match alone cannot keep a box the template has stopped recognising.  A
+ * global search's candidate is answered in its own window, so that a
+ * place that matches the colours but not the template is not taken for
+ * the target found again.  Only once the template has answered in
+ * Bolme's tracking range (PSR 20) on this target: a target whose
+ * template never does (too thin, too plain for its cells) gets no say
+ * from it.  Sets t->tf_cap (1: no cap). */
+double
+lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
+    double conf)
+{
+  double psr;
+
+  t->tf_cap = 1.0;
+  if (t->cfg.template_weight <= 0.0 || !t->tf)
+    return conf;
+  if (global) {
+    if (lspf_template_detect (t->tf, frame, t->ex, t->ey, t->tw * t->es,
+            t->th * t->es) != LSPF_OK)
+      return conf;
+  } else if (!t->use_tf) {
+    return conf;
+  }
+  psr = lspf_template_psr (t->tf);
+  if (!global && psr >= PSR_TRACKING)
+    t->tf_armed = 1;
+  if (psr >= PSR_FAILURE || !t->tf_armed)
+    return conf;
+  t->tf_cap = t->cfg.lost_threshold * psr / PSR_FAILURE;
+  return conf < t->tf_cap ? conf : t->tf_cap;
+}
+
 void
 lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
 {
   const LspfConfig *c = &t->cfg;
+
+  /* Conservative update (Bolme; Ma et al. 2015, LCT): a frame the
+   * template calls a failure is not learnt. */
+  if (t->tf_cap < 1.0)
+    return;
 
   if (c->scale_rate > 0.0 && t->sf) {
     double s = lspf_scale_detect (t->sf, frame, t->ex, t->ey, t->es);

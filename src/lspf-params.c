@@ -349,8 +349,12 @@ static const LspfParam params[] = {
         "times the filter's answer, as Staple blends its two scores, and the "
         "filter's strongest place joins the particles.  It tells a look-alike "
         "of the same colours, and a grey target on grey, by the layout of "
-        "its gradients.  The confidence and the lost state stay the colour "
-        "and edge match's.  0 places boxes by colour and edges alone "
+        "its gradients.  The confidence is the colour and edge match's, but "
+        "once the filter has answered this target with the peak-to-sidelobe "
+        "ratio of a good track (Bolme et al. 2010: 20), a ratio under 7 (his "
+        "failure cue) caps it under lost-threshold: the state says lost, "
+        "nothing learns the box, and a place found again must pass the same "
+        "test.  0 places boxes by colour and edges alone "
         "(docs/algorithm.md, \"Two filters past the paper\").",
     .invalid = "template weight out of range",
     .since = "0.2",

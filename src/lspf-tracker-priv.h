@@ -84,6 +84,8 @@ struct _LspfTracker
   struct _LspfScaleFilter *sf;  /* the scale filter */
   struct _LspfTemplate *tf;     /* the template term */
   int use_tf;                   /* it answered this frame */
+  double tf_cap;                /* its cap on this frame's confidence */
+  int tf_armed;                 /* it has answered as on a tracked target */
 };
 
 /* Least span between the background score and the target's own score
@@ -220,6 +222,8 @@ void lspf_filters_detect (LspfTracker * t, const LspfFrame * frame,
     int global);
 double lspf_place_score (const LspfTracker * t, const LspfRect * box,
     double s);
+double lspf_filters_judge (LspfTracker * t, const LspfFrame * frame,
+    int global, double conf);
 void lspf_filters_learn (LspfTracker * t, const LspfFrame * frame);
 
 #endif /* LSPF_TRACKER_PRIV_H */

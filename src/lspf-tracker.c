@@ -620,6 +620,7 @@ step_estimate (LspfTracker * t, LspfStep * u)
     if (sc < u->conf)
       u->conf = sc;
   }
+  u->conf = lspf_filters_judge (t, frame, u->global, u->conf);
 }
 
 /* The state machine: lost below lost_threshold; found again, while
@@ -636,9 +637,11 @@ step_state (LspfTracker * t, const LspfStep * u)
     if (found && u->global) {
       /* A candidate must also stand out from its surroundings now, as
        * the target did when selected: background that matches about as
-       * well everywhere does not. */
+       * well everywhere does not; nor one the template calls a failure
+       * (lspf_filters_judge()). */
       double bg = lspf_background_score (t, &u->best_box, lspf_judge_set (t));
-      found = lspf_confidence_over (t, u->score, bg) >= th;
+      found = lspf_confidence_over (t, u->score, bg) >= th
+          && t->tf_cap >= th;
     }
     if (found)
       t->state = LSPF_STATE_TRACKING;
