@@ -104,16 +104,82 @@ struct Strips
   const uint8_t *map;
   int stride;
 
+  /* c[x * cstride + r[x]] += Sign for the columns [x, x1) (mod 2^16) */
+  template<int Sign> static inline void
+  step (uint16_t * c, const uint8_t * r, int x, int x1, int cstride)
+  {
+    for (; x < x1; x++)
+      c[(size_t) x * cstride + r[x]] += (uint16_t) Sign;
+  }
+
+#if CV_SIMD128
+  /* The strip offsets of 16 columns from x at once: each column's start
+   * within the group plus its bin, below 2^16 where grouped() (cstride
+   * <= 4096).  The increments stay scalar (no scatter), but the
+   * address arithmetic and the loop are shared by 16 columns. */
+  static inline void
+  offsets16 (uint16_t * off, const uint8_t * r, const cv::v_uint16x8 & lo,
+      const cv::v_uint16x8 & hi)
+  {
+    cv::v_uint16x8 a, b;
+    cv::v_expand (cv::v_load (r), a, b);
+    cv::v_store (off, cv::v_add_wrap (a, lo));
+    cv::v_store (off + 8, cv::v_add_wrap (b, hi));
+  }
+
+  /* g[off[k]] += Sign (mod 2^16) for the 16 offsets, written out by the
+   * compiler: two instructions each */
+  template<int Sign> static inline void
+  bump16 (uint16_t * g, const uint16_t * off)
+  {
+#pragma GCC unroll 16
+    for (int k = 0; k < 16; k++)
+      g[off[k]] += (uint16_t) Sign;
+  }
+
+  /* lane k of lo/hi: k * cstride, (k + 8) * cstride */
+  inline void
+  lanes (cv::v_uint16x8 & lo, cv::v_uint16x8 & hi) const
+  {
+    uint16_t l[16];
+    for (int k = 0; k < 16; k++)
+      l[k] = (uint16_t) (k * cstride);
+    lo = cv::v_load (l);
+    hi = cv::v_load (l + 8);
+  }
+#endif
+
+  /* 16 columns' offsets fit 16 bits: 15 * 4096 + 255 < 2^16 */
+  inline bool
+  grouped () const
+  {
+    return cstride <= 4096;
+  }
+
   void row (int y, int sign)
   {
     const uint8_t *r = map + (size_t) y * stride;
     uint16_t *c = cols - (size_t) span0 * cstride;
+    int x = span0;
+#if CV_SIMD128
+    if (grouped ()) {
+      cv::v_uint16x8 lo, hi;
+      uint16_t off[16];
+      lanes (lo, hi);
+      for (; x + 16 <= span1; x += 16) {
+        uint16_t *g = c + (size_t) x * cstride;
+        offsets16 (off, r + x, lo, hi);
+        if (sign > 0)
+          bump16<1> (g, off);
+        else
+          bump16<-1> (g, off);
+      }
+    }
+#endif
     if (sign > 0)
-      for (int x = span0; x < span1; x++)
-        c[(size_t) x * cstride + r[x]]++;
+      step<1> (c, r, x, span1, cstride);
     else
-      for (int x = span0; x < span1; x++)
-        c[(size_t) x * cstride + r[x]]--;
+      step<-1> (c, r, x, span1, cstride);
   }
 
   /* row (ya, 1) and row (yr, -1) in one pass over the span */
@@ -122,7 +188,24 @@ struct Strips
     const uint8_t *ra = map + (size_t) ya * stride;
     const uint8_t *rr = map + (size_t) yr * stride;
     uint16_t *c = cols - (size_t) span0 * cstride;
-    for (int x = span0; x < span1; x++) {
+    int x = span0;
+#if CV_SIMD128
+    if (grouped ()) {
+      cv::v_uint16x8 lo, hi;
+      uint16_t oa[16], orr[16];
+      lanes (lo, hi);
+      for (; x + 16 <= span1; x += 16) {
+        uint16_t *g = c + (size_t) x * cstride;
+        offsets16 (oa, ra + x, lo, hi);
+        offsets16 (orr, rr + x, lo, hi);
+        /* a column's in and out may hit the same bin: still two
+         * increments in turn, as one at a time */
+        bump16<1> (g, oa);
+        bump16<-1> (g, orr);
+      }
+    }
+#endif
+    for (; x < span1; x++) {
       c[(size_t) x * cstride + ra[x]]++;
       c[(size_t) x * cstride + rr[x]]--;
     }
