@@ -486,12 +486,34 @@ score_one (const Simd * st, LspfMeasure m, const LspfRefHist * ref,
   if (total_u == 0 || n < 1 || (unsigned) m >= LSPF_MEASURE_COUNT)
     return 0.0;
   if (m == LSPF_MEASURE_BHATTACHARYYA && total_u < SQRT_TABLE_MAX) {
-    const double *sq = st->sqrt_table.data ();
+    const double *sq = st->sqrt_table.data (), *sp = ref->sqrt_p;
     double bc = 0.0;
+    int i = 0;
 
     /* every count is at most the total */
-    for (int i = 0; i < n; i++)
-      bc += ref->sqrt_p[i] * sq[c[i]];
+#if CV_SIMD128
+    /* A zero count adds sp[i] * sq[0] = +0.0 or -0.0 (sp[i] is finite,
+     * the square root of a share), which leaves bc as it is: bc starts
+     * at +0.0 and a sum in round-to-nearest is -0.0 only when both terms
+     * are.  So of each 16 bins only the nonzero counts are added, still
+     * in bin order: the same double. */
+    const cv::v_uint32x4 z = cv::v_setzero_u32 ();
+    for (; i + 16 <= n; i += 16) {
+      cv::v_int16x8 a = cv::v_pack (cv::v_reinterpret_as_s32 (cv::v_load (c
+                  + i) == z), cv::v_reinterpret_as_s32 (cv::v_load (c + i +
+                  4) == z));
+      cv::v_int16x8 b = cv::v_pack (cv::v_reinterpret_as_s32 (cv::v_load (c
+                  + i + 8) == z), cv::v_reinterpret_as_s32 (cv::v_load (c +
+                  i + 12) == z));
+      unsigned nz = ~(unsigned) cv::v_signmask (cv::v_pack (a, b)) & 0xffff;
+      for (; nz; nz &= nz - 1) {
+        int j = i + (int) trailingZeros32 (nz);
+        bc += sp[j] * sq[c[j]];
+      }
+    }
+#endif
+    for (; i < n; i++)
+      bc += sp[i] * sq[c[i]];
     return lspf_clamp01 (bc / sq[total_u]);
   }
   /* A direct call: UBSan checks C++ calls through C function pointers
