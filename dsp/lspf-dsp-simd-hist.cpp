@@ -13,7 +13,9 @@
 #include "lspf-dsp-simd.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <type_traits>
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
@@ -260,37 +262,102 @@ add_col (uint16_t * acc, const uint16_t * col, int cstride)
 /* The strip sums with the accumulator in registers, V vectors (8 bins
  * each) at a time: one load and one add a vector and column instead of
  * the accumulator's load and store too.  Modulo 2^16 like add_col, so
- * the same counts in any order. */
+ * the same counts in any order.  With A the strips are 16-byte aligned
+ * (whole vectors a column, from an aligned start): then each load is
+ * the add's memory operand, one instruction. */
 #if CV_SIMD128
-template<int V> inline void
+template<bool A> inline cv::v_uint16x8
+load_strip (const uint16_t * p)
+{
+  return A ? cv::v_load_aligned (p) : cv::v_load (p);
+}
+
+/* Up to 6 vectors (the default 48 bins in one pass), as two arrays of
+ * at most 3: the compiler keeps those in registers, not one of 5 or
+ * more. */
+template<int V, bool A> inline void
 sum_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
 {
-  cv::v_uint16x8 a[V];
-  for (int j = 0; j < V; j++)
+  const int P = (V + 1) / 2, Q = V - P;
+  cv::v_uint16x8 a[P], b[Q > 0 ? Q : 1];
+  for (int j = 0; j < P; j++)
     a[j] = cv::v_setzero_u16 ();
-  for (int x = 0; x < n_cols; x++, col += cstride)
-    for (int j = 0; j < V; j++)
-      a[j] = cv::v_add_wrap (a[j], cv::v_load (col + 8 * j));
-  for (int j = 0; j < V; j++)
+  for (int j = 0; j < Q; j++)
+    b[j] = cv::v_setzero_u16 ();
+  for (int x = 0; x < n_cols; x++, col += cstride) {
+    for (int j = 0; j < P; j++)
+      a[j] = cv::v_add_wrap (a[j], load_strip<A> (col + 8 * j));
+    for (int j = 0; j < Q; j++)
+      b[j] = cv::v_add_wrap (b[j], load_strip<A> (col + 8 * (P + j)));
+  }
+  for (int j = 0; j < P; j++)
     cv::v_store (acc + 8 * j, a[j]);
+  for (int j = 0; j < Q; j++)
+    cv::v_store (acc + 8 * (P + j), b[j]);
 }
 
 /* acc += the strips of columns [x + w) minus those of [x), n_cols of
- * each: a slide by n_cols along a row of boxes of width w. */
-template<int V> inline void
+ * each: a slide by n_cols along a row of boxes of width w.  Two arrays
+ * as in sum_cols_v; here the inner loops need the unroll pragma too. */
+template<int V, bool A> inline void
 slide_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int w,
     int cstride)
 {
-  cv::v_uint16x8 a[V];
+  const int P = (V + 1) / 2, Q = V - P;
+  cv::v_uint16x8 a[P], b[Q > 0 ? Q : 1];
   const uint16_t *in = col + (size_t) w * cstride;
-  for (int j = 0; j < V; j++)
+  for (int j = 0; j < P; j++)
     a[j] = cv::v_load (acc + 8 * j);
-  for (int x = 0; x < n_cols; x++, col += cstride, in += cstride)
-    for (int j = 0; j < V; j++)
-      a[j] = cv::v_add_wrap (cv::v_sub_wrap (a[j], cv::v_load (col + 8 * j)),
-          cv::v_load (in + 8 * j));
-  for (int j = 0; j < V; j++)
+  for (int j = 0; j < Q; j++)
+    b[j] = cv::v_load (acc + 8 * (P + j));
+  for (int x = 0; x < n_cols; x++, col += cstride, in += cstride) {
+#pragma GCC unroll 4
+    for (int j = 0; j < P; j++)
+      a[j] = cv::v_add_wrap (cv::v_sub_wrap (a[j],
+              load_strip<A> (col + 8 * j)), load_strip<A> (in + 8 * j));
+#pragma GCC unroll 4
+    for (int j = 0; j < Q; j++)
+      b[j] = cv::v_add_wrap (cv::v_sub_wrap (b[j],
+              load_strip<A> (col + 8 * (P + j))),
+          load_strip<A> (in + 8 * (P + j)));
+  }
+  for (int j = 0; j < P; j++)
     cv::v_store (acc + 8 * j, a[j]);
+  for (int j = 0; j < Q; j++)
+    cv::v_store (acc + 8 * (P + j), b[j]);
+}
+
+/* f (V, i) for the last r < N + 1 vectors from bin i: one block. */
+template<int N, typename F> inline int
+by_rest (int r, int i, F f)
+{
+  if constexpr (N == 0)
+    return i;
+  else {
+    if (r == N) {
+      f (std::integral_constant<int, N> (), i);
+      return i + 8 * N;
+    }
+    return by_rest<N - 1> (r, i, f);
+  }
+}
+
+/* f (V, i) over the whole vectors of [0, cstride) in blocks of V <= Max
+ * vectors from bin i, V a constant (std::integral_constant).  Returns
+ * the bins done. */
+template<int Max, typename F> inline int
+by_blocks (int cstride, F f)
+{
+  int i = 0;
+  for (; i + 8 * Max <= cstride; i += 8 * Max)
+    f (std::integral_constant<int, Max> (), i);
+  return by_rest<Max - 1> ((cstride - i) / 8, i, f);
+}
+
+inline bool
+aligned16 (const void *p)
+{
+  return ((uintptr_t) p & 15) == 0;
 }
 #endif
 
@@ -300,24 +367,17 @@ sum_cols (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
 {
   int i = 0;
 #if CV_SIMD128
-  for (; i + 32 <= cstride; i += 32)
-    sum_cols_v<4> (acc + i, col + i, n_cols, cstride);
-  switch ((cstride - i) / 8) {
-    case 3:
-      sum_cols_v<3> (acc + i, col + i, n_cols, cstride);
-      i += 24;
-      break;
-    case 2:
-      sum_cols_v<2> (acc + i, col + i, n_cols, cstride);
-      i += 16;
-      break;
-    case 1:
-      sum_cols_v<1> (acc + i, col + i, n_cols, cstride);
-      i += 8;
-      break;
-    default:
-      break;
-  }
+  /* cstride is whole vectors: every column has col's alignment */
+  if (aligned16 (col))
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          sum_cols_v<decltype (v)::value, true> (acc + j, col + j, n_cols,
+              cstride);
+        });
+  else
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          sum_cols_v<decltype (v)::value, false> (acc + j, col + j, n_cols,
+              cstride);
+        });
 #endif
   for (; i < cstride; i++) {
     uint16_t t = 0;
@@ -334,24 +394,16 @@ slide_cols (uint16_t * acc, const uint16_t * col, int n_cols, int w,
 {
   int i = 0;
 #if CV_SIMD128
-  for (; i + 32 <= cstride; i += 32)
-    slide_cols_v<4> (acc + i, col + i, n_cols, w, cstride);
-  switch ((cstride - i) / 8) {
-    case 3:
-      slide_cols_v<3> (acc + i, col + i, n_cols, w, cstride);
-      i += 24;
-      break;
-    case 2:
-      slide_cols_v<2> (acc + i, col + i, n_cols, w, cstride);
-      i += 16;
-      break;
-    case 1:
-      slide_cols_v<1> (acc + i, col + i, n_cols, w, cstride);
-      i += 8;
-      break;
-    default:
-      break;
-  }
+  if (aligned16 (col))
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          slide_cols_v<decltype (v)::value, true> (acc + j, col + j, n_cols,
+              w, cstride);
+        });
+  else
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          slide_cols_v<decltype (v)::value, false> (acc + j, col + j,
+              n_cols, w, cstride);
+        });
 #endif
   for (; i < cstride; i++) {
     uint16_t t = acc[i];
