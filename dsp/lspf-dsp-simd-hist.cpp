@@ -616,6 +616,7 @@ sort_boxes (Simd * st, const LspfRect * region, const LspfRect * boxes,
   grow (st->keys, (size_t) n);
   grow (st->sorted_for, (size_t) n);
   st->n_sorted = -1;
+  st->pay_summed = false;
   for (int k = 0; k < n; k++) {
     Box b;
     if (!clip_box (&boxes[k], region, &b))
@@ -666,28 +667,36 @@ sort_boxes (Simd * st, const LspfRect * region, const LspfRect * boxes,
 
 /* Strips or direct counts, for the whole call: building the window and
  * moving it row by row costs span increments a row, paid once for all
- * boxes; direct counting costs each box its area. */
+ * boxes; direct counting costs each box its area.  The sums over the
+ * boxes do not depend on the map: made once for the sorted boxes, both
+ * maps' calls use them. */
 bool
-strips_pay (const Simd * st, int m, int span, int cstride)
+strips_pay (Simd * st, int m, int span, int cstride)
 {
-  long long direct_cost = 0, strip_cost = 0;
-  int wy0 = 0, wy1 = 0;
+  if (!st->pay_summed) {
+    long long area = 0, rows = 0, width = 0;
+    int wy0 = 0, wy1 = 0;
 
-  for (int k = 0; k < m; k++) {
-    const Box &b = st->boxes[k];
-    int w = b.x1 - b.x0;
-    direct_cost += (long long) w * (b.y1 - b.y0);
-    if (b.y0 < wy1 && wy0 < b.y1)
-      strip_cost += (long long) (std::abs (b.y0 - wy0) +
-          std::abs (b.y1 - wy1)) * span;
-    else
-      strip_cost += (long long) (b.y1 - b.y0) * span;
-    wy0 = b.y0;
-    wy1 = b.y1;
-    /* a strip sum: about a vector op per 8 bins of a column */
-    strip_cost += (long long) w * (cstride / 8) * 2;
+    for (int k = 0; k < m; k++) {
+      const Box &b = st->boxes[k];
+      int w = b.x1 - b.x0;
+      area += (long long) w * (b.y1 - b.y0);
+      if (b.y0 < wy1 && wy0 < b.y1)
+        rows += std::abs (b.y0 - wy0) + std::abs (b.y1 - wy1);
+      else
+        rows += b.y1 - b.y0;
+      wy0 = b.y0;
+      wy1 = b.y1;
+      width += w;
+    }
+    st->pay_area = area;
+    st->pay_rows = rows;
+    st->pay_width = width;
+    st->pay_summed = true;
   }
-  return strip_cost < direct_cost;
+  /* a strip sum: about a vector op per 8 bins of a column */
+  return st->pay_rows * span + st->pay_width * (cstride / 8) * 2
+      < st->pay_area;
 }
 
 /* The histogram of @b from the strips @s, into @hist; @prev is the box

@@ -50,6 +50,9 @@ struct Simd
   std::vector<LspfRect> sorted_for;
   LspfRect sorted_region = { 0, 0, 0, 0 };
   int n_sorted = -1, m_sorted = 0, span0_sorted = 0, span1_sorted = 0;
+  /* strips_pay's sums over the sorted boxes, valid with them */
+  bool pay_summed = false;
+  long long pay_area = 0, pay_rows = 0, pay_width = 0;
   std::vector<uint64_t> keys;
   std::vector<Box> tmp_boxes;
   std::vector<uint16_t> cols;   /* per map column: cstride counts */
