@@ -487,9 +487,8 @@ remember (Simd * st, int slot, const Box & b, const uint32_t * h,
 /* Pixels to count to derive @b from remembered box @k (same size, they
  * must overlap), or -1. */
 inline long long
-diff_cost (const Simd * st, int k, const Box & b)
+diff_cost (const LspfRect & s, const Box & b)
 {
-  const LspfRect &s = st->seen_boxes[k];
   int w = b.x1 - b.x0, h = b.y1 - b.y0;
 
   if (s.width != w || s.height != h)
@@ -499,6 +498,34 @@ diff_cost (const Simd * st, int k, const Box & b)
     return -1;
   /* the symmetric difference */
   return 2 * (dx * h + dy * w - dx * dy);
+}
+
+/* h256 = the counts of @b from remembered box @slot (same size,
+ * overlapping: diff_cost >= 0). */
+void
+derive (const Simd * st, const uint8_t * map, int stride, int slot,
+    const Box & b, uint32_t * h256, int n_bins)
+{
+  const LspfRect &s = st->seen_boxes[slot];
+  int sx0 = s.x, sy0 = s.y, sx1 = s.x + s.width, sy1 = s.y + s.height;
+  int ix0 = std::max (sx0, b.x0), ix1 = std::min (sx1, b.x1);
+  int iy0 = std::max (sy0, b.y0), iy1 = std::min (sy1, b.y1);
+  const uint32_t minus = (uint32_t) -1;
+
+  /* modulo 2^32, exact since the result is a true count: the rows that
+   * only one box covers (its full width), then the columns that only
+   * one box covers within the shared rows */
+  std::memset (h256, 0, 256 * sizeof (uint32_t));
+  std::memcpy (h256, st->seen_hists.data () + (size_t) slot * n_bins,
+      n_bins * sizeof (uint32_t));
+  count_rect (map, stride, sx0, sy0, sx1, iy0, h256, minus);
+  count_rect (map, stride, sx0, iy1, sx1, sy1, h256, minus);
+  count_rect (map, stride, b.x0, b.y0, b.x1, iy0, h256, 1);
+  count_rect (map, stride, b.x0, iy1, b.x1, b.y1, h256, 1);
+  count_rect (map, stride, sx0, iy0, ix0, iy1, h256, minus);
+  count_rect (map, stride, ix1, iy0, sx1, iy1, h256, minus);
+  count_rect (map, stride, b.x0, iy0, ix0, iy1, h256, 1);
+  count_rect (map, stride, ix1, iy0, b.x1, iy1, h256, 1);
 }
 
 /* One box (local search): derived from the remembered box whose
@@ -528,7 +555,7 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
   int best = -1;
 
   if (known) {
-    long long c0 = diff_cost (st, 0, b);
+    long long c0 = diff_cost (st->seen_boxes[0], b);
     if (c0 >= 0 && c0 < best_cost) {
       best = 0;
       best_cost = c0;
@@ -536,7 +563,7 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
     /* a scan of the batch only when the last box is not a near one */
     if (best_cost * 4 > area)
       for (int k = 1; k < st->n_seen; k++) {
-        long long c = diff_cost (st, k, b);
+        long long c = diff_cost (st->seen_boxes[k], b);
         if (c >= 0 && c < best_cost) {
           best = k;
           best_cost = c;
@@ -545,26 +572,7 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
   }
 
   if (best >= 0) {
-    const LspfRect &s = st->seen_boxes[best];
-    int sx0 = s.x, sy0 = s.y, sx1 = s.x + w, sy1 = s.y + h;
-    int ix0 = std::max (sx0, b.x0), ix1 = std::min (sx1, b.x1);
-    int iy0 = std::max (sy0, b.y0), iy1 = std::min (sy1, b.y1);
-    const uint32_t minus = (uint32_t) -1;
-
-    /* modulo 2^32, exact since the result is a true count: the rows that
-     * only one box covers (its full width), then the columns that only
-     * one box covers within the shared rows */
-    std::memset (h256, 0, sizeof (h256));
-    std::memcpy (h256, st->seen_hists.data () + (size_t) best * n_bins,
-        n_bins * sizeof (uint32_t));
-    count_rect (map, stride, sx0, sy0, sx1, iy0, h256, minus);
-    count_rect (map, stride, sx0, iy1, sx1, sy1, h256, minus);
-    count_rect (map, stride, b.x0, b.y0, b.x1, iy0, h256, 1);
-    count_rect (map, stride, b.x0, iy1, b.x1, b.y1, h256, 1);
-    count_rect (map, stride, sx0, iy0, ix0, iy1, h256, minus);
-    count_rect (map, stride, ix1, iy0, sx1, iy1, h256, minus);
-    count_rect (map, stride, b.x0, iy0, ix0, iy1, h256, 1);
-    count_rect (map, stride, ix1, iy0, b.x1, iy1, h256, 1);
+    derive (st, map, stride, best, b, h256, n_bins);
   } else {
     count_direct (st, map, stride, b, h256);
   }
@@ -575,19 +583,28 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
 }
 
 /* A few boxes (the cells of one box of the local search): counted
- * directly, as the strips' set-up would cost more than it saves. */
+ * directly, as the strips' set-up would cost more than it saves, or,
+ * with @derive_ok, box k derived from slot k + 1 (the same cell of the last
+ * call, a search step before) where that costs fewer pixels. */
 void
 count_batch_direct (Simd * st, const uint8_t * map, int stride,
     const LspfRect * region, const LspfRect * boxes, int n, int n_bins,
-    uint32_t * hists, uint32_t * totals, bool known)
+    uint32_t * hists, uint32_t * totals, bool known, bool derive_ok)
 {
   uint32_t h256[256];
 
   for (int k = 0; k < n; k++) {
     Box b;
-    if (!clip_box (&boxes[k], region, &b))
+    if (!clip_box (&boxes[k], region, &b)) {
+      if (known)
+        st->seen_boxes[k + 1].width = 0;
       continue;
-    count_direct (st, map, stride, b, h256, n_bins);
+    }
+    long long c = derive_ok ? diff_cost (st->seen_boxes[k + 1], b) : -1;
+    if (c >= 0 && c < (long long) (b.x1 - b.x0) * (b.y1 - b.y0))
+      derive (st, map, stride, k + 1, b, h256, n_bins);
+    else
+      count_direct (st, map, stride, b, h256, n_bins);
     std::memcpy (hists + (size_t) k * n_bins, h256,
         n_bins * sizeof (uint32_t));
     totals[k] = (uint32_t) ((long long) (b.x1 - b.x0) * (b.y1 - b.y0));
@@ -758,16 +775,28 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
   }
 
   bool known = map_known (st, map, stride, region);
-  if (known)
-    reset_seen (st, n_bins, n + 1);
 
   if (n <= SMALL_BATCH) {
+    /* the last call's boxes, counted on this map, stay usable: slot k + 1
+     * is overwritten only after box k is made from it */
+    bool derive_ok = known && st->seen_generation == st->generation
+        && st->seen_bins == n_bins && st->n_seen >= n + 1;
+    if (known && !derive_ok)
+      reset_seen (st, n_bins, n + 1);
     std::memset (hists, 0, (size_t) n * n_bins * sizeof (uint32_t));
     std::memset (totals, 0, (size_t) n * sizeof (uint32_t));
     count_batch_direct (st, map, stride, region, boxes, n, n_bins, hists,
-        totals, known);
+        totals, known, derive_ok);
+    if (derive_ok) {
+      /* as reset_seen would have left them, but with the new boxes */
+      st->n_seen = n + 1;
+      st->seen_boxes[0].width = 0;
+    }
     return;
   }
+
+  if (known)
+    reset_seen (st, n_bins, n + 1);
 
   int span0, span1;
   int m = sort_boxes (st, region, boxes, n, &span0, &span1);
