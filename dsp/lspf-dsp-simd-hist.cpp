@@ -13,7 +13,9 @@
 #include "lspf-dsp-simd.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <type_traits>
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
@@ -104,16 +106,82 @@ struct Strips
   const uint8_t *map;
   int stride;
 
+  /* c[x * cstride + r[x]] += Sign for the columns [x, x1) (mod 2^16) */
+  template<int Sign> static inline void
+  step (uint16_t * c, const uint8_t * r, int x, int x1, int cstride)
+  {
+    for (; x < x1; x++)
+      c[(size_t) x * cstride + r[x]] += (uint16_t) Sign;
+  }
+
+#if CV_SIMD128
+  /* The strip offsets of 16 columns from x at once: each column's start
+   * within the group plus its bin, below 2^16 where grouped() (cstride
+   * <= 4096).  The increments stay scalar (no scatter), but the
+   * address arithmetic and the loop are shared by 16 columns. */
+  static inline void
+  offsets16 (uint16_t * off, const uint8_t * r, const cv::v_uint16x8 & lo,
+      const cv::v_uint16x8 & hi)
+  {
+    cv::v_uint16x8 a, b;
+    cv::v_expand (cv::v_load (r), a, b);
+    cv::v_store (off, cv::v_add_wrap (a, lo));
+    cv::v_store (off + 8, cv::v_add_wrap (b, hi));
+  }
+
+  /* g[off[k]] += Sign (mod 2^16) for the 16 offsets, written out by the
+   * compiler: two instructions each */
+  template<int Sign> static inline void
+  bump16 (uint16_t * g, const uint16_t * off)
+  {
+#pragma GCC unroll 16
+    for (int k = 0; k < 16; k++)
+      g[off[k]] += (uint16_t) Sign;
+  }
+
+  /* lane k of lo/hi: k * cstride, (k + 8) * cstride */
+  inline void
+  lanes (cv::v_uint16x8 & lo, cv::v_uint16x8 & hi) const
+  {
+    uint16_t l[16];
+    for (int k = 0; k < 16; k++)
+      l[k] = (uint16_t) (k * cstride);
+    lo = cv::v_load (l);
+    hi = cv::v_load (l + 8);
+  }
+#endif
+
+  /* 16 columns' offsets fit 16 bits: 15 * 4096 + 255 < 2^16 */
+  inline bool
+  grouped () const
+  {
+    return cstride <= 4096;
+  }
+
   void row (int y, int sign)
   {
     const uint8_t *r = map + (size_t) y * stride;
     uint16_t *c = cols - (size_t) span0 * cstride;
+    int x = span0;
+#if CV_SIMD128
+    if (grouped ()) {
+      cv::v_uint16x8 lo, hi;
+      uint16_t off[16];
+      lanes (lo, hi);
+      for (; x + 16 <= span1; x += 16) {
+        uint16_t *g = c + (size_t) x * cstride;
+        offsets16 (off, r + x, lo, hi);
+        if (sign > 0)
+          bump16<1> (g, off);
+        else
+          bump16<-1> (g, off);
+      }
+    }
+#endif
     if (sign > 0)
-      for (int x = span0; x < span1; x++)
-        c[(size_t) x * cstride + r[x]]++;
+      step<1> (c, r, x, span1, cstride);
     else
-      for (int x = span0; x < span1; x++)
-        c[(size_t) x * cstride + r[x]]--;
+      step<-1> (c, r, x, span1, cstride);
   }
 
   /* row (ya, 1) and row (yr, -1) in one pass over the span */
@@ -122,7 +190,24 @@ struct Strips
     const uint8_t *ra = map + (size_t) ya * stride;
     const uint8_t *rr = map + (size_t) yr * stride;
     uint16_t *c = cols - (size_t) span0 * cstride;
-    for (int x = span0; x < span1; x++) {
+    int x = span0;
+#if CV_SIMD128
+    if (grouped ()) {
+      cv::v_uint16x8 lo, hi;
+      uint16_t oa[16], orr[16];
+      lanes (lo, hi);
+      for (; x + 16 <= span1; x += 16) {
+        uint16_t *g = c + (size_t) x * cstride;
+        offsets16 (oa, ra + x, lo, hi);
+        offsets16 (orr, rr + x, lo, hi);
+        /* a column's in and out may hit the same bin: still two
+         * increments in turn, as one at a time */
+        bump16<1> (g, oa);
+        bump16<-1> (g, orr);
+      }
+    }
+#endif
+    for (; x < span1; x++) {
       c[(size_t) x * cstride + ra[x]]++;
       c[(size_t) x * cstride + rr[x]]--;
     }
@@ -177,37 +262,102 @@ add_col (uint16_t * acc, const uint16_t * col, int cstride)
 /* The strip sums with the accumulator in registers, V vectors (8 bins
  * each) at a time: one load and one add a vector and column instead of
  * the accumulator's load and store too.  Modulo 2^16 like add_col, so
- * the same counts in any order. */
+ * the same counts in any order.  With A the strips are 16-byte aligned
+ * (whole vectors a column, from an aligned start): then each load is
+ * the add's memory operand, one instruction. */
 #if CV_SIMD128
-template<int V> inline void
+template<bool A> inline cv::v_uint16x8
+load_strip (const uint16_t * p)
+{
+  return A ? cv::v_load_aligned (p) : cv::v_load (p);
+}
+
+/* Up to 6 vectors (the default 48 bins in one pass), as two arrays of
+ * at most 3: the compiler keeps those in registers, not one of 5 or
+ * more. */
+template<int V, bool A> inline void
 sum_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
 {
-  cv::v_uint16x8 a[V];
-  for (int j = 0; j < V; j++)
+  const int P = (V + 1) / 2, Q = V - P;
+  cv::v_uint16x8 a[P], b[Q > 0 ? Q : 1];
+  for (int j = 0; j < P; j++)
     a[j] = cv::v_setzero_u16 ();
-  for (int x = 0; x < n_cols; x++, col += cstride)
-    for (int j = 0; j < V; j++)
-      a[j] = cv::v_add_wrap (a[j], cv::v_load (col + 8 * j));
-  for (int j = 0; j < V; j++)
+  for (int j = 0; j < Q; j++)
+    b[j] = cv::v_setzero_u16 ();
+  for (int x = 0; x < n_cols; x++, col += cstride) {
+    for (int j = 0; j < P; j++)
+      a[j] = cv::v_add_wrap (a[j], load_strip<A> (col + 8 * j));
+    for (int j = 0; j < Q; j++)
+      b[j] = cv::v_add_wrap (b[j], load_strip<A> (col + 8 * (P + j)));
+  }
+  for (int j = 0; j < P; j++)
     cv::v_store (acc + 8 * j, a[j]);
+  for (int j = 0; j < Q; j++)
+    cv::v_store (acc + 8 * (P + j), b[j]);
 }
 
 /* acc += the strips of columns [x + w) minus those of [x), n_cols of
- * each: a slide by n_cols along a row of boxes of width w. */
-template<int V> inline void
+ * each: a slide by n_cols along a row of boxes of width w.  Two arrays
+ * as in sum_cols_v; here the inner loops need the unroll pragma too. */
+template<int V, bool A> inline void
 slide_cols_v (uint16_t * acc, const uint16_t * col, int n_cols, int w,
     int cstride)
 {
-  cv::v_uint16x8 a[V];
+  const int P = (V + 1) / 2, Q = V - P;
+  cv::v_uint16x8 a[P], b[Q > 0 ? Q : 1];
   const uint16_t *in = col + (size_t) w * cstride;
-  for (int j = 0; j < V; j++)
+  for (int j = 0; j < P; j++)
     a[j] = cv::v_load (acc + 8 * j);
-  for (int x = 0; x < n_cols; x++, col += cstride, in += cstride)
-    for (int j = 0; j < V; j++)
-      a[j] = cv::v_add_wrap (cv::v_sub_wrap (a[j], cv::v_load (col + 8 * j)),
-          cv::v_load (in + 8 * j));
-  for (int j = 0; j < V; j++)
+  for (int j = 0; j < Q; j++)
+    b[j] = cv::v_load (acc + 8 * (P + j));
+  for (int x = 0; x < n_cols; x++, col += cstride, in += cstride) {
+#pragma GCC unroll 4
+    for (int j = 0; j < P; j++)
+      a[j] = cv::v_add_wrap (cv::v_sub_wrap (a[j],
+              load_strip<A> (col + 8 * j)), load_strip<A> (in + 8 * j));
+#pragma GCC unroll 4
+    for (int j = 0; j < Q; j++)
+      b[j] = cv::v_add_wrap (cv::v_sub_wrap (b[j],
+              load_strip<A> (col + 8 * (P + j))),
+          load_strip<A> (in + 8 * (P + j)));
+  }
+  for (int j = 0; j < P; j++)
     cv::v_store (acc + 8 * j, a[j]);
+  for (int j = 0; j < Q; j++)
+    cv::v_store (acc + 8 * (P + j), b[j]);
+}
+
+/* f (V, i) for the last r < N + 1 vectors from bin i: one block. */
+template<int N, typename F> inline int
+by_rest (int r, int i, F f)
+{
+  if constexpr (N == 0)
+    return i;
+  else {
+    if (r == N) {
+      f (std::integral_constant<int, N> (), i);
+      return i + 8 * N;
+    }
+    return by_rest<N - 1> (r, i, f);
+  }
+}
+
+/* f (V, i) over the whole vectors of [0, cstride) in blocks of V <= Max
+ * vectors from bin i, V a constant (std::integral_constant).  Returns
+ * the bins done. */
+template<int Max, typename F> inline int
+by_blocks (int cstride, F f)
+{
+  int i = 0;
+  for (; i + 8 * Max <= cstride; i += 8 * Max)
+    f (std::integral_constant<int, Max> (), i);
+  return by_rest<Max - 1> ((cstride - i) / 8, i, f);
+}
+
+inline bool
+aligned16 (const void *p)
+{
+  return ((uintptr_t) p & 15) == 0;
 }
 #endif
 
@@ -217,24 +367,17 @@ sum_cols (uint16_t * acc, const uint16_t * col, int n_cols, int cstride)
 {
   int i = 0;
 #if CV_SIMD128
-  for (; i + 32 <= cstride; i += 32)
-    sum_cols_v<4> (acc + i, col + i, n_cols, cstride);
-  switch ((cstride - i) / 8) {
-    case 3:
-      sum_cols_v<3> (acc + i, col + i, n_cols, cstride);
-      i += 24;
-      break;
-    case 2:
-      sum_cols_v<2> (acc + i, col + i, n_cols, cstride);
-      i += 16;
-      break;
-    case 1:
-      sum_cols_v<1> (acc + i, col + i, n_cols, cstride);
-      i += 8;
-      break;
-    default:
-      break;
-  }
+  /* cstride is whole vectors: every column has col's alignment */
+  if (aligned16 (col))
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          sum_cols_v<decltype (v)::value, true> (acc + j, col + j, n_cols,
+              cstride);
+        });
+  else
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          sum_cols_v<decltype (v)::value, false> (acc + j, col + j, n_cols,
+              cstride);
+        });
 #endif
   for (; i < cstride; i++) {
     uint16_t t = 0;
@@ -251,24 +394,16 @@ slide_cols (uint16_t * acc, const uint16_t * col, int n_cols, int w,
 {
   int i = 0;
 #if CV_SIMD128
-  for (; i + 32 <= cstride; i += 32)
-    slide_cols_v<4> (acc + i, col + i, n_cols, w, cstride);
-  switch ((cstride - i) / 8) {
-    case 3:
-      slide_cols_v<3> (acc + i, col + i, n_cols, w, cstride);
-      i += 24;
-      break;
-    case 2:
-      slide_cols_v<2> (acc + i, col + i, n_cols, w, cstride);
-      i += 16;
-      break;
-    case 1:
-      slide_cols_v<1> (acc + i, col + i, n_cols, w, cstride);
-      i += 8;
-      break;
-    default:
-      break;
-  }
+  if (aligned16 (col))
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          slide_cols_v<decltype (v)::value, true> (acc + j, col + j, n_cols,
+              w, cstride);
+        });
+  else
+    i = by_blocks<6> (cstride, [&](auto v, int j) {
+          slide_cols_v<decltype (v)::value, false> (acc + j, col + j,
+              n_cols, w, cstride);
+        });
 #endif
   for (; i < cstride; i++) {
     uint16_t t = acc[i];
@@ -352,9 +487,8 @@ remember (Simd * st, int slot, const Box & b, const uint32_t * h,
 /* Pixels to count to derive @b from remembered box @k (same size, they
  * must overlap), or -1. */
 inline long long
-diff_cost (const Simd * st, int k, const Box & b)
+diff_cost (const LspfRect & s, const Box & b)
 {
-  const LspfRect &s = st->seen_boxes[k];
   int w = b.x1 - b.x0, h = b.y1 - b.y0;
 
   if (s.width != w || s.height != h)
@@ -364,6 +498,34 @@ diff_cost (const Simd * st, int k, const Box & b)
     return -1;
   /* the symmetric difference */
   return 2 * (dx * h + dy * w - dx * dy);
+}
+
+/* h256 = the counts of @b from remembered box @slot (same size,
+ * overlapping: diff_cost >= 0). */
+void
+derive (const Simd * st, const uint8_t * map, int stride, int slot,
+    const Box & b, uint32_t * h256, int n_bins)
+{
+  const LspfRect &s = st->seen_boxes[slot];
+  int sx0 = s.x, sy0 = s.y, sx1 = s.x + s.width, sy1 = s.y + s.height;
+  int ix0 = std::max (sx0, b.x0), ix1 = std::min (sx1, b.x1);
+  int iy0 = std::max (sy0, b.y0), iy1 = std::min (sy1, b.y1);
+  const uint32_t minus = (uint32_t) -1;
+
+  /* modulo 2^32, exact since the result is a true count: the rows that
+   * only one box covers (its full width), then the columns that only
+   * one box covers within the shared rows */
+  std::memset (h256, 0, 256 * sizeof (uint32_t));
+  std::memcpy (h256, st->seen_hists.data () + (size_t) slot * n_bins,
+      n_bins * sizeof (uint32_t));
+  count_rect (map, stride, sx0, sy0, sx1, iy0, h256, minus);
+  count_rect (map, stride, sx0, iy1, sx1, sy1, h256, minus);
+  count_rect (map, stride, b.x0, b.y0, b.x1, iy0, h256, 1);
+  count_rect (map, stride, b.x0, iy1, b.x1, b.y1, h256, 1);
+  count_rect (map, stride, sx0, iy0, ix0, iy1, h256, minus);
+  count_rect (map, stride, ix1, iy0, sx1, iy1, h256, minus);
+  count_rect (map, stride, b.x0, iy0, ix0, iy1, h256, 1);
+  count_rect (map, stride, ix1, iy0, b.x1, iy1, h256, 1);
 }
 
 /* One box (local search): derived from the remembered box whose
@@ -393,7 +555,7 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
   int best = -1;
 
   if (known) {
-    long long c0 = diff_cost (st, 0, b);
+    long long c0 = diff_cost (st->seen_boxes[0], b);
     if (c0 >= 0 && c0 < best_cost) {
       best = 0;
       best_cost = c0;
@@ -401,7 +563,7 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
     /* a scan of the batch only when the last box is not a near one */
     if (best_cost * 4 > area)
       for (int k = 1; k < st->n_seen; k++) {
-        long long c = diff_cost (st, k, b);
+        long long c = diff_cost (st->seen_boxes[k], b);
         if (c >= 0 && c < best_cost) {
           best = k;
           best_cost = c;
@@ -410,26 +572,7 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
   }
 
   if (best >= 0) {
-    const LspfRect &s = st->seen_boxes[best];
-    int sx0 = s.x, sy0 = s.y, sx1 = s.x + w, sy1 = s.y + h;
-    int ix0 = std::max (sx0, b.x0), ix1 = std::min (sx1, b.x1);
-    int iy0 = std::max (sy0, b.y0), iy1 = std::min (sy1, b.y1);
-    const uint32_t minus = (uint32_t) -1;
-
-    /* modulo 2^32, exact since the result is a true count: the rows that
-     * only one box covers (its full width), then the columns that only
-     * one box covers within the shared rows */
-    std::memset (h256, 0, sizeof (h256));
-    std::memcpy (h256, st->seen_hists.data () + (size_t) best * n_bins,
-        n_bins * sizeof (uint32_t));
-    count_rect (map, stride, sx0, sy0, sx1, iy0, h256, minus);
-    count_rect (map, stride, sx0, iy1, sx1, sy1, h256, minus);
-    count_rect (map, stride, b.x0, b.y0, b.x1, iy0, h256, 1);
-    count_rect (map, stride, b.x0, iy1, b.x1, b.y1, h256, 1);
-    count_rect (map, stride, sx0, iy0, ix0, iy1, h256, minus);
-    count_rect (map, stride, ix1, iy0, sx1, iy1, h256, minus);
-    count_rect (map, stride, b.x0, iy0, ix0, iy1, h256, 1);
-    count_rect (map, stride, ix1, iy0, b.x1, iy1, h256, 1);
+    derive (st, map, stride, best, b, h256, n_bins);
   } else {
     count_direct (st, map, stride, b, h256);
   }
@@ -440,19 +583,28 @@ histogram_one (Simd * st, const uint8_t * map, int stride,
 }
 
 /* A few boxes (the cells of one box of the local search): counted
- * directly, as the strips' set-up would cost more than it saves. */
+ * directly, as the strips' set-up would cost more than it saves, or,
+ * with @derive_ok, box k derived from slot k + 1 (the same cell of the last
+ * call, a search step before) where that costs fewer pixels. */
 void
 count_batch_direct (Simd * st, const uint8_t * map, int stride,
     const LspfRect * region, const LspfRect * boxes, int n, int n_bins,
-    uint32_t * hists, uint32_t * totals, bool known)
+    uint32_t * hists, uint32_t * totals, bool known, bool derive_ok)
 {
   uint32_t h256[256];
 
   for (int k = 0; k < n; k++) {
     Box b;
-    if (!clip_box (&boxes[k], region, &b))
+    if (!clip_box (&boxes[k], region, &b)) {
+      if (known)
+        st->seen_boxes[k + 1].width = 0;
       continue;
-    count_direct (st, map, stride, b, h256, n_bins);
+    }
+    long long c = derive_ok ? diff_cost (st->seen_boxes[k + 1], b) : -1;
+    if (c >= 0 && c < (long long) (b.x1 - b.x0) * (b.y1 - b.y0))
+      derive (st, map, stride, k + 1, b, h256, n_bins);
+    else
+      count_direct (st, map, stride, b, h256, n_bins);
     std::memcpy (hists + (size_t) k * n_bins, h256,
         n_bins * sizeof (uint32_t));
     totals[k] = (uint32_t) ((long long) (b.x1 - b.x0) * (b.y1 - b.y0));
@@ -481,6 +633,7 @@ sort_boxes (Simd * st, const LspfRect * region, const LspfRect * boxes,
   grow (st->keys, (size_t) n);
   grow (st->sorted_for, (size_t) n);
   st->n_sorted = -1;
+  st->pay_summed = false;
   for (int k = 0; k < n; k++) {
     Box b;
     if (!clip_box (&boxes[k], region, &b))
@@ -531,28 +684,36 @@ sort_boxes (Simd * st, const LspfRect * region, const LspfRect * boxes,
 
 /* Strips or direct counts, for the whole call: building the window and
  * moving it row by row costs span increments a row, paid once for all
- * boxes; direct counting costs each box its area. */
+ * boxes; direct counting costs each box its area.  The sums over the
+ * boxes do not depend on the map: made once for the sorted boxes, both
+ * maps' calls use them. */
 bool
-strips_pay (const Simd * st, int m, int span, int cstride)
+strips_pay (Simd * st, int m, int span, int cstride)
 {
-  long long direct_cost = 0, strip_cost = 0;
-  int wy0 = 0, wy1 = 0;
+  if (!st->pay_summed) {
+    long long area = 0, rows = 0, width = 0;
+    int wy0 = 0, wy1 = 0;
 
-  for (int k = 0; k < m; k++) {
-    const Box &b = st->boxes[k];
-    int w = b.x1 - b.x0;
-    direct_cost += (long long) w * (b.y1 - b.y0);
-    if (b.y0 < wy1 && wy0 < b.y1)
-      strip_cost += (long long) (std::abs (b.y0 - wy0) +
-          std::abs (b.y1 - wy1)) * span;
-    else
-      strip_cost += (long long) (b.y1 - b.y0) * span;
-    wy0 = b.y0;
-    wy1 = b.y1;
-    /* a strip sum: about a vector op per 8 bins of a column */
-    strip_cost += (long long) w * (cstride / 8) * 2;
+    for (int k = 0; k < m; k++) {
+      const Box &b = st->boxes[k];
+      int w = b.x1 - b.x0;
+      area += (long long) w * (b.y1 - b.y0);
+      if (b.y0 < wy1 && wy0 < b.y1)
+        rows += std::abs (b.y0 - wy0) + std::abs (b.y1 - wy1);
+      else
+        rows += b.y1 - b.y0;
+      wy0 = b.y0;
+      wy1 = b.y1;
+      width += w;
+    }
+    st->pay_area = area;
+    st->pay_rows = rows;
+    st->pay_width = width;
+    st->pay_summed = true;
   }
-  return strip_cost < direct_cost;
+  /* a strip sum: about a vector op per 8 bins of a column */
+  return st->pay_rows * span + st->pay_width * (cstride / 8) * 2
+      < st->pay_area;
 }
 
 /* The histogram of @b from the strips @s, into @hist; @prev is the box
@@ -614,16 +775,28 @@ simd_histograms (const LspfDspOps * ops, const uint8_t * map, int stride,
   }
 
   bool known = map_known (st, map, stride, region);
-  if (known)
-    reset_seen (st, n_bins, n + 1);
 
   if (n <= SMALL_BATCH) {
+    /* the last call's boxes, counted on this map, stay usable: slot k + 1
+     * is overwritten only after box k is made from it */
+    bool derive_ok = known && st->seen_generation == st->generation
+        && st->seen_bins == n_bins && st->n_seen >= n + 1;
+    if (known && !derive_ok)
+      reset_seen (st, n_bins, n + 1);
     std::memset (hists, 0, (size_t) n * n_bins * sizeof (uint32_t));
     std::memset (totals, 0, (size_t) n * sizeof (uint32_t));
     count_batch_direct (st, map, stride, region, boxes, n, n_bins, hists,
-        totals, known);
+        totals, known, derive_ok);
+    if (derive_ok) {
+      /* as reset_seen would have left them, but with the new boxes */
+      st->n_seen = n + 1;
+      st->seen_boxes[0].width = 0;
+    }
     return;
   }
+
+  if (known)
+    reset_seen (st, n_bins, n + 1);
 
   int span0, span1;
   int m = sort_boxes (st, region, boxes, n, &span0, &span1);
