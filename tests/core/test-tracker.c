@@ -208,9 +208,9 @@ run_threads (const LspfDspOps * ops, int n_particles, int threads,
       CHECK (lspf_tracker_configure (t, &c) == LSPF_OK, "threads %d",
           threads2);
     }
-    /* frames 20..29 the target is gone: the whole-frame search too */
+    /* frames 15..22 the target is gone: the whole-frame search too */
     path (i + 1, &x, &y);
-    make_frame (rgb, i >= 20 && i < 30 ? -1000 : x, y);
+    make_frame (rgb, i >= 15 && i < 23 ? -1000 : x, y);
     lspf_tracker_update (t, &f, &res[i]);
     p = lspf_tracker_get_particles (t, &np);
     CHECK (np == n_particles, "%d particles", np);
@@ -226,13 +226,15 @@ run_threads (const LspfDspOps * ops, int n_particles, int threads,
 static void
 test_threads (void)
 {
-  enum { N = 40, P = 2000 };
+  /* 400 particles of 4 cells: batches of 1600 cell boxes, shared; 100
+   * particles (400) stay on the calling thread */
+  enum { N = 30, P = 400 };
   static LspfResult r1[N], r2[N];
   static LspfParticle p1[N * P], p2[N * P];
   LspfDspOps *simd = lspf_dsp_new (LSPF_DSP_PATH_SIMD, NULL, NULL);
   const LspfDspOps *tables[2] = { NULL, simd };
   static const int cases[][4] = {
-    /* particles, threads, then threads from frame 15 */
+    /* particles, threads, then threads from frame 10 */
     {P, 2, 2}, {P, 3, 3}, {P, 1, 3}, {P, 3, 1}, {100, 3, 3}
   };
 
@@ -241,7 +243,7 @@ test_threads (void)
       int np = cases[k][0];
 
       run_threads (tables[o], np, 1, 1, -1, N, r1, p1);
-      run_threads (tables[o], np, cases[k][1], cases[k][2], 15, N, r2, p2);
+      run_threads (tables[o], np, cases[k][1], cases[k][2], 10, N, r2, p2);
       CHECK (memcmp (r1, r2, sizeof (r1)) == 0, "%s, %d particles, threads "
           "%d then %d: results differ", o ? "simd" : "none", np,
           cases[k][1], cases[k][2]);
