@@ -189,18 +189,51 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     s->cap = need;
   }
   memset (s->sat, 0, sizeof (uint32_t) * (s->w + 1));
-  for (j = 0; j < s->h; j++) {
-    uint32_t run = 0;
-    int64_t yy = (int64_t) s->y0 + (int64_t) j * step;
-    int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
-    uint32_t *up = s->sat + (size_t) j * (s->w + 1);
-    uint32_t *row = up + (s->w + 1);
-    row[0] = 0;
-    for (i = 0; i < s->w; i++) {
+  {
+    /* The pixel layout and the clamped columns, once per region rather
+     * than per pixel. */
+    int bpp = 1, ro = 0, go = 0, bo = 0, rgb, off = 0;
+    int cols[LSPF_SAMPLER_COLS];
+    int ncols = s->w <= LSPF_SAMPLER_COLS ? s->w : 0;
+
+    rgb = lspf_format_rgb_layout (f->format, &bpp, &ro, &go, &bo);
+    if (!rgb) {
+      bpp = f->format == LSPF_FORMAT_YUY2
+          || f->format == LSPF_FORMAT_UYVY ? 2 : 1;
+      off = f->format == LSPF_FORMAT_UYVY ? 1 : 0;
+    }
+    for (i = 0; i < ncols; i++) {
       int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
-      int x = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
-      run += (uint32_t) luma_at (f, x, y);
-      row[i + 1] = up[i + 1] + run;
+      cols[i] = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
+    }
+    for (j = 0; j < s->h; j++) {
+      uint32_t run = 0;
+      int64_t yy = (int64_t) s->y0 + (int64_t) j * step;
+      int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
+      uint32_t *up = s->sat + (size_t) j * (s->w + 1);
+      uint32_t *row = up + (s->w + 1);
+      const uint8_t *src = f->planes[0] + (size_t) y * f->strides[0];
+      row[0] = 0;
+      if (ncols == 0) {
+        for (i = 0; i < s->w; i++) {
+          int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
+          int x = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
+          run += (uint32_t) luma_at (f, x, y);
+          row[i + 1] = up[i + 1] + run;
+        }
+      } else if (rgb) {
+        for (i = 0; i < ncols; i++) {
+          const uint8_t *p = src + (size_t) cols[i] * bpp;
+          run += (uint32_t) (((66 * p[ro] + 129 * p[go] + 25 * p[bo] +
+                      128) >> 8) + 16);
+          row[i + 1] = up[i + 1] + run;
+        }
+      } else {
+        for (i = 0; i < ncols; i++) {
+          run += src[(size_t) cols[i] * bpp + off];
+          row[i + 1] = up[i + 1] + run;
+        }
+      }
     }
   }
   return LSPF_OK;
@@ -232,20 +265,55 @@ cell_of (const LspfLumaSampler * s, double v, int axis)
   return c < -1e8 ? -100000000 : (c > 1e8 ? 100000000 : (int) floor (c));
 }
 
+/* Mean of the region's cells [x0, x1) x [y0, y1), already clamped as
+ * area_mean clamps them. */
+static inline int
+area_mean_clamped (const LspfLumaSampler * s, int x0, int y0, int x1,
+    int y1)
+{
+  size_t st = (size_t) s->w + 1;
+  uint64_t sum = (uint64_t) s->sat[y1 * st + x1] + s->sat[y0 * st + x0]
+      - s->sat[y0 * st + x1] - s->sat[y1 * st + x0];
+  uint64_t n = (uint64_t) (x1 - x0) * (uint64_t) (y1 - y0);
+
+  /* One cell (the common case of a patch finer than the region): no
+   * division. */
+  if (n == 1)
+    return (int) (sum << LSPF_LUMA_FRAC);
+  return (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
+}
+
 void
 lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
 {
+  int xa[LSPF_SAMPLER_COLS], xb[LSPF_SAMPLER_COLS];
   int i, j;
 
-  for (j = 0; j < mh; j++) {
-    int y0 = cell_of (s, top + ph * j / mh, 1);
-    int y1 = cell_of (s, top + ph * (j + 1) / mh, 1);
-    for (i = 0; i < mw; i++) {
-      int x0 = cell_of (s, left + pw * i / mw, 0);
-      int x1 = cell_of (s, left + pw * (i + 1) / mw, 0);
-      out[j * mw + i] = area_mean (s, x0, y0, x1, y1);
+  if (mw > LSPF_SAMPLER_COLS) {
+    for (j = 0; j < mh; j++) {
+      int y0 = cell_of (s, top + ph * j / mh, 1);
+      int y1 = cell_of (s, top + ph * (j + 1) / mh, 1);
+      for (i = 0; i < mw; i++) {
+        int x0 = cell_of (s, left + pw * i / mw, 0);
+        int x1 = cell_of (s, left + pw * (i + 1) / mw, 0);
+        out[j * mw + i] = area_mean (s, x0, y0, x1, y1);
+      }
     }
+    return;
+  }
+  /* The columns' cells depend on the column only: found once, clamped
+   * as area_mean clamps them. */
+  for (i = 0; i < mw; i++) {
+    int x0 = clampi (cell_of (s, left + pw * i / mw, 0), 0, s->w - 1);
+    xa[i] = x0;
+    xb[i] = clampi (cell_of (s, left + pw * (i + 1) / mw, 0), x0 + 1, s->w);
+  }
+  for (j = 0; j < mh; j++) {
+    int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
+    int y1 = clampi (cell_of (s, top + ph * (j + 1) / mh, 1), y0 + 1, s->h);
+    for (i = 0; i < mw; i++)
+      out[j * mw + i] = area_mean_clamped (s, xa[i], y0, xb[i], y1);
   }
 }
 
@@ -258,12 +326,52 @@ lspf_sampler_clear (LspfLumaSampler * s)
 
 /* ---- cell features ---- */
 
+/* lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1), in three bisection
+ * steps instead of five: with 8 sectors of the 32 its table holds, the
+ * last two steps cannot move lo / 4 (tests/core check both agree). */
+static inline int
+cell_bin (int dx, int dy)
+{
+  /* sin and cos of 0, 22.5, .. 157.5 degrees and 180, times 2^14, as
+   * lspf_grad_to_bin's sin14[4 k] and cos14[4 k]. */
+  static const int sin14[9] = { 0, 6270, 11585, 15137, 16384, 15137,
+    11585, 6270, 0
+  };
+  static const int cos14[9] = { 16384, 15137, 11585, 6270, 0, -6270,
+    -11585, -15137, -16384
+  };
+  int lo = 0, mid;
+
+  if (dx == 0 && dy == 0)
+    return LSPF_CELL_ORIENT;
+  if (dy < 0 || (dy == 0 && dx < 0)) {
+    dx = -dx;
+    dy = -dy;
+  }
+  mid = 4;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  mid = lo + 2;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  mid = lo + 1;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  return lo;
+}
+
+int
+lspf_cell_bin (int dx, int dy)
+{
+  return cell_bin (dx, dy);
+}
+
 void
 lspf_cell_features (const int *p, int mw, int mh, int cell, int grey,
     double *out)
 {
   int cw = mw / cell, ch = mh / cell, nc = cw * ch, cx, cy, i, j, k;
-  double v[LSPF_CELL_ORIENT];
+  double v[LSPF_CELL_ORIENT + 1];
 
   for (cy = 0; cy < ch; cy++) {
     for (cx = 0; cx < cw; cx++) {
@@ -273,14 +381,16 @@ lspf_cell_features (const int *p, int mw, int mh, int cell, int grey,
       memset (v, 0, sizeof (v));
       for (j = cy * cell; j < (cy + 1) * cell; j++) {
         int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
+        const int *row = p + (size_t) j * mw;
+        const int *rup = p + (size_t) ju * mw, *rdn = p + (size_t) jd * mw;
         for (i = cx * cell; i < (cx + 1) * cell; i++) {
           int il = i > 0 ? i - 1 : i, ir = i + 1 < mw ? i + 1 : i;
-          int dx = p[j * mw + ir] - p[j * mw + il];
-          int dy = p[jd * mw + i] - p[ju * mw + i];
-          int b = lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1);
-          if (b < LSPF_CELL_ORIENT)
-            v[b] += sqrt ((double) dx * dx + (double) dy * dy);
-          lsum += p[j * mw + i];
+          int dx = row[ir] - row[il];
+          int dy = rdn[i] - rup[i];
+          int b = cell_bin (dx, dy);
+          /* A flat pixel adds its zero magnitude to the spare bin. */
+          v[b] += sqrt ((double) dx * dx + (double) dy * dy);
+          lsum += row[i];
         }
       }
       for (k = 0; k < LSPF_CELL_ORIENT; k++)

@@ -15,6 +15,10 @@
  * the cell's mean luma where asked for. */
 #define LSPF_CELL_ORIENT 8
 
+/* Widths up to which the sampler keeps per-column tables on the stack
+ * (wider ones take the per-pixel path, with the same results). */
+#define LSPF_SAMPLER_COLS 1024
+
 /* Reads rectangles of a frame's luma through a summed-area table of a
  * region, decimated: the cost follows the patch's size, not the frame's
  * or the target's. */
@@ -45,6 +49,10 @@ void lspf_sampler_clear (LspfLumaSampler * s);
  * @out[c * n_cells + i], cells in rows. */
 void lspf_cell_features (const int *patch, int mw, int mh, int cell,
     int grey, double *out);
+
+/* The orientation sector lspf_cell_features gives the gradient
+ * (@dx, @dy): lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1). */
+int lspf_cell_bin (int dx, int dy);
 
 /* sin and cos of 2 pi @k / @n with +, * and / only: equal on every
  * machine (libm's may differ in the last bit between platforms). */

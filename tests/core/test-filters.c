@@ -18,6 +18,21 @@
 #include "test-util.h"
 #include "lspf-synth.h"
 
+/* The cell features' shortcut of the orientation sector agrees with the
+ * edge map's everywhere a resampled luma difference can reach. */
+static void
+test_cell_bin (void)
+{
+  int dx, dy, bad = 0;
+  const int m = 255 << LSPF_LUMA_FRAC;
+
+  for (dy = -m; dy <= m; dy += (dy > -64 && dy < 64) ? 1 : 7)
+    for (dx = -m; dx <= m; dx += (dx > -64 && dx < 64) ? 1 : 7)
+      bad += lspf_cell_bin (dx, dy) != lspf_grad_to_bin (dx, dy,
+          LSPF_CELL_ORIENT, 1);
+  CHECK (bad == 0, "%d gradients in another sector", bad);
+}
+
 static void
 test_sincos (void)
 {
@@ -274,6 +289,7 @@ int
 main (void)
 {
   test_sincos ();
+  test_cell_bin ();
   test_fft ();
   test_scale_filter ();
   test_template ();
