@@ -135,9 +135,13 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
     return;
 
   if (c->scale_rate > 0.0 && t->sf) {
+    double was = t->es;
     double s = lspf_scale_detect (t->sf, frame, t->ex, t->ey, t->es);
     t->es = clampd (s, c->scale_min, c->scale_max);
-    lspf_scale_update (t->sf, frame, t->ex, t->ey, t->es, c->scale_rate);
+    /* Most frames keep the scale: then the update learns the very
+     * samples the detection took. */
+    lspf_scale_update (t->sf, t->es == was ? NULL : frame, t->ex, t->ey,
+        t->es, c->scale_rate);
   }
   if (t->use_tf)
     lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,

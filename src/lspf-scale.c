@@ -44,6 +44,7 @@ struct _LspfScaleFilter
   double window[LSPF_SCALE_COUNT];      /* Hann over the scales */
   double g_re[LSPF_SCALE_COUNT], g_im[LSPF_SCALE_COUNT];
   double tw_re[LSPF_SCALE_COUNT], tw_im[LSPF_SCALE_COUNT];      /* twiddles */
+  unsigned char tidx[LSPF_SCALE_COUNT][LSPF_SCALE_COUNT];       /* k i mod n */
   double den[LSPF_SCALE_COUNT];
   double *num_re, *num_im;      /* dim x COUNT */
   double *x;                    /* features, dim x COUNT */
@@ -51,6 +52,11 @@ struct _LspfScaleFilter
   int *patch;                   /* mw x mh resampled luma */
   double *col;                  /* one sample's features */
   LspfLumaSampler sampler;
+  /* Where the samples in x / xf were taken (fresh: 0 where they are
+   * not usable), so that an update at a detection's place and scale
+   * reuses them. */
+  int fresh;
+  double at_cx, at_cy, at_scale;
 };
 
 /* The features of the samples at scale @scale * factor[k] around
@@ -65,6 +71,7 @@ samples (LspfScaleFilter * s, const LspfFrame * f, double cx, double cy,
   double fx = s->tw * small / s->mw, fy = s->th * small / s->mh;
   int k, i, l;
 
+  s->fresh = 0;
   /* Read every step-th pixel, a step no larger than a model pixel of the
    * smallest sample: the cost follows the model's size. */
   if (lspf_sampler_prepare (&s->sampler, f, cx - s->tw * big * 0.5,
@@ -88,7 +95,7 @@ samples (LspfScaleFilter * s, const LspfFrame * f, double cx, double cy,
     for (k = 0; k < n; k++) {
       double re = 0.0, im = 0.0;
       for (i = 0; i < n; i++) {
-        int t = (k * i) % n;
+        int t = s->tidx[k][i];
         re += xr[i] * s->tw_re[t];
         im -= xr[i] * s->tw_im[t];
       }
@@ -96,6 +103,10 @@ samples (LspfScaleFilter * s, const LspfFrame * f, double cx, double cy,
       fi[k] = im;
     }
   }
+  s->fresh = 1;
+  s->at_cx = cx;
+  s->at_cy = cy;
+  s->at_scale = scale;
   return LSPF_OK;
 }
 
@@ -111,6 +122,11 @@ lspf_scale_new (void)
 
   if (!s)
     return NULL;
+  for (k = 0; k < n; k++) {
+    int i;
+    for (i = 0; i < n; i++)
+      s->tidx[k][i] = (unsigned char) ((k * i) % n);
+  }
   for (k = 0; k < n; k++) {
     int d = k - mid, i;
     double f = 1.0, g;
@@ -248,8 +264,15 @@ lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame, double cx,
   const int n = LSPF_SCALE_COUNT;
   int k, l;
 
-  if (s->dim == 0 || samples (s, frame, cx, cy, scale) != LSPF_OK)
+  if (s->dim == 0)
     return;
+  /* frame NULL: the samples of the last detection, if it was here. */
+  if (!frame) {
+    if (!s->fresh || s->at_cx != cx || s->at_cy != cy || s->at_scale != scale)
+      return;
+  } else if (samples (s, frame, cx, cy, scale) != LSPF_OK) {
+    return;
+  }
   if (!s->trained) {
     /* Nothing learnt to blend with (and the buffers hold garbage). */
     memset (s->num_re, 0, sizeof (double) * s->dim * n);
@@ -282,6 +305,7 @@ lspf_scale_detect (LspfScaleFilter * s, const LspfFrame * frame, double cx,
   double yr[LSPF_SCALE_COUNT], yi[LSPF_SCALE_COUNT], best = 0.0;
   int k, l, i, arg = n / 2;
 
+  s->fresh = 0;
   if (!s->trained || samples (s, frame, cx, cy, scale) != LSPF_OK)
     return scale;
   /* Y = sum_l num_l X_l / (den + lambda), answer = real (IDFT (Y)). */
@@ -298,7 +322,7 @@ lspf_scale_detect (LspfScaleFilter * s, const LspfFrame * frame, double cx,
   for (i = 0; i < n; i++) {
     double v = 0.0;
     for (k = 0; k < n; k++) {
-      int t = (k * i) % n;
+      int t = s->tidx[k][i];
       v += yr[k] * s->tw_re[t] - yi[k] * s->tw_im[t];
     }
     if (i == 0 || v > best) {

@@ -30,7 +30,9 @@ double lspf_scale_detect (LspfScaleFilter * s, const LspfFrame * frame,
     double cx, double cy, double scale);
 
 /* Blends the sample at @scale around (@cx, @cy) into the filter at
- * @rate (0..1). */
+ * @rate (0..1).  @frame NULL: the samples the last lspf_scale_detect
+ * took, of the same frame, at the same (@cx, @cy) and @scale (nothing
+ * is learnt where they are not those). */
 void lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame,
     double cx, double cy, double scale, double rate);
 
