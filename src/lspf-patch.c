@@ -13,6 +13,17 @@
 
 #include "lspf-patch.h"
 
+#if defined(__GNUC__)
+#define LSPF_RESTRICT __restrict
+/* Two doubles operated on element by element (GCC's and Clang's vector
+ * extension): the same results as two scalar operations. */
+#define LSPF_HAVE_V2D 1
+typedef double lspf_v2d __attribute__ ((vector_size (16)));
+#else
+#define LSPF_RESTRICT
+#define LSPF_HAVE_V2D 0
+#endif
+
 /* ---- trigonometry and the FFT ---- */
 
 void
@@ -94,41 +105,87 @@ lspf_fft_twiddles (int n, double *tw_re, double *tw_im)
 }
 
 void
-lspf_fft (double *re, double *im, int n, int stride, int inverse,
-    const double *tw_re, const double *tw_im)
+lspf_fft_many (double *re, double *im, int n, int stride, int count,
+    int dist, int inverse, const double *tw_re, const double *tw_im)
 {
-  int i, j, len, k;
+  int i, j, len, k, m;
 
-  /* Bit reversal, then iterative radix-2 butterflies. */
+  /* Bit reversal, then iterative radix-2 butterflies; each butterfly
+   * for all @count transforms at once (they are independent: the same
+   * operations as one transform after the other, in fewer loads of the
+   * twiddles and, with @dist 1, on neighbouring memory). */
   for (i = 1, j = 0; i < n; i++) {
     int bit = n >> 1;
     for (; j & bit; bit >>= 1)
       j ^= bit;
     j ^= bit;
     if (i < j) {
-      double tr = re[i * stride], ti = im[i * stride];
-      re[i * stride] = re[j * stride];
-      im[i * stride] = im[j * stride];
-      re[j * stride] = tr;
-      im[j * stride] = ti;
+      double *ra = re + (size_t) i * stride, *ia = im + (size_t) i * stride;
+      double *rb = re + (size_t) j * stride, *ib = im + (size_t) j * stride;
+      for (m = 0; m < count; m++) {
+        size_t o = (size_t) m * dist;
+        double tr = ra[o], ti = ia[o];
+        ra[o] = rb[o];
+        ia[o] = ib[o];
+        rb[o] = tr;
+        ib[o] = ti;
+      }
     }
   }
   for (len = 2; len <= n; len <<= 1) {
     int half = len >> 1, step = n / len;
     for (i = 0; i < n; i += len) {
       for (k = 0; k < half; k++) {
-        double wr = tw_re[k * step];
-        double wi = inverse ? -tw_im[k * step] : tw_im[k * step];
-        int a = (i + k) * stride, b = (i + k + half) * stride;
-        double xr = re[b] * wr - im[b] * wi;
-        double xi = re[b] * wi + im[b] * wr;
-        re[b] = re[a] - xr;
-        im[b] = im[a] - xi;
-        re[a] += xr;
-        im[a] += xi;
+        const double wr = tw_re[k * step];
+        const double wi = inverse ? -tw_im[k * step] : tw_im[k * step];
+        double *LSPF_RESTRICT ra = re + (size_t) (i + k) * stride;
+        double *LSPF_RESTRICT ia = im + (size_t) (i + k) * stride;
+        double *LSPF_RESTRICT rb = re + (size_t) (i + k + half) * stride;
+        double *LSPF_RESTRICT ib = im + (size_t) (i + k + half) * stride;
+        m = 0;
+#if LSPF_HAVE_V2D
+        /* Neighbouring transforms two by two: element-wise the same
+         * IEEE operations as the loop below. */
+        if (dist == 1) {
+          const lspf_v2d vwr = { wr, wr }, vwi = { wi, wi };
+          for (; m + 1 < count; m += 2) {
+            lspf_v2d vra, via, vrb, vib, xr, xi;
+            memcpy (&vra, ra + m, sizeof (vra));
+            memcpy (&via, ia + m, sizeof (via));
+            memcpy (&vrb, rb + m, sizeof (vrb));
+            memcpy (&vib, ib + m, sizeof (vib));
+            xr = vrb * vwr - vib * vwi;
+            xi = vrb * vwi + vib * vwr;
+            vrb = vra - xr;
+            vib = via - xi;
+            vra += xr;
+            via += xi;
+            memcpy (ra + m, &vra, sizeof (vra));
+            memcpy (ia + m, &via, sizeof (via));
+            memcpy (rb + m, &vrb, sizeof (vrb));
+            memcpy (ib + m, &vib, sizeof (vib));
+          }
+        }
+#endif
+        for (; m < count; m++) {
+          size_t o = (size_t) m * dist;
+          double xr = rb[o] * wr - ib[o] * wi;
+          double xi = rb[o] * wi + ib[o] * wr;
+          rb[o] = ra[o] - xr;
+          ib[o] = ia[o] - xi;
+          ra[o] += xr;
+          ia[o] += xi;
+        }
       }
     }
   }
+}
+
+void
+lspf_fft (double *re, double *im, int n, int stride, int inverse,
+    const double *tw_re, const double *tw_im)
+{
+  lspf_fft_many (re, im, n, stride, 1, 0, inverse, tw_re, tw_im);
 }
 
 /* ---- reading the frame ---- */

@@ -63,6 +63,11 @@ void lspf_sincos_turn (int k, int n, double *s, double *c);
 void lspf_fft (double *re, double *im, int n, int stride, int inverse,
     const double *tw_re, const double *tw_im);
 
+/* @count such FFTs at once, the m-th starting @dist * m points after
+ * @re and @im: each gives what lspf_fft gives it alone. */
+void lspf_fft_many (double *re, double *im, int n, int stride, int count,
+    int dist, int inverse, const double *tw_re, const double *tw_im);
+
 /* The n / 2 twiddles of an @n-point FFT. */
 void lspf_fft_twiddles (int n, double *tw_re, double *tw_im);
 

@@ -82,15 +82,30 @@ lspf_template_free (LspfTemplate * f)
 
 /* 2-D FFT of a GRID x GRID plane. */
 static void
+transpose (double *a)
+{
+  int i, j;
+
+  for (j = 0; j < GRID; j++)
+    for (i = j + 1; i < GRID; i++) {
+      double t = a[j * GRID + i];
+      a[j * GRID + i] = a[i * GRID + j];
+      a[i * GRID + j] = t;
+    }
+}
+
+static void
 fft2 (LspfTemplate * f, double *re, double *im, int inverse)
 {
-  int i;
-
-  for (i = 0; i < GRID; i++)
-    lspf_fft (re + i * GRID, im + i * GRID, GRID, 1, inverse, f->tw_re,
-        f->tw_im);
-  for (i = 0; i < GRID; i++)
-    lspf_fft (re + i, im + i, GRID, GRID, inverse, f->tw_re, f->tw_im);
+  /* The rows, then the columns, all 32 of each at once; the rows as the
+   * columns of the transposed plane, where neighbouring transforms lie
+   * side by side. */
+  transpose (re);
+  transpose (im);
+  lspf_fft_many (re, im, GRID, GRID, GRID, 1, inverse, f->tw_re, f->tw_im);
+  transpose (re);
+  transpose (im);
+  lspf_fft_many (re, im, GRID, GRID, GRID, 1, inverse, f->tw_re, f->tw_im);
 }
 
 static double

@@ -91,6 +91,39 @@ test_fft (void)
         MISMATCH (bad, "inverse %d", i);
   }
   CHECK (bad == 0, "%d FFT mismatches", bad);
+
+  /* Several transforms at once, side by side (an odd count, so that
+   * pairs and a single one are taken) or apart, give each bit for bit
+   * what it gives alone. */
+  {
+    enum { M = 5 };
+    double br[N * M], bi[N * M], er[N * M], ei[N * M], one_r[N], one_i[N];
+    int m, d, inv, same = 1;
+    for (d = 0; d < 2; d++) {
+      for (inv = 0; inv < 2; inv++) {
+        int stride = d ? 1 : M, dist = d ? N : 1;
+        for (i = 0; i < N * M; i++) {
+          br[i] = test_rand (&st) / 4294967296.0 - 0.5;
+          bi[i] = test_rand (&st) / 4294967296.0 - 0.5;
+        }
+        for (m = 0; m < M; m++) {
+          for (i = 0; i < N; i++) {
+            one_r[i] = br[m * dist + i * stride];
+            one_i[i] = bi[m * dist + i * stride];
+          }
+          lspf_fft (one_r, one_i, N, 1, inv, twr, twi);
+          for (i = 0; i < N; i++) {
+            er[m * dist + i * stride] = one_r[i];
+            ei[m * dist + i * stride] = one_i[i];
+          }
+        }
+        lspf_fft_many (br, bi, N, stride, M, dist, inv, twr, twi);
+        same &= memcmp (br, er, sizeof (br)) == 0
+            && memcmp (bi, ei, sizeof (bi)) == 0;
+      }
+    }
+    CHECK (same, "transforms at once differ from one at a time");
+  }
 }
 
 /* A textured grey disc-and-bars target of radius @r at (cx, cy) over a
