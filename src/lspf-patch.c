@@ -322,24 +322,6 @@ cell_of (const LspfLumaSampler * s, double v, int axis)
   return c < -1e8 ? -100000000 : (c > 1e8 ? 100000000 : (int) floor (c));
 }
 
-/* Mean of the region's cells [x0, x1) x [y0, y1), already clamped as
- * area_mean clamps them. */
-static inline int
-area_mean_clamped (const LspfLumaSampler * s, int x0, int y0, int x1,
-    int y1)
-{
-  size_t st = (size_t) s->w + 1;
-  uint64_t sum = (uint64_t) s->sat[y1 * st + x1] + s->sat[y0 * st + x0]
-      - s->sat[y0 * st + x1] - s->sat[y1 * st + x0];
-  uint64_t n = (uint64_t) (x1 - x0) * (uint64_t) (y1 - y0);
-
-  /* One cell (the common case of a patch finer than the region): no
-   * division. */
-  if (n == 1)
-    return (int) (sum << LSPF_LUMA_FRAC);
-  return (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
-}
-
 void
 lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
@@ -369,8 +351,20 @@ lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
   for (j = 0; j < mh; j++) {
     int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
     int y1 = clampi (cell_of (s, top + ph * (j + 1) / mh, 1), y0 + 1, s->h);
-    for (i = 0; i < mw; i++)
-      out[j * mw + i] = area_mean_clamped (s, xa[i], y0, xb[i], y1);
+    size_t st = (size_t) s->w + 1;
+    const uint32_t *s0 = s->sat + (size_t) y0 * st;
+    const uint32_t *s1 = s->sat + (size_t) y1 * st;
+    uint64_t rows = (uint64_t) (y1 - y0);
+    int *o = out + (size_t) j * mw;
+    for (i = 0; i < mw; i++) {
+      int a = xa[i], b = xb[i];
+      /* area_mean's sum and rounded mean; no division where the patch
+       * pixel covers one cell (a patch finer than the region). */
+      uint64_t sum = (uint64_t) s1[b] + s0[a] - s0[b] - s1[a];
+      uint64_t n = (uint64_t) (b - a) * rows;
+      o[i] = n == 1 ? (int) (sum << LSPF_LUMA_FRAC)
+          : (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
+    }
   }
 }
 
