@@ -13,6 +13,17 @@
 
 #include "lspf-patch.h"
 
+#if defined(__GNUC__)
+#define LSPF_RESTRICT __restrict
+/* Two doubles operated on element by element (GCC's and Clang's vector
+ * extension): the same results as two scalar operations. */
+#define LSPF_HAVE_V2D 1
+typedef double lspf_v2d __attribute__ ((vector_size (16)));
+#else
+#define LSPF_RESTRICT
+#define LSPF_HAVE_V2D 0
+#endif
+
 /* ---- trigonometry and the FFT ---- */
 
 void
@@ -94,41 +105,87 @@ lspf_fft_twiddles (int n, double *tw_re, double *tw_im)
 }
 
 void
-lspf_fft (double *re, double *im, int n, int stride, int inverse,
-    const double *tw_re, const double *tw_im)
+lspf_fft_many (double *re, double *im, int n, int stride, int count,
+    int dist, int inverse, const double *tw_re, const double *tw_im)
 {
-  int i, j, len, k;
+  int i, j, len, k, m;
 
-  /* Bit reversal, then iterative radix-2 butterflies. */
+  /* Bit reversal, then iterative radix-2 butterflies; each butterfly
+   * for all @count transforms at once (they are independent: the same
+   * operations as one transform after the other, in fewer loads of the
+   * twiddles and, with @dist 1, on neighbouring memory). */
   for (i = 1, j = 0; i < n; i++) {
     int bit = n >> 1;
     for (; j & bit; bit >>= 1)
       j ^= bit;
     j ^= bit;
     if (i < j) {
-      double tr = re[i * stride], ti = im[i * stride];
-      re[i * stride] = re[j * stride];
-      im[i * stride] = im[j * stride];
-      re[j * stride] = tr;
-      im[j * stride] = ti;
+      double *ra = re + (size_t) i * stride, *ia = im + (size_t) i * stride;
+      double *rb = re + (size_t) j * stride, *ib = im + (size_t) j * stride;
+      for (m = 0; m < count; m++) {
+        size_t o = (size_t) m * dist;
+        double tr = ra[o], ti = ia[o];
+        ra[o] = rb[o];
+        ia[o] = ib[o];
+        rb[o] = tr;
+        ib[o] = ti;
+      }
     }
   }
   for (len = 2; len <= n; len <<= 1) {
     int half = len >> 1, step = n / len;
     for (i = 0; i < n; i += len) {
       for (k = 0; k < half; k++) {
-        double wr = tw_re[k * step];
-        double wi = inverse ? -tw_im[k * step] : tw_im[k * step];
-        int a = (i + k) * stride, b = (i + k + half) * stride;
-        double xr = re[b] * wr - im[b] * wi;
-        double xi = re[b] * wi + im[b] * wr;
-        re[b] = re[a] - xr;
-        im[b] = im[a] - xi;
-        re[a] += xr;
-        im[a] += xi;
+        const double wr = tw_re[k * step];
+        const double wi = inverse ? -tw_im[k * step] : tw_im[k * step];
+        double *LSPF_RESTRICT ra = re + (size_t) (i + k) * stride;
+        double *LSPF_RESTRICT ia = im + (size_t) (i + k) * stride;
+        double *LSPF_RESTRICT rb = re + (size_t) (i + k + half) * stride;
+        double *LSPF_RESTRICT ib = im + (size_t) (i + k + half) * stride;
+        m = 0;
+#if LSPF_HAVE_V2D
+        /* Neighbouring transforms two by two: element-wise the same
+         * IEEE operations as the loop below. */
+        if (dist == 1) {
+          const lspf_v2d vwr = { wr, wr }, vwi = { wi, wi };
+          for (; m + 1 < count; m += 2) {
+            lspf_v2d vra, via, vrb, vib, xr, xi;
+            memcpy (&vra, ra + m, sizeof (vra));
+            memcpy (&via, ia + m, sizeof (via));
+            memcpy (&vrb, rb + m, sizeof (vrb));
+            memcpy (&vib, ib + m, sizeof (vib));
+            xr = vrb * vwr - vib * vwi;
+            xi = vrb * vwi + vib * vwr;
+            vrb = vra - xr;
+            vib = via - xi;
+            vra += xr;
+            via += xi;
+            memcpy (ra + m, &vra, sizeof (vra));
+            memcpy (ia + m, &via, sizeof (via));
+            memcpy (rb + m, &vrb, sizeof (vrb));
+            memcpy (ib + m, &vib, sizeof (vib));
+          }
+        }
+#endif
+        for (; m < count; m++) {
+          size_t o = (size_t) m * dist;
+          double xr = rb[o] * wr - ib[o] * wi;
+          double xi = rb[o] * wi + ib[o] * wr;
+          rb[o] = ra[o] - xr;
+          ib[o] = ia[o] - xi;
+          ra[o] += xr;
+          ia[o] += xi;
+        }
       }
     }
   }
+}
+
+void
+lspf_fft (double *re, double *im, int n, int stride, int inverse,
+    const double *tw_re, const double *tw_im)
+{
+  lspf_fft_many (re, im, n, stride, 1, 0, inverse, tw_re, tw_im);
 }
 
 /* ---- reading the frame ---- */
@@ -189,18 +246,51 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     s->cap = need;
   }
   memset (s->sat, 0, sizeof (uint32_t) * (s->w + 1));
-  for (j = 0; j < s->h; j++) {
-    uint32_t run = 0;
-    int64_t yy = (int64_t) s->y0 + (int64_t) j * step;
-    int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
-    uint32_t *up = s->sat + (size_t) j * (s->w + 1);
-    uint32_t *row = up + (s->w + 1);
-    row[0] = 0;
-    for (i = 0; i < s->w; i++) {
+  {
+    /* The pixel layout and the clamped columns, once per region rather
+     * than per pixel. */
+    int bpp = 1, ro = 0, go = 0, bo = 0, rgb, off = 0;
+    int cols[LSPF_SAMPLER_COLS];
+    int ncols = s->w <= LSPF_SAMPLER_COLS ? s->w : 0;
+
+    rgb = lspf_format_rgb_layout (f->format, &bpp, &ro, &go, &bo);
+    if (!rgb) {
+      bpp = f->format == LSPF_FORMAT_YUY2
+          || f->format == LSPF_FORMAT_UYVY ? 2 : 1;
+      off = f->format == LSPF_FORMAT_UYVY ? 1 : 0;
+    }
+    for (i = 0; i < ncols; i++) {
       int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
-      int x = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
-      run += (uint32_t) luma_at (f, x, y);
-      row[i + 1] = up[i + 1] + run;
+      cols[i] = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
+    }
+    for (j = 0; j < s->h; j++) {
+      uint32_t run = 0;
+      int64_t yy = (int64_t) s->y0 + (int64_t) j * step;
+      int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
+      uint32_t *up = s->sat + (size_t) j * (s->w + 1);
+      uint32_t *row = up + (s->w + 1);
+      const uint8_t *src = f->planes[0] + (size_t) y * f->strides[0];
+      row[0] = 0;
+      if (ncols == 0) {
+        for (i = 0; i < s->w; i++) {
+          int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
+          int x = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
+          run += (uint32_t) luma_at (f, x, y);
+          row[i + 1] = up[i + 1] + run;
+        }
+      } else if (rgb) {
+        for (i = 0; i < ncols; i++) {
+          const uint8_t *p = src + (size_t) cols[i] * bpp;
+          run += (uint32_t) (((66 * p[ro] + 129 * p[go] + 25 * p[bo] +
+                      128) >> 8) + 16);
+          row[i + 1] = up[i + 1] + run;
+        }
+      } else {
+        for (i = 0; i < ncols; i++) {
+          run += src[(size_t) cols[i] * bpp + off];
+          row[i + 1] = up[i + 1] + run;
+        }
+      }
     }
   }
   return LSPF_OK;
@@ -236,15 +326,44 @@ void
 lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
 {
+  int xa[LSPF_SAMPLER_COLS], xb[LSPF_SAMPLER_COLS];
   int i, j;
 
+  if (mw > LSPF_SAMPLER_COLS) {
+    for (j = 0; j < mh; j++) {
+      int y0 = cell_of (s, top + ph * j / mh, 1);
+      int y1 = cell_of (s, top + ph * (j + 1) / mh, 1);
+      for (i = 0; i < mw; i++) {
+        int x0 = cell_of (s, left + pw * i / mw, 0);
+        int x1 = cell_of (s, left + pw * (i + 1) / mw, 0);
+        out[j * mw + i] = area_mean (s, x0, y0, x1, y1);
+      }
+    }
+    return;
+  }
+  /* The columns' cells depend on the column only: found once, clamped
+   * as area_mean clamps them. */
+  for (i = 0; i < mw; i++) {
+    int x0 = clampi (cell_of (s, left + pw * i / mw, 0), 0, s->w - 1);
+    xa[i] = x0;
+    xb[i] = clampi (cell_of (s, left + pw * (i + 1) / mw, 0), x0 + 1, s->w);
+  }
   for (j = 0; j < mh; j++) {
-    int y0 = cell_of (s, top + ph * j / mh, 1);
-    int y1 = cell_of (s, top + ph * (j + 1) / mh, 1);
+    int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
+    int y1 = clampi (cell_of (s, top + ph * (j + 1) / mh, 1), y0 + 1, s->h);
+    size_t st = (size_t) s->w + 1;
+    const uint32_t *s0 = s->sat + (size_t) y0 * st;
+    const uint32_t *s1 = s->sat + (size_t) y1 * st;
+    uint64_t rows = (uint64_t) (y1 - y0);
+    int *o = out + (size_t) j * mw;
     for (i = 0; i < mw; i++) {
-      int x0 = cell_of (s, left + pw * i / mw, 0);
-      int x1 = cell_of (s, left + pw * (i + 1) / mw, 0);
-      out[j * mw + i] = area_mean (s, x0, y0, x1, y1);
+      int a = xa[i], b = xb[i];
+      /* area_mean's sum and rounded mean; no division where the patch
+       * pixel covers one cell (a patch finer than the region). */
+      uint64_t sum = (uint64_t) s1[b] + s0[a] - s0[b] - s1[a];
+      uint64_t n = (uint64_t) (b - a) * rows;
+      o[i] = n == 1 ? (int) (sum << LSPF_LUMA_FRAC)
+          : (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
     }
   }
 }
@@ -258,12 +377,52 @@ lspf_sampler_clear (LspfLumaSampler * s)
 
 /* ---- cell features ---- */
 
+/* lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1), in three bisection
+ * steps instead of five: with 8 sectors of the 32 its table holds, the
+ * last two steps cannot move lo / 4 (tests/core check both agree). */
+static inline int
+cell_bin (int dx, int dy)
+{
+  /* sin and cos of 0, 22.5, .. 157.5 degrees and 180, times 2^14, as
+   * lspf_grad_to_bin's sin14[4 k] and cos14[4 k]. */
+  static const int sin14[9] = { 0, 6270, 11585, 15137, 16384, 15137,
+    11585, 6270, 0
+  };
+  static const int cos14[9] = { 16384, 15137, 11585, 6270, 0, -6270,
+    -11585, -15137, -16384
+  };
+  int lo = 0, mid;
+
+  if (dx == 0 && dy == 0)
+    return LSPF_CELL_ORIENT;
+  if (dy < 0 || (dy == 0 && dx < 0)) {
+    dx = -dx;
+    dy = -dy;
+  }
+  mid = 4;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  mid = lo + 2;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  mid = lo + 1;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  return lo;
+}
+
+int
+lspf_cell_bin (int dx, int dy)
+{
+  return cell_bin (dx, dy);
+}
+
 void
 lspf_cell_features (const int *p, int mw, int mh, int cell, int grey,
     double *out)
 {
   int cw = mw / cell, ch = mh / cell, nc = cw * ch, cx, cy, i, j, k;
-  double v[LSPF_CELL_ORIENT];
+  double v[LSPF_CELL_ORIENT + 1];
 
   for (cy = 0; cy < ch; cy++) {
     for (cx = 0; cx < cw; cx++) {
@@ -273,14 +432,16 @@ lspf_cell_features (const int *p, int mw, int mh, int cell, int grey,
       memset (v, 0, sizeof (v));
       for (j = cy * cell; j < (cy + 1) * cell; j++) {
         int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
+        const int *row = p + (size_t) j * mw;
+        const int *rup = p + (size_t) ju * mw, *rdn = p + (size_t) jd * mw;
         for (i = cx * cell; i < (cx + 1) * cell; i++) {
           int il = i > 0 ? i - 1 : i, ir = i + 1 < mw ? i + 1 : i;
-          int dx = p[j * mw + ir] - p[j * mw + il];
-          int dy = p[jd * mw + i] - p[ju * mw + i];
-          int b = lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1);
-          if (b < LSPF_CELL_ORIENT)
-            v[b] += sqrt ((double) dx * dx + (double) dy * dy);
-          lsum += p[j * mw + i];
+          int dx = row[ir] - row[il];
+          int dy = rdn[i] - rup[i];
+          int b = cell_bin (dx, dy);
+          /* A flat pixel adds its zero magnitude to the spare bin. */
+          v[b] += sqrt ((double) dx * dx + (double) dy * dy);
+          lsum += row[i];
         }
       }
       for (k = 0; k < LSPF_CELL_ORIENT; k++)

@@ -15,6 +15,10 @@
  * the cell's mean luma where asked for. */
 #define LSPF_CELL_ORIENT 8
 
+/* Widths up to which the sampler keeps per-column tables on the stack
+ * (wider ones take the per-pixel path, with the same results). */
+#define LSPF_SAMPLER_COLS 1024
+
 /* Reads rectangles of a frame's luma through a summed-area table of a
  * region, decimated: the cost follows the patch's size, not the frame's
  * or the target's. */
@@ -46,6 +50,10 @@ void lspf_sampler_clear (LspfLumaSampler * s);
 void lspf_cell_features (const int *patch, int mw, int mh, int cell,
     int grey, double *out);
 
+/* The orientation sector lspf_cell_features gives the gradient
+ * (@dx, @dy): lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1). */
+int lspf_cell_bin (int dx, int dy);
+
 /* sin and cos of 2 pi @k / @n with +, * and / only: equal on every
  * machine (libm's may differ in the last bit between platforms). */
 void lspf_sincos_turn (int k, int n, double *s, double *c);
@@ -54,6 +62,11 @@ void lspf_sincos_turn (int k, int n, double *s, double *c);
  * @inverse: the unscaled inverse.  @tw_re/@tw_im: lspf_fft_twiddles. */
 void lspf_fft (double *re, double *im, int n, int stride, int inverse,
     const double *tw_re, const double *tw_im);
+
+/* @count such FFTs at once, the m-th starting @dist * m points after
+ * @re and @im: each gives what lspf_fft gives it alone. */
+void lspf_fft_many (double *re, double *im, int n, int stride, int count,
+    int dist, int inverse, const double *tw_re, const double *tw_im);
 
 /* The n / 2 twiddles of an @n-point FFT. */
 void lspf_fft_twiddles (int n, double *tw_re, double *tw_im);
