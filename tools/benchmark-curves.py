@@ -45,6 +45,7 @@ _spec.loader.exec_module(benchmark)
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 REPEAT = 3
+LOST = {}                       # element description: % of frames lost
 SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
 PARTICLES = "50,100,250,500,1000,2000,5000"
 # the paper's colour model (docs/element.md)
@@ -97,11 +98,22 @@ def time_element_once(frames, w, h, element):
         b.duration = Gst.SECOND // 30
         src.emit("push-buffer", b)
     src.emit("end-of-stream")
-    msg = p.get_bus().timed_pop_filtered(
-        Gst.CLOCK_TIME_NONE, Gst.MessageType.EOS | Gst.MessageType.ERROR)
+    # lspftracker's messages on the way: the share of frames lost, whose
+    # whole-frame search is the part that grows with the frame
+    bus, states = p.get_bus(), []
+    while True:
+        msg = bus.timed_pop(Gst.CLOCK_TIME_NONE)
+        if msg.type in (Gst.MessageType.EOS, Gst.MessageType.ERROR):
+            break
+        st = msg.get_structure()
+        if (msg.type == Gst.MessageType.ELEMENT and st is not None
+                and st.get_name() == "lspftracker"):
+            states.append(st.get_string("state"))
     p.set_state(Gst.State.NULL)
     if msg.type == Gst.MessageType.ERROR:
         raise RuntimeError(f"{element}: {msg.parse_error()[0].message}")
+    LOST[element] = (100.0 * states.count("lost") / len(states)
+                     if states else float("nan"))
     times = times[1:]
     return (statistics.median(x[0] for x in times),
             statistics.median(x[1] for x in times))
@@ -170,18 +182,19 @@ def main():
     by_size = []
     for W, H in sizes_arg(args.sizes):
         big, x0, y0 = paste(frames, w, h, W, H)
-        lw, lc = time_element(big, W, H, f"lspftracker {init(x0, y0)} "
-                              "dsp=auto draw-rect=false")
-        pw, pc = time_element(big, W, H, f"lspftracker {init(x0, y0)} "
-                              f"dsp=auto draw-rect=false {PAPER}")
+        el = f"lspftracker {init(x0, y0)} dsp=auto draw-rect=false"
+        lw, lc = time_element(big, W, H, el)
+        ll = LOST[el]
+        pw, pc = time_element(big, W, H, f"{el} {PAPER}")
+        pl = LOST[f"{el} {PAPER}"]
         mw = mc = float("nan")
         if cv:
             mw, mc = time_element(big, W, H, "cvtracker algorithm=MOSSE "
                                   f"{init(x0, y0)} draw-rect=false")
-        by_size.append((W, H, lw, lc, mw, mc, pw, pc))
-        print(f"{W}x{H}: lspftracker {lw:.3f} ms wall, {lc:.3f} ms CPU; "
-              f"paper's model {pw:.3f} / {pc:.3f}; "
-              f"MOSSE {mw:.3f} / {mc:.3f}", flush=True)
+        by_size.append((W, H, lw, lc, mw, mc, pw, pc, ll, pl))
+        print(f"{W}x{H}: lspftracker {lw:.3f} ms wall, {lc:.3f} ms CPU, "
+              f"{ll:.0f} % lost; paper's model {pw:.3f} / {pc:.3f}, "
+              f"{pl:.0f} % lost; MOSSE {mw:.3f} / {mc:.3f}", flush=True)
         del big
 
     threads = [int(v) for v in args.threads.split(",")]
@@ -254,12 +267,14 @@ def main():
                     "paper's model wall ms | paper's model CPU ms | "
                     "MOSSE wall ms | MOSSE CPU ms | lspftracker/MOSSE (CPU) "
                     "| paper's model/MOSSE (CPU) "
-                    "| share of a core at 30 fps |\n"
-                    "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n")
-            for W, H, lw, lc, mw, mc, pw, pc in by_size:
+                    "| share of a core at 30 fps | frames lost % "
+                    "(defaults / paper's model) |\n"
+                    "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n")
+            for W, H, lw, lc, mw, mc, pw, pc, ll, pl in by_size:
                 f.write(f"| {W}x{H} | {lw:.3f} | {lc:.3f} | {pw:.3f} | "
                         f"{pc:.3f} | {mw:.3f} | {mc:.3f} | {lc / mc:.2f}x | "
-                        f"{pc / mc:.2f}x | {lc * 30 / 10:.1f} % |\n")
+                        f"{pc / mc:.2f}x | {lc * 30 / 10:.1f} % | "
+                        f"{ll:.0f} / {pl:.0f} |\n")
             f.write("\n| particles | " + " | ".join(
                 f"threads={th} wall ms | threads={th} CPU ms (streaming "
                 "thread)" for th in threads) + " |\n|---:|" +
