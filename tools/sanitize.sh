@@ -4,7 +4,8 @@
 #                            AddressSanitizer + UndefinedBehaviorSanitizer
 #                            (build-asan; SAN_BUILD to use another dir)
 #   tools/sanitize.sh tsan   the concurrency tests under ThreadSanitizer
-#                            (build-tsan)
+#                            (build-tsan): the element's, and the core's
+#                            tracker test (its threads parameter)
 #   tools/sanitize.sh leaks  the element and stress tests under GStreamer's
 #                            leaks tracer, then valgrind memcheck (build)
 # Extra arguments go to meson test.  Installs clang if missing.
@@ -65,14 +66,15 @@ case "$mode" in
       CC=clang CXX=clang++ meson setup "$B" -Dgst=enabled \
         -Db_sanitize=thread -Db_lundef=false >/dev/null
     fi
-    ninja -C "$B" tests/stress/test-stress gst/libgstlspf.so
+    ninja -C "$B" tests/stress/test-stress tests/core/test-tracker \
+      gst/libgstlspf.so
     unset ASAN_OPTIONS
     # lock-order reports come from GStreamer's own (uninstrumented) locks
     export TSAN_OPTIONS="halt_on_error=1 detect_deadlocks=0 report_signal_unsafe=0 suppressions=$PWD/tests/stress/tsan.supp"
     export G_SLICE=always-malloc
     # gst-check forks each test: keep it in one process for TSan
     GST_CHECKS=test_concurrency,test_concurrency_targets,test_parallel_instances CK_FORK=no \
-      meson test -C "$B" --no-rebuild --print-errorlogs stress "$@"
+      meson test -C "$B" --no-rebuild --print-errorlogs stress tracker "$@"
     ;;
   leaks)
     B=${SAN_BUILD:-build}
