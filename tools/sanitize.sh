@@ -74,7 +74,7 @@ case "$mode" in
     export G_SLICE=always-malloc
     # gst-check forks each test: keep it in one process for TSan
     GST_CHECKS=test_concurrency,test_concurrency_targets,test_parallel_instances CK_FORK=no \
-      meson test -C "$B" --no-rebuild --print-errorlogs stress tracker "$@"
+      meson test -C "$B" --no-rebuild --print-errorlogs --timeout-multiplier 3 stress tracker "$@"
     ;;
   leaks)
     B=${SAN_BUILD:-build}
