@@ -190,24 +190,16 @@ lspf_fft (double *re, double *im, int n, int stride, int inverse,
 
 /* ---- reading the frame ---- */
 
-/* Luma of pixel (x, y) of @f, as the edge map reads it: Y of YUV; from
- * RGB (66 R + 129 G + 25 B + 128) >> 8, + 16. */
-static int
-luma_at (const LspfFrame * f, int x, int y)
+/* Luma as the edge map reads it: Y of YUV; from RGB (66 R + 129 G + 25 B
+ * + 128) >> 8, + 16. */
+static inline int
+rgb_luma (const uint8_t * p, int ro, int go, int bo)
 {
-  const uint8_t *row = f->planes[0] + (size_t) y * f->strides[0];
-  int bpp, ro, go, bo;
-
-  if (lspf_format_rgb_layout (f->format, &bpp, &ro, &go, &bo)) {
-    const uint8_t *p = row + (size_t) x * bpp;
-    return ((66 * p[ro] + 129 * p[go] + 25 * p[bo] + 128) >> 8) + 16;
-  }
-  if (f->format == LSPF_FORMAT_YUY2)
-    return row[(size_t) x * 2];
-  if (f->format == LSPF_FORMAT_UYVY)
-    return row[(size_t) x * 2 + 1];
-  return row[x];
+  return ((66 * p[ro] + 129 * p[go] + 25 * p[bo] + 128) >> 8) + 16;
 }
+
+/* Columns of a patch whose cells are found at once, on the stack. */
+#define PATCH_COLS 1024
 
 static int
 clampi (int v, int lo, int hi)
@@ -224,7 +216,7 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     double y0, double x1, double y1, int step)
 {
   size_t need;
-  int i, j;
+  int i, j, bpp = 1, ro = 0, go = 0, bo = 0, rgb, off = 0;
 
   if (step < 1)
     step = 1;
@@ -245,73 +237,42 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     s->sat = m;
     s->cap = need;
   }
+  if ((size_t) s->w > s->cols_cap) {
+    int *c = realloc (s->cols, (size_t) s->w * sizeof (int));
+    if (!c)
+      return LSPF_ERROR_NO_MEMORY;
+    s->cols = c;
+    s->cols_cap = (size_t) s->w;
+  }
   memset (s->sat, 0, sizeof (uint32_t) * (s->w + 1));
-  {
-    /* The pixel layout and the clamped columns, once per region rather
-     * than per pixel. */
-    int bpp = 1, ro = 0, go = 0, bo = 0, rgb, off = 0;
-    int cols[LSPF_SAMPLER_COLS];
-    int ncols = s->w <= LSPF_SAMPLER_COLS ? s->w : 0;
+  /* The pixel layout and the clamped columns, once per region rather
+   * than per pixel. */
+  rgb = lspf_format_rgb_layout (f->format, &bpp, &ro, &go, &bo);
+  if (!rgb) {
+    bpp = f->format == LSPF_FORMAT_YUY2
+        || f->format == LSPF_FORMAT_UYVY ? 2 : 1;
+    off = f->format == LSPF_FORMAT_UYVY ? 1 : 0;
+  }
+  for (i = 0; i < s->w; i++) {
+    int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
+    s->cols[i] = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
+  }
+  for (j = 0; j < s->h; j++) {
+    uint32_t run = 0;
+    int64_t yy = (int64_t) s->y0 + (int64_t) j * step;
+    int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
+    uint32_t *up = s->sat + (size_t) j * (s->w + 1);
+    uint32_t *row = up + (s->w + 1);
+    const uint8_t *src = f->planes[0] + (size_t) y * f->strides[0];
 
-    rgb = lspf_format_rgb_layout (f->format, &bpp, &ro, &go, &bo);
-    if (!rgb) {
-      bpp = f->format == LSPF_FORMAT_YUY2
-          || f->format == LSPF_FORMAT_UYVY ? 2 : 1;
-      off = f->format == LSPF_FORMAT_UYVY ? 1 : 0;
-    }
-    for (i = 0; i < ncols; i++) {
-      int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
-      cols[i] = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
-    }
-    for (j = 0; j < s->h; j++) {
-      uint32_t run = 0;
-      int64_t yy = (int64_t) s->y0 + (int64_t) j * step;
-      int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
-      uint32_t *up = s->sat + (size_t) j * (s->w + 1);
-      uint32_t *row = up + (s->w + 1);
-      const uint8_t *src = f->planes[0] + (size_t) y * f->strides[0];
-      row[0] = 0;
-      if (ncols == 0) {
-        for (i = 0; i < s->w; i++) {
-          int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
-          int x = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
-          run += (uint32_t) luma_at (f, x, y);
-          row[i + 1] = up[i + 1] + run;
-        }
-      } else if (rgb) {
-        for (i = 0; i < ncols; i++) {
-          const uint8_t *p = src + (size_t) cols[i] * bpp;
-          run += (uint32_t) (((66 * p[ro] + 129 * p[go] + 25 * p[bo] +
-                      128) >> 8) + 16);
-          row[i + 1] = up[i + 1] + run;
-        }
-      } else {
-        for (i = 0; i < ncols; i++) {
-          run += src[(size_t) cols[i] * bpp + off];
-          row[i + 1] = up[i + 1] + run;
-        }
-      }
+    row[0] = 0;
+    for (i = 0; i < s->w; i++) {
+      const uint8_t *p = src + (size_t) s->cols[i] * bpp;
+      run += (uint32_t) (rgb ? rgb_luma (p, ro, go, bo) : p[off]);
+      row[i + 1] = up[i + 1] + run;
     }
   }
   return LSPF_OK;
-}
-
-/* Mean of the region's cells [x0, x1) x [y0, y1), clamped to it. */
-static int
-area_mean (const LspfLumaSampler * s, int x0, int y0, int x1, int y1)
-{
-  size_t st = (size_t) s->w + 1;
-  uint64_t sum;
-  uint64_t n;
-
-  x0 = clampi (x0, 0, s->w - 1);
-  y0 = clampi (y0, 0, s->h - 1);
-  x1 = clampi (x1, x0 + 1, s->w);
-  y1 = clampi (y1, y0 + 1, s->h);
-  sum = (uint64_t) s->sat[y1 * st + x1] + s->sat[y0 * st + x0]
-      - s->sat[y0 * st + x1] - s->sat[y1 * st + x0];
-  n = (uint64_t) (x1 - x0) * (uint64_t) (y1 - y0);
-  return (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
 }
 
 /* Region cell of frame coordinate @v (x when @axis is 0). */
@@ -326,44 +287,39 @@ void
 lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
 {
-  int xa[LSPF_SAMPLER_COLS], xb[LSPF_SAMPLER_COLS];
-  int i, j;
+  int xa[PATCH_COLS], xb[PATCH_COLS];
+  size_t st = (size_t) s->w + 1;
+  int i0, i, j;
 
-  if (mw > LSPF_SAMPLER_COLS) {
-    for (j = 0; j < mh; j++) {
-      int y0 = cell_of (s, top + ph * j / mh, 1);
-      int y1 = cell_of (s, top + ph * (j + 1) / mh, 1);
-      for (i = 0; i < mw; i++) {
-        int x0 = cell_of (s, left + pw * i / mw, 0);
-        int x1 = cell_of (s, left + pw * (i + 1) / mw, 0);
-        out[j * mw + i] = area_mean (s, x0, y0, x1, y1);
-      }
+  /* The columns' cells depend on the column only: found once (a block of
+   * columns at a time), clamped to the region. */
+  for (i0 = 0; i0 < mw; i0 += PATCH_COLS) {
+    int nc = mw - i0 < PATCH_COLS ? mw - i0 : PATCH_COLS;
+
+    for (i = 0; i < nc; i++) {
+      int x0 = clampi (cell_of (s, left + pw * (i0 + i) / mw, 0), 0,
+          s->w - 1);
+      xa[i] = x0;
+      xb[i] = clampi (cell_of (s, left + pw * (i0 + i + 1) / mw, 0), x0 + 1,
+          s->w);
     }
-    return;
-  }
-  /* The columns' cells depend on the column only: found once, clamped
-   * as area_mean clamps them. */
-  for (i = 0; i < mw; i++) {
-    int x0 = clampi (cell_of (s, left + pw * i / mw, 0), 0, s->w - 1);
-    xa[i] = x0;
-    xb[i] = clampi (cell_of (s, left + pw * (i + 1) / mw, 0), x0 + 1, s->w);
-  }
-  for (j = 0; j < mh; j++) {
-    int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
-    int y1 = clampi (cell_of (s, top + ph * (j + 1) / mh, 1), y0 + 1, s->h);
-    size_t st = (size_t) s->w + 1;
-    const uint32_t *s0 = s->sat + (size_t) y0 * st;
-    const uint32_t *s1 = s->sat + (size_t) y1 * st;
-    uint64_t rows = (uint64_t) (y1 - y0);
-    int *o = out + (size_t) j * mw;
-    for (i = 0; i < mw; i++) {
-      int a = xa[i], b = xb[i];
-      /* area_mean's sum and rounded mean; no division where the patch
-       * pixel covers one cell (a patch finer than the region). */
-      uint64_t sum = (uint64_t) s1[b] + s0[a] - s0[b] - s1[a];
-      uint64_t n = (uint64_t) (b - a) * rows;
-      o[i] = n == 1 ? (int) (sum << LSPF_LUMA_FRAC)
-          : (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
+    for (j = 0; j < mh; j++) {
+      int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
+      int y1 = clampi (cell_of (s, top + ph * (j + 1) / mh, 1), y0 + 1,
+          s->h);
+      const uint32_t *s0 = s->sat + (size_t) y0 * st;
+      const uint32_t *s1 = s->sat + (size_t) y1 * st;
+      uint64_t rows = (uint64_t) (y1 - y0);
+      int *o = out + (size_t) j * mw + i0;
+      for (i = 0; i < nc; i++) {
+        int a = xa[i], b = xb[i];
+        /* The cells' rounded mean; no division where the patch pixel
+         * covers one cell (a patch finer than the region). */
+        uint64_t sum = (uint64_t) s1[b] + s0[a] - s0[b] - s1[a];
+        uint64_t n = (uint64_t) (b - a) * rows;
+        o[i] = n == 1 ? (int) (sum << LSPF_LUMA_FRAC)
+            : (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
+      }
     }
   }
 }
@@ -372,6 +328,7 @@ void
 lspf_sampler_clear (LspfLumaSampler * s)
 {
   free (s->sat);
+  free (s->cols);
   memset (s, 0, sizeof (*s));
 }
 

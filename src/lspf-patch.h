@@ -15,10 +15,6 @@
  * the cell's mean luma where asked for. */
 #define LSPF_CELL_ORIENT 8
 
-/* Widths up to which the sampler keeps per-column tables on the stack
- * (wider ones take the per-pixel path, with the same results). */
-#define LSPF_SAMPLER_COLS 1024
-
 /* Reads rectangles of a frame's luma through a summed-area table of a
  * region, decimated: the cost follows the patch's size, not the frame's
  * or the target's. */
@@ -27,6 +23,8 @@ typedef struct
   int x0, y0, w, h, step;
   uint32_t *sat;
   size_t cap;
+  int *cols;                    /* frame column of each region column */
+  size_t cols_cap;
 } LspfLumaSampler;
 
 /* Covers the frame rectangle [@x0, @x1) x [@y0, @y1) (may stick out of

@@ -451,10 +451,12 @@ tracker_boxes (LspfRect * b, int n, int cx, int cy, int bw, int bh,
   }
 }
 
-/* A hill climb: single boxes stepping around, as lspf_local_search asks. */
+/* A hill climb: boxes stepping around, as lspf_local_search asks, each
+ * box as its @grid x @grid cells in one call (1: the box alone; 2: the
+ * tracker's default grid). */
 static int
 climb (const uint8_t * map, int stride, const LspfRect * rg, LspfRect start,
-    int step, int n_bins, uint64_t * rng, const char *what)
+    int step, int grid, int n_bins, uint64_t * rng, const char *what)
 {
   static const int dx[8] = { 0, 1, 1, 1, 0, -1, -1, -1 };
   static const int dy[8] = { -1, -1, 0, 1, 1, 1, 0, -1 };
@@ -464,44 +466,18 @@ climb (const uint8_t * map, int stride, const LspfRect * rg, LspfRect start,
   for (int it = 0; it < (strcmp (ops->name, "simd") == 0 ? 20 : 4); it++) {
     int stop = (int) (test_rand (rng) % 9);
     for (int k = 0; k < 8; k++) {
-      LspfRect b = start;
-      b.x += dx[k] * step;
-      b.y += dy[k] * step;
-      bad += compare_hists (map, stride, rg, &b, 1, n_bins, what);
-      if (k == stop) {
-        start = b;
-        break;
-      }
-    }
-  }
-  return bad;
-}
-
-/* The same climb with each box as its 2x2 cells in one call, as the
- * tracker's local search asks with its default grid. */
-static int
-climb_cells (const uint8_t * map, int stride, const LspfRect * rg,
-    LspfRect start, int step, int n_bins, uint64_t * rng, const char *what)
-{
-  static const int dx[8] = { 0, 1, 1, 1, 0, -1, -1, -1 };
-  static const int dy[8] = { -1, -1, 0, 1, 1, 1, 0, -1 };
-  int bad = 0;
-
-  for (int it = 0; it < (strcmp (ops->name, "simd") == 0 ? 20 : 4); it++) {
-    int stop = (int) (test_rand (rng) % 9);
-    for (int k = 0; k < 8; k++) {
       LspfRect b = start, c[4];
       b.x += dx[k] * step;
       b.y += dy[k] * step;
-      for (int j = 0; j < 4; j++) {
-        int x0 = b.x + b.width * (j % 2) / 2;
-        int x1 = b.x + b.width * (j % 2 + 1) / 2;
-        int y0 = b.y + b.height * (j / 2) / 2;
-        int y1 = b.y + b.height * (j / 2 + 1) / 2;
+      for (int j = 0; j < grid * grid; j++) {
+        int x0 = b.x + b.width * (j % grid) / grid;
+        int x1 = b.x + b.width * (j % grid + 1) / grid;
+        int y0 = b.y + b.height * (j / grid) / grid;
+        int y1 = b.y + b.height * (j / grid + 1) / grid;
         c[j] = (LspfRect) {
         x0, y0, x1 - x0, y1 - y0};
       }
-      bad += compare_hists (map, stride, rg, c, 4, n_bins, what);
+      bad += compare_hists (map, stride, rg, c, grid * grid, n_bins, what);
       if (k == stop) {
         start = b;
         break;
@@ -543,15 +519,15 @@ test_histograms (void)
     tracker_boxes (boxes, n, rg.x + rg.width / 2, rg.y + rg.height / 2, 40,
         80, 24, &rng);
     bad += compare_hists (map, stride, &rg, boxes, n, nb, "tracker boxes");
-    bad += climb (map, stride, &rg, boxes[0], 2, nb, &rng, "climb");
-    bad += climb (map, stride, &rg, boxes[1], 5, nb, &rng, "climb 5");
-    bad += climb_cells (map, stride, &rg, boxes[2], 2, nb, &rng, "cells");
-    bad += climb_cells (map, stride, &rg, boxes[4], 7, nb, &rng, "cells 7");
+    bad += climb (map, stride, &rg, boxes[0], 2, 1, nb, &rng, "climb");
+    bad += climb (map, stride, &rg, boxes[1], 5, 1, nb, &rng, "climb 5");
+    bad += climb (map, stride, &rg, boxes[2], 2, 2, nb, &rng, "cells");
+    bad += climb (map, stride, &rg, boxes[4], 7, 2, nb, &rng, "cells 7");
     /* near the edges: clipped boxes */
     tracker_boxes (boxes, n, rg.x, rg.y + rg.height, 40, 80, 30, &rng);
     bad += compare_hists (map, stride, &rg, boxes, n, nb, "clipped");
-    bad += climb (map, stride, &rg, boxes[3], 3, nb, &rng, "climb clipped");
-    bad += climb_cells (map, stride, &rg, boxes[6], 3, nb, &rng,
+    bad += climb (map, stride, &rg, boxes[3], 3, 1, nb, &rng, "climb clipped");
+    bad += climb (map, stride, &rg, boxes[6], 3, 2, nb, &rng,
         "cells clipped");
     /* random sizes, empty and outside boxes, duplicates */
     for (int k = 0; k < 300; k++) {
@@ -581,8 +557,8 @@ test_histograms (void)
     for (int k = 0; k < stride * rg.height; k++)
       map[k] = (uint8_t) (test_rand (&rng) % nb);
     bad += compare_hists (map, stride, &rg, boxes, n, nb, "foreign map");
-    bad += climb (map, stride, &rg, boxes[5], 2, nb, &rng, "foreign climb");
-    bad += climb_cells (map, stride, &rg, boxes[7], 2, nb, &rng,
+    bad += climb (map, stride, &rg, boxes[5], 2, 1, nb, &rng, "foreign climb");
+    bad += climb (map, stride, &rg, boxes[7], 2, 2, nb, &rng,
         "foreign cells");
     free (map);
     tframe_free (&t);
