@@ -57,10 +57,14 @@ paint_scene (guint8 * rgb, gint stride, gint w, gint h, gint tx, gint ty)
   }
 }
 
+typedef void (*PaintFunc) (guint8 * rgb, gint stride, gint w, gint h,
+    gconstpointer data);
+
 /* A frame of @info (its strides honoured through a GstVideoMeta when they
- * are not the default ones) with the square at (@tx, @ty). */
+ * are not the default ones) painted in RGB by @paint, then converted by
+ * GStreamer's own converter, undithered. */
 static GstBuffer *
-make_frame_at (const GstVideoInfo * info, gint n, gint tx, gint ty)
+painted_frame (const GstVideoInfo * info, PaintFunc paint, gconstpointer data)
 {
   GstVideoInfo rgb_info, std;
   GstVideoFrame src, dst;
@@ -73,8 +77,8 @@ make_frame_at (const GstVideoInfo * info, gint n, gint tx, gint ty)
   rgb_info.fps_d = info->fps_d;
   rgb = gst_buffer_new_allocate (NULL, rgb_info.size, NULL);
   fail_unless (gst_video_frame_map (&src, &rgb_info, rgb, GST_MAP_WRITE));
-  paint_scene (GST_VIDEO_FRAME_PLANE_DATA (&src, 0),
-      GST_VIDEO_FRAME_PLANE_STRIDE (&src, 0), w, h, tx, ty);
+  paint (GST_VIDEO_FRAME_PLANE_DATA (&src, 0),
+      GST_VIDEO_FRAME_PLANE_STRIDE (&src, 0), w, h, data);
 
   buf = gst_buffer_new_allocate (NULL, info->size, NULL);
   gst_video_info_set_format (&std, GST_VIDEO_INFO_FORMAT (info), w, h);
@@ -93,6 +97,23 @@ make_frame_at (const GstVideoInfo * info, gint n, gint tx, gint ty)
   gst_video_frame_unmap (&dst);
   gst_video_frame_unmap (&src);
   gst_buffer_unref (rgb);
+  return buf;
+}
+
+static void
+paint_square (guint8 * rgb, gint stride, gint w, gint h, gconstpointer data)
+{
+  const gint *at = data;
+
+  paint_scene (rgb, stride, w, h, at[0], at[1]);
+}
+
+/* A frame of @info with the square at (@tx, @ty). */
+static GstBuffer *
+make_frame_at (const GstVideoInfo * info, gint n, gint tx, gint ty)
+{
+  gint at[2] = { tx, ty };
+  GstBuffer *buf = painted_frame (info, paint_square, at);
 
   GST_BUFFER_PTS (buf) = n * 40 * GST_MSECOND;
   GST_BUFFER_DURATION (buf) = 40 * GST_MSECOND;
@@ -852,43 +873,41 @@ GST_START_TEST (test_draw_box_rgb)
 
 GST_END_TEST;
 
+static void
+paint_colour (guint8 * rgb, gint stride, gint w, gint h, gconstpointer data)
+{
+  guint32 argb = *(const guint32 *) data;
+  gint x, y;
+
+  for (y = 0; y < h; y++)
+    for (x = 0; x < w; x++) {
+      guint8 *p = rgb + y * stride + x * 3;
+      p[0] = argb >> 16;
+      p[1] = argb >> 8;
+      p[2] = argb;
+    }
+}
+
 /* Y, U, V of @argb's colour in @info's format and colorimetry, as
  * GStreamer's own converter gives them. */
 static void
 yuv_of (const GstVideoInfo * info, guint32 argb, guint8 yuv[3])
 {
-  GstVideoInfo rgb_info, small = *info;
-  GstVideoFrame src, dst;
-  GstVideoConverter *conv;
-  GstBuffer *a, *b;
+  GstVideoInfo small = *info;
+  GstVideoFrame f;
+  GstBuffer *b;
   gint c;
 
-  gst_video_info_set_format (&rgb_info, GST_VIDEO_FORMAT_RGB, 2, 2);
   gst_video_info_set_interlaced_format (&small, GST_VIDEO_INFO_FORMAT (info),
       GST_VIDEO_INTERLACE_MODE_PROGRESSIVE, 2, 2);
   small.colorimetry = info->colorimetry;
-  a = gst_buffer_new_allocate (NULL, rgb_info.size, NULL);
-  b = gst_buffer_new_allocate (NULL, small.size, NULL);
-  fail_unless (gst_video_frame_map (&src, &rgb_info, a, GST_MAP_WRITE));
-  fail_unless (gst_video_frame_map (&dst, &small, b, GST_MAP_READWRITE));
-  for (c = 0; c < 4; c++) {
-    guint8 *p = (guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&src, 0) +
-        (c / 2) * GST_VIDEO_FRAME_PLANE_STRIDE (&src, 0) + (c % 2) * 3;
-    p[0] = argb >> 16;
-    p[1] = argb >> 8;
-    p[2] = argb;
-  }
-  conv = gst_video_converter_new (&rgb_info, &small,
-      gst_structure_new ("options",
-          GST_VIDEO_CONVERTER_OPT_DITHER_METHOD, GST_TYPE_VIDEO_DITHER_METHOD,
-          GST_VIDEO_DITHER_NONE, NULL));
-  gst_video_converter_frame (conv, &src, &dst);
-  gst_video_converter_free (conv);
+  small.fps_n = info->fps_n;
+  small.fps_d = info->fps_d;
+  b = painted_frame (&small, paint_colour, &argb);
+  fail_unless (gst_video_frame_map (&f, &small, b, GST_MAP_READ));
   for (c = 0; c < 3; c++)
-    yuv[c] = *(guint8 *) GST_VIDEO_FRAME_COMP_DATA (&dst, c);
-  gst_video_frame_unmap (&dst);
-  gst_video_frame_unmap (&src);
-  gst_buffer_unref (a);
+    yuv[c] = *(guint8 *) GST_VIDEO_FRAME_COMP_DATA (&f, c);
+  gst_video_frame_unmap (&f);
   gst_buffer_unref (b);
 }
 
@@ -969,28 +988,17 @@ GST_END_TEST;
 /* A patch of saturated colours, one per 2x2 block (so that 4:2:0 keeps
  * them), on the usual background: many pixels near hue boundaries, where
  * reading YUV by the wrong matrix moves them to other bins. */
-static GstBuffer *
-make_patch_frame (const GstVideoInfo * info, gint tx, gint ty)
+static void
+paint_patch (guint8 * rgb, gint stride, gint w, gint h, gconstpointer data)
 {
-  GstVideoInfo rgb_info;
-  GstVideoFrame src, dst;
-  GstVideoConverter *conv;
-  GstBuffer *rgb, *buf;
-  guint8 *d;
-  gint x, y, stride;
+  const gint *at = data;
+  gint x, y;
 
-  gst_video_info_set_format (&rgb_info, GST_VIDEO_FORMAT_RGB, W, H);
-  rgb_info.fps_n = info->fps_n;
-  rgb_info.fps_d = info->fps_d;
-  rgb = gst_buffer_new_allocate (NULL, rgb_info.size, NULL);
-  fail_unless (gst_video_frame_map (&src, &rgb_info, rgb, GST_MAP_WRITE));
-  d = GST_VIDEO_FRAME_PLANE_DATA (&src, 0);
-  stride = GST_VIDEO_FRAME_PLANE_STRIDE (&src, 0);
-  paint_scene (d, stride, W, H, -1, -1);
-  for (y = ty; y < ty + 2 * SQ; y++)
-    for (x = tx; x < tx + 2 * SQ; x++) {
+  paint_scene (rgb, stride, w, h, -1, -1);
+  for (y = at[1]; y < at[1] + 2 * SQ; y++)
+    for (x = at[0]; x < at[0] + 2 * SQ; x++) {
       guint32 k = ((x / 2) * 2654435761u) ^ ((y / 2) * 40503u);
-      guint8 *p = d + y * stride + x * 3;
+      guint8 *p = rgb + y * stride + x * 3;
 
       k *= 2246822519u;
       p[0] = 40 + (k >> 8) % 200;
@@ -998,22 +1006,14 @@ make_patch_frame (const GstVideoInfo * info, gint tx, gint ty)
       p[2] = 40 + (k >> 24) % 200;
       p[(k >> 4) % 3] = 20;     /* saturated: one channel low */
     }
-  if (GST_VIDEO_INFO_FORMAT (info) == GST_VIDEO_FORMAT_RGB) {
-    gst_video_frame_unmap (&src);
-    return rgb;
-  }
-  buf = gst_buffer_new_allocate (NULL, info->size, NULL);
-  fail_unless (gst_video_frame_map (&dst, info, buf, GST_MAP_WRITE));
-  conv = gst_video_converter_new (&rgb_info, (GstVideoInfo *) info,
-      gst_structure_new ("options",
-          GST_VIDEO_CONVERTER_OPT_DITHER_METHOD, GST_TYPE_VIDEO_DITHER_METHOD,
-          GST_VIDEO_DITHER_NONE, NULL));
-  gst_video_converter_frame (conv, &src, &dst);
-  gst_video_converter_free (conv);
-  gst_video_frame_unmap (&dst);
-  gst_video_frame_unmap (&src);
-  gst_buffer_unref (rgb);
-  return buf;
+}
+
+static GstBuffer *
+make_patch_frame (const GstVideoInfo * info, gint tx, gint ty)
+{
+  gint at[2] = { tx, ty };
+
+  return painted_frame (info, paint_patch, at);
 }
 
 /* The confidence on frame 2, @yuv_cm's YUV of the patch, of a target
