@@ -36,16 +36,9 @@ from gi.repository import Gst  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from eval import machine  # noqa: E402
-import importlib.util  # noqa: E402
-
-_spec = importlib.util.spec_from_file_location(
-    "benchmark", os.path.join(ROOT, "tools", "benchmark.py"))
-benchmark = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(benchmark)
+from benchmark import decode, push_frames, timing_probes  # noqa: E402
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
-REPEAT = 3
-LOST = {}                       # element description: % of frames lost
 SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
 PARTICLES = "50,100,250,500,1000,2000,5000"
 # the paper's colour model (docs/element.md)
@@ -53,51 +46,23 @@ PAPER = ("grid-cols=1 grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 v-bins=8 "
          "s-min=26")
 
 
-def probes(element):
-    """Per buffer from @element's sink pad to its src pad: (wall ms, CPU
-    ms of the streaming thread) appended to the returned list."""
-    start, times = {}, []
-
-    def on_sink(pad, info):
-        start[info.get_buffer().pts] = (time.perf_counter_ns(),
-                                        time.thread_time_ns())
-        return Gst.PadProbeReturn.OK
-
-    def on_src(pad, info):
-        t0 = start.pop(info.get_buffer().pts, None)
-        if t0 is not None:
-            times.append(((time.perf_counter_ns() - t0[0]) / 1e6,
-                          (time.thread_time_ns() - t0[1]) / 1e6))
-        return Gst.PadProbeReturn.OK
-
-    element.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
-    element.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
-    return times
-
-
-def time_element(frames, w, h, element):
-    """The lowest over REPEAT runs of the median wall and CPU ms per
-    frame (first frame left out): the least disturbed run."""
-    runs = [time_element_once(frames, w, h, element) for _ in range(REPEAT)]
-    return min(r[0] for r in runs), min(r[1] for r in runs)
+def time_element(frames, w, h, element, repeat):
+    """The lowest over @repeat runs of the median wall and CPU ms per frame
+    (first frame left out), the least disturbed run, and the share (%) of
+    frames lspftracker reported lost."""
+    runs = [time_element_once(frames, w, h, element) for _ in range(repeat)]
+    return (min(r[0] for r in runs), min(r[1] for r in runs), runs[0][2])
 
 
 def time_element_once(frames, w, h, element):
-    """Median wall and CPU ms per frame (first frame left out)."""
+    """Median wall and CPU ms per frame (first frame left out), % lost."""
     p = Gst.parse_launch(
         f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
         f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
         "fakesink sync=false")
-    t = p.get_by_name("t")
-    src = p.get_by_name("src")
-    times = probes(t)
+    times = timing_probes(p.get_by_name("t"), cpu=True)
     p.set_state(Gst.State.PLAYING)
-    for i, f in enumerate(frames):
-        b = Gst.Buffer.new_wrapped(f)
-        b.pts = i * Gst.SECOND // 30
-        b.duration = Gst.SECOND // 30
-        src.emit("push-buffer", b)
-    src.emit("end-of-stream")
+    push_frames(p.get_by_name("src"), frames)
     # lspftracker's messages on the way: the share of frames lost, whose
     # whole-frame search is the part that grows with the frame
     bus, states = p.get_bus(), []
@@ -112,11 +77,11 @@ def time_element_once(frames, w, h, element):
     p.set_state(Gst.State.NULL)
     if msg.type == Gst.MessageType.ERROR:
         raise RuntimeError(f"{element}: {msg.parse_error()[0].message}")
-    LOST[element] = (100.0 * states.count("lost") / len(states)
-                     if states else float("nan"))
+    lost = (100.0 * states.count("lost") / len(states) if states
+            else float("nan"))
     times = times[1:]
     return (statistics.median(x[0] for x in times),
-            statistics.median(x[1] for x in times))
+            statistics.median(x[1] for x in times), lost)
 
 
 def paste(frames, w, h, W, H):
@@ -136,7 +101,6 @@ def sizes_arg(s):
 
 
 def main():
-    global REPEAT
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--seq", default=SEQ)
@@ -145,14 +109,14 @@ def main():
     ap.add_argument("--particles", default=PARTICLES)
     ap.add_argument("--threads", default="1,2",
                     help="the particle sweep for each of these `threads`")
-    ap.add_argument("--repeat", type=int, default=REPEAT,
+    ap.add_argument("--repeat", type=int, default=3,
                     help="runs of each configuration; the lowest median "
                     "counts")
     ap.add_argument("--no-cv", action="store_true")
     ap.add_argument("--out", metavar="FILE.md")
     ap.add_argument("--plot", metavar="FILE.png")
     args = ap.parse_args()
-    REPEAT = max(1, args.repeat)
+    repeat = max(1, args.repeat)
 
     os.environ["GST_PLUGIN_PATH"] = os.path.join(args.build, "gst")
     Gst.init(None)
@@ -167,7 +131,7 @@ def main():
     with open(os.path.join(args.seq, "init.txt")) as f:
         x1, y1, x2, y2 = [float(v) for v in
                           f.read().replace(",", " ").split()[:4]]
-    frames, w, h = benchmark.decode(video, max_frames=args.frames)
+    frames, w, h = decode(video, max_frames=args.frames)
     # the paper's 40x80 template on the first box's centre, as
     # tools/benchmark.py times it
     cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
@@ -183,14 +147,13 @@ def main():
     for W, H in sizes_arg(args.sizes):
         big, x0, y0 = paste(frames, w, h, W, H)
         el = f"lspftracker {init(x0, y0)} dsp=auto draw-rect=false"
-        lw, lc = time_element(big, W, H, el)
-        ll = LOST[el]
-        pw, pc = time_element(big, W, H, f"{el} {PAPER}")
-        pl = LOST[f"{el} {PAPER}"]
+        lw, lc, ll = time_element(big, W, H, el, repeat)
+        pw, pc, pl = time_element(big, W, H, f"{el} {PAPER}", repeat)
         mw = mc = float("nan")
         if cv:
-            mw, mc = time_element(big, W, H, "cvtracker algorithm=MOSSE "
-                                  f"{init(x0, y0)} draw-rect=false")
+            mw, mc, _ = time_element(big, W, H, "cvtracker algorithm=MOSSE "
+                                     f"{init(x0, y0)} draw-rect=false",
+                                     repeat)
         by_size.append((W, H, lw, lc, mw, mc, pw, pc, ll, pl))
         print(f"{W}x{H}: lspftracker {lw:.3f} ms wall, {lc:.3f} ms CPU, "
               f"{ll:.0f} % lost; paper's model {pw:.3f} / {pc:.3f}, "
@@ -202,9 +165,10 @@ def main():
     for n in [int(v) for v in args.particles.split(",")]:
         row = [n]
         for th in threads:
-            lw, lc = time_element(frames, w, h, f"lspftracker {init(0, 0)} "
-                                  f"dsp=auto draw-rect=false "
-                                  f"num-particles={n} threads={th}")
+            lw, lc, _ = time_element(frames, w, h,
+                                     f"lspftracker {init(0, 0)} dsp=auto "
+                                     f"draw-rect=false num-particles={n} "
+                                     f"threads={th}", repeat)
             row += [lw, lc]
             print(f"{n} particles, {th} threads: {lw:.3f} ms wall, "
                   f"{lc:.3f} ms CPU (streaming thread)", flush=True)
@@ -258,7 +222,7 @@ def main():
                     "box's centre), pasted into the centre of grey "
                     "frames of each size; defaults, `dsp=auto`, "
                     "`draw-rect=false`; medians over the frames, the first "
-                    f"left out, the lowest of {REPEAT} runs; CPU: the "
+                    f"left out, the lowest of {repeat} runs; CPU: the "
                     "streaming thread's CPU time between "
                     "the element's pad probes, OpenCV's threads off "
                     "(`OPENCV_FOR_THREADS_NUM=1`): one core\n\n")

@@ -27,7 +27,7 @@ from gi.repository import Gst  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from benchmark import decode, timing_probes  # noqa: E402
+from benchmark import decode, push_frames, timing_probes  # noqa: E402
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 
@@ -65,12 +65,7 @@ def run(frames, w, h, k, first, dsp, same):
         if t.emit("add-target", *b) < 1:
             raise SystemExit(f"add-target {b} refused")
     p.set_state(Gst.State.PLAYING)
-    for i, f in enumerate(frames):
-        b = Gst.Buffer.new_wrapped(f)
-        b.pts = i * Gst.SECOND // 30
-        b.duration = Gst.SECOND // 30
-        src.emit("push-buffer", b)
-    src.emit("end-of-stream")
+    push_frames(src, frames)
     last = None
     while True:
         msg = bus.timed_pop_filtered(

@@ -55,24 +55,40 @@ def decode(path, width=0, height=0, max_frames=0):
     return frames, st.get_value("width"), st.get_value("height")
 
 
-def timing_probes(element):
+def timing_probes(element, cpu=False):
     """Times each buffer from @element's sink pad to its src pad: returns
-    the list the milliseconds are appended to."""
+    the list the milliseconds are appended to; with @cpu, (wall ms, CPU ms
+    of the streaming thread) pairs (both probes run in that thread)."""
     start, times = {}, []
 
+    def now():
+        return (time.perf_counter_ns(), time.thread_time_ns())
+
     def on_sink(pad, info):
-        start[info.get_buffer().pts] = time.perf_counter_ns()
+        start[info.get_buffer().pts] = now()
         return Gst.PadProbeReturn.OK
 
     def on_src(pad, info):
         t0 = start.pop(info.get_buffer().pts, None)
         if t0 is not None:
-            times.append((time.perf_counter_ns() - t0) / 1e6)
+            t1 = now()
+            wall, th = (t1[0] - t0[0]) / 1e6, (t1[1] - t0[1]) / 1e6
+            times.append((wall, th) if cpu else wall)
         return Gst.PadProbeReturn.OK
 
     element.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
     element.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
     return times
+
+
+def push_frames(src, frames, fps=30):
+    """Pushes @frames (bytes) into appsrc @src at @fps, then EOS."""
+    for i, f in enumerate(frames):
+        b = Gst.Buffer.new_wrapped(f)
+        b.pts = i * Gst.SECOND // fps
+        b.duration = Gst.SECOND // fps
+        src.emit("push-buffer", b)
+    src.emit("end-of-stream")
 
 
 def time_element(frames, w, h, element):
@@ -85,12 +101,7 @@ def time_element(frames, w, h, element):
     src = p.get_by_name("src")
     times = timing_probes(t)
     p.set_state(Gst.State.PLAYING)
-    for i, f in enumerate(frames):
-        b = Gst.Buffer.new_wrapped(f)
-        b.pts = i * Gst.SECOND // 30
-        b.duration = Gst.SECOND // 30
-        src.emit("push-buffer", b)
-    src.emit("end-of-stream")
+    push_frames(src, frames)
     p.get_bus().timed_pop_filtered(Gst.CLOCK_TIME_NONE,
                                    Gst.MessageType.EOS | Gst.MessageType.ERROR)
     in_use = None

@@ -25,7 +25,7 @@ from gi.repository import Gst  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from benchmark import decode  # noqa: E402
+from benchmark import decode, push_frames  # noqa: E402
 
 SEQS = os.path.join(ROOT, "..", "shared", "data", "sequences")
 
@@ -66,12 +66,7 @@ def track(frames, w, h, boxes, seed):
     p.set_state(Gst.State.PAUSED)
     ids = [t.emit("add-target", *[int(round(v)) for v in b]) for b in boxes]
     p.set_state(Gst.State.PLAYING)
-    for i, f in enumerate(frames):
-        b = Gst.Buffer.new_wrapped(f)
-        b.pts = i * Gst.SECOND // 30
-        b.duration = Gst.SECOND // 30
-        src.emit("push-buffer", b)
-    src.emit("end-of-stream")
+    push_frames(src, frames)
     res = {i: [] for i in ids}
     while True:
         msg = bus.timed_pop_filtered(
