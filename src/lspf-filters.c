@@ -30,6 +30,12 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
         t->th * t->es);
     if (ret != LSPF_OK)
       return ret;
+    if (!t->tj && !(t->tj = lspf_template_new ()))
+      return LSPF_ERROR_NO_MEMORY;
+    ret = lspf_template_init (t->tj, frame, t->ex, t->ey, t->tw * t->es,
+        t->th * t->es);
+    if (ret != LSPF_OK)
+      return ret;
   }
   if (t->cfg.scale_rate > 0.0) {
     if (!t->sf && !(t->sf = lspf_scale_new ()))
@@ -45,8 +51,10 @@ void
 lspf_filters_free (LspfTracker * t)
 {
   lspf_template_free (t->tf);
+  lspf_template_free (t->tj);
   lspf_scale_free (t->sf);
   t->tf = NULL;
+  t->tj = NULL;
   t->sf = NULL;
 }
 
@@ -56,13 +64,23 @@ lspf_filters_detect (LspfTracker * t, const LspfFrame * frame, int global)
   double px, py;
   int last = t->cfg.n_particles - 1;
 
-  t->use_tf = 0;
+  t->use_tf = t->tf_seen = 0;
   /* Not while searching the whole frame: the window is where the target
    * was.  Nor for a target selected while the option was off. */
   if (t->cfg.template_weight <= 0.0 || !t->tf || global)
     return;
   if (lspf_template_detect (t->tf, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es) != LSPF_OK)
+    return;
+  t->tf_seen = 1;
+  /* The filters act once the template has answered this target as a
+   * good track does (Bolme: PSR 20); one whose template never does (too
+   * small or too plain for its cells) is tracked by colour and edges
+   * alone, and the scale filter, which needs a precise centre (DSST),
+   * waits for it too. */
+  if (lspf_template_psr (t->tf) >= PSR_TRACKING)
+    t->tf_armed = 1;
+  if (!t->tf_armed)
     return;
   t->use_tf = 1;
   /* The strongest place as a particle: a target that moved further than
@@ -89,39 +107,51 @@ lspf_place_score (const LspfTracker * t, const LspfRect * box, double s)
 }
 
 /* The template's word on the estimate (t->ex, t->ey, t->es) and its
- * confidence @conf, Bolme's failure cue: a PSR under 7 caps the
- * confidence under lost_threshold, in proportion (PSR / 7 of it), so that
- * the state says lost and nothing learns the box; the colour and edge
- * match alone cannot keep a box the template has stopped recognising.  A
- * global search's candidate is answered in its own window, so that a
- * place that matches the colours but not the template is not taken for
- * the target found again.  Only once the template has answered in
- * Bolme's tracking range (PSR 20) on this target: a target whose
- * template never does (too thin, too plain for its cells) gets no say
- * from it.  Sets t->tf_cap (1: no cap). */
+ * confidence @conf.  The judge, a copy of the template that learns only
+ * frames confident enough to be taken back after a loss (LCT's long-term
+ * filter, Ma et al. 2015: the template itself learns every tracked frame
+ * and, once drawn onto background, would vouch for it), answers in a
+ * window on the estimate.  Its peak-to-sidelobe ratio becomes a confidence
+ * by Bolme et al.'s (2010) two levels, 7 (a failure) at lost_threshold
+ * and 20 (a good track) at 1, linear between and in proportion under 7;
+ * the confidence is the colour and edge match's and this one blended by
+ * template_weight, as the score that placed the box blends them.  Under
+ * 7 it also caps the confidence (t->tf_cap): the state says lost, nothing
+ * learns the box, and a global search's candidate, answered in its own
+ * window, must pass the same test to be taken back.  Only once the
+ * template has answered in Bolme's tracking range on this target: one
+ * whose template never does (too thin, too plain for its cells) is judged
+ * by its colours alone.  Sets t->tf_cap (1: no cap) and t->tf_conf. */
 double
 lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     double conf)
 {
-  double psr;
+  const double lt = t->cfg.lost_threshold, w = t->cfg.template_weight;
+  double psr, tc;
 
   t->tf_cap = 1.0;
-  if (t->cfg.template_weight <= 0.0 || !t->tf)
+  t->tf_conf = conf;
+  if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
-  if (global) {
-    if (lspf_template_detect (t->tf, frame, t->ex, t->ey, t->tw * t->es,
-            t->th * t->es) != LSPF_OK)
-      return conf;
-  } else if (!t->use_tf) {
+  if (!t->tf_armed || (!global && !t->use_tf))
     return conf;
+  if (lspf_template_detect (t->tj, frame, t->ex, t->ey, t->tw * t->es,
+          t->th * t->es) != LSPF_OK)
+    return conf;
+  psr = lspf_template_psr (t->tj);
+  if (psr < PSR_FAILURE) {
+    tc = lt * psr / PSR_FAILURE;
+    t->tf_cap = tc;
+  } else {
+    tc = lt + (1.0 - lt) * (psr - PSR_FAILURE) / (PSR_TRACKING - PSR_FAILURE);
+    if (tc > 1.0)
+      tc = 1.0;
   }
-  psr = lspf_template_psr (t->tf);
-  if (!global && psr >= PSR_TRACKING)
-    t->tf_armed = 1;
-  if (psr >= PSR_FAILURE || !t->tf_armed)
-    return conf;
-  t->tf_cap = t->cfg.lost_threshold * psr / PSR_FAILURE;
-  return conf < t->tf_cap ? conf : t->tf_cap;
+  conf = (1.0 - w) * conf + w * tc;
+  if (conf > t->tf_cap)
+    conf = t->tf_cap;
+  t->tf_conf = conf;
+  return conf;
 }
 
 void
@@ -134,7 +164,8 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
   if (t->tf_cap < 1.0)
     return;
 
-  if (c->scale_rate > 0.0 && t->sf) {
+  if (c->scale_rate > 0.0 && t->sf && (t->use_tf || !t->tf
+          || c->template_weight <= 0.0)) {
     double was = t->es;
     double s = lspf_scale_detect (t->sf, frame, t->ex, t->ey, t->es);
     t->es = clampd (s, c->scale_min, c->scale_max);
@@ -143,7 +174,12 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
     lspf_scale_update (t->sf, t->es == was ? NULL : frame, t->ex, t->ey,
         t->es, c->scale_rate);
   }
-  if (t->use_tf)
+  if (t->tf_seen) {
     lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
         t->th * t->es, LSPF_TEMPLATE_RATE);
+    /* The judge learns only what would be found again after a loss. */
+    if (t->tj && t->tf_conf >= c->reacquire_threshold)
+      lspf_template_update (t->tj, frame, t->ex, t->ey, t->tw * t->es,
+          t->th * t->es, LSPF_TEMPLATE_RATE);
+  }
 }
