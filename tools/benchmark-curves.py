@@ -43,7 +43,7 @@ SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
 PARTICLES = "50,100,250,500,1000,2000,5000"
 # the paper's colour model (docs/element.md)
 PAPER = ("grid-cols=1 grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 v-bins=8 "
-         "s-min=26")
+         "s-min=26 template-weight=0 scale-rate=0")
 
 
 def time_element(frames, w, h, element, repeat):

@@ -354,8 +354,13 @@ test_look_alike (void)
       init.height = 100;
     }
     lspf_config_init (&c);
-    if (!limit)
+    if (!limit) {
+      /* The colour model alone: the template would see the wall (next
+       * test) */
       c.lost_spread = 0.0;
+      c.template_weight = 0.0;
+      c.scale_rate = 0.0;
+    }
     t = lspf_tracker_new (&c, NULL);
     memcpy (rgb, bg, sizeof (bg));
     orange (rgb, init.x, init.y, init.width, init.height);
@@ -394,6 +399,48 @@ test_look_alike (void)
     }
     lspf_tracker_free (t);
   }
+}
+
+/* The same wall with the spread off but the template on (the defaults):
+ * a plain wall gives the template's answer no peak (PSR under Bolme's 7),
+ * so the template says lost where the colours cannot; and the target
+ * back in its place is taken again. */
+static void
+test_wall_template (void)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  LspfRect init = { 140, 100, TW, TH };
+  LspfConfig c;
+  LspfTracker *t;
+  LspfResult r;
+  int i, lost = 0, back = -1;
+
+  lspf_config_init (&c);
+  c.lost_spread = 0.0;
+  CHECK (c.template_weight > 0.0, "the template is on by default");
+  t = lspf_tracker_new (&c, NULL);
+  memcpy (rgb, bg, sizeof (bg));
+  orange (rgb, init.x, init.y, init.width, init.height);
+  lspf_tracker_set_target (t, &f, &init, NULL);
+  for (i = 1; i < 120; i++) {
+    int wall = i >= 20 && i < 80;
+    memcpy (rgb, bg, sizeof (bg));
+    if (wall)
+      orange (rgb, 0, 0, W, H);
+    else
+      orange (rgb, init.x, init.y, init.width, init.height);
+    lspf_tracker_update (t, &f, &r);
+    if (wall)
+      lost += r.state == LSPF_STATE_LOST;
+    else if (i >= 80 && back < 0 && r.state == LSPF_STATE_TRACKING
+        && abs (r.box.x - init.x) <= 4 && abs (r.box.y - init.y) <= 4)
+      back = i;
+  }
+  CHECK (lost >= 54, "template on, spread off: lost on %d of 60 wall "
+      "frames", lost);
+  CHECK (back >= 80 && back <= 90, "found again at frame %d", back);
+  lspf_tracker_free (t);
 }
 
 /* Background weighting: a small orange target in a box that is mostly
@@ -507,6 +554,10 @@ test_model_update (void)
     lspf_config_init (&c);
     c.seed = 3;
     c.model_update = k ? 0.05 : 0.0;
+    /* The colour models' update alone, in a box half background: the
+     * template would learn that background with the target. */
+    c.template_weight = 0.0;
+    c.scale_rate = 0.0;
     t = lspf_tracker_new (&c, NULL);
     for (i = 0; i < 160; i++) {
       path (i, &tx, &ty);
@@ -791,6 +842,7 @@ main (void)
   test_determinism ();
   test_lost_and_found ();
   test_look_alike ();
+  test_wall_template ();
   test_background_weight ();
   test_distractors ();
   test_model_update ();

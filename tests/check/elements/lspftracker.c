@@ -1029,11 +1029,11 @@ confidence_after_rgb (const gchar * format, const gchar * yuv_cm,
   GstBuffer *b;
   Result r;
 
-  /* the colour model alone (edges are luma, the same under any matrix),
-   * with fine hue bins: 11.25 degrees, a few times the shift a wrong
-   * matrix gives a saturated colour */
-  g_object_set (h->element, "edge-weight", 0.0, "h-bins", 16, "s-bins", 8,
-      NULL);
+  /* the colour model alone (edges and the template are luma, the same
+   * under any matrix), with fine hue bins: 11.25 degrees, a few times the
+   * shift a wrong matrix gives a saturated colour */
+  g_object_set (h->element, "edge-weight", 0.0, "template-weight", 0.0,
+      "scale-rate", 0.0, "h-bins", 16, "s-bins", 8, NULL);
   set_initial_box (h, 40, 30, 2 * SQ, 2 * SQ);
   push_and_pull (h, make_patch_frame (&rgb_info, 40, 30));
   fail_unless (pop_result (bus, &r));
