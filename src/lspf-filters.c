@@ -64,23 +64,13 @@ lspf_filters_detect (LspfTracker * t, const LspfFrame * frame, int global)
   double px, py;
   int last = t->cfg.n_particles - 1;
 
-  t->use_tf = t->tf_seen = 0;
+  t->use_tf = 0;
   /* Not while searching the whole frame: the window is where the target
    * was.  Nor for a target selected while the option was off. */
   if (t->cfg.template_weight <= 0.0 || !t->tf || global)
     return;
   if (lspf_template_detect (t->tf, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es) != LSPF_OK)
-    return;
-  t->tf_seen = 1;
-  /* The filters act once the template has answered this target as a
-   * good track does (Bolme: PSR 20); one whose template never does (too
-   * small or too plain for its cells) is tracked by colour and edges
-   * alone, and the scale filter, which needs a precise centre (DSST),
-   * waits for it too. */
-  if (lspf_template_psr (t->tf) >= PSR_TRACKING)
-    t->tf_armed = 1;
-  if (!t->tf_armed)
     return;
   t->use_tf = 1;
   /* The strongest place as a particle: a target that moved further than
@@ -133,7 +123,13 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   t->tf_conf = conf;
   if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
-  if (!t->tf_armed || (!global && !t->use_tf))
+  if (!global && !t->use_tf)
+    return conf;
+  /* The template's own answer in this frame's window says whether it has
+   * reached a good track on this target yet. */
+  if (!global && lspf_template_psr (t->tf) >= PSR_TRACKING)
+    t->tf_armed = 1;
+  if (!t->tf_armed)
     return conf;
   if (lspf_template_detect (t->tj, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es) != LSPF_OK)
@@ -164,8 +160,7 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
   if (t->tf_cap < 1.0)
     return;
 
-  if (c->scale_rate > 0.0 && t->sf && (t->use_tf || !t->tf
-          || c->template_weight <= 0.0)) {
+  if (c->scale_rate > 0.0 && t->sf) {
     double was = t->es;
     double s = lspf_scale_detect (t->sf, frame, t->ex, t->ey, t->es);
     t->es = clampd (s, c->scale_min, c->scale_max);
@@ -174,7 +169,7 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
     lspf_scale_update (t->sf, t->es == was ? NULL : frame, t->ex, t->ey,
         t->es, c->scale_rate);
   }
-  if (t->tf_seen) {
+  if (t->use_tf) {
     lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
         t->th * t->es, LSPF_TEMPLATE_RATE);
     /* The judge learns only what would be found again after a loss. */

@@ -90,8 +90,7 @@ struct _LspfTracker
   struct _LspfScaleFilter *sf;  /* the scale filter */
   struct _LspfTemplate *tf;     /* the template term */
   struct _LspfTemplate *tj;     /* its long-term copy, the judge */
-  int tf_seen;                  /* it answered this frame */
-  int use_tf;                   /* and places the boxes (armed) */
+  int use_tf;                   /* it answered this frame */
   double tf_conf;               /* the confidence it gave this frame */
   double tf_cap;                /* its cap on this frame's confidence */
   int tf_armed;                 /* it has answered as on a tracked target */

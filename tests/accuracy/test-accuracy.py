@@ -20,20 +20,20 @@ SKIP = 77
 # sequence: (minimum success AUC, minimum precision@20, maximum share of
 # present frames reported lost, minimum share of absent frames reported
 # lost or None): the defaults' measurement in docs/accuracy.md ("Current
-# defaults") less about 0.06, the present-frame loss plus about 6 points
-# and the absent-frame loss less about 12: crossing 0.484/0.765/38.7%,
-# girl 0.565/0.798/20.2%, book 0.378/0.609/56.3%, car 0.797/0.972/3.3%
-# with 60.0% of its 85 absent frames lost, panda 0.389/0.728/20.8% with
-# 100% of its 270 (0% and AUC 0.175 without lost-spread: panda is the
-# sequence that holds that step), bag 0.447/0.297/72.3% (0.302 without
-# background weighting: bag holds that step).
+# defaults", seed 0) less about 0.06, the present-frame loss plus about 6
+# points and the absent-frame loss less about 12: crossing
+# 0.595/0.832/28.6%, girl 0.504/0.818/21.8%, book 0.374/0.580/54.6%, car
+# 0.808/0.991/0.9% with 74.1% of its 85 absent frames lost, panda
+# 0.389/0.733/32.7% with 100% of its 270, bag 0.495/0.492/29.2%.  Crossing
+# (0.484 with the colour model alone) and bag (0.447) hold the template
+# term and its judge.
 FLOORS = {
-    'crossing': (0.42, 0.70, 0.45, None),
-    'girl': (0.50, 0.73, 0.26, None),
-    'book': (0.31, 0.54, 0.62, None),
-    'car': (0.74, 0.91, 0.09, 0.48),
-    'panda': (0.33, 0.67, 0.27, 0.85),
-    'bag': (0.39, 0.24, 0.78, None),
+    'crossing': (0.53, 0.77, 0.35, None),
+    'girl': (0.44, 0.75, 0.28, None),
+    'book': (0.31, 0.52, 0.61, None),
+    'car': (0.74, 0.93, 0.07, 0.62),
+    'panda': (0.33, 0.67, 0.39, 0.88),
+    'bag': (0.43, 0.43, 0.35, None),
 }
 # TLD sequences are MPEG-1 video: without a decoder they are left out.
 MPEG_DECODERS = ('avdec_mpegvideo', 'avdec_mpeg2video', 'mpeg2dec')

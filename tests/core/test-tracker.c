@@ -99,8 +99,19 @@ test_follow (void)
   LspfConfig c;
   int m, lost;
 
+  /* The defaults: the template and the scale filter on a plain synthetic
+   * target place the box less finely than colour alone (its cells see
+   * little but the target's outline), but never lose it. */
   lspf_config_init (&c);
   c.seed = 1;
+  {
+    double worst = run_loop (&c, 150, NULL, &lost);
+    CHECK (worst <= 12.0 && lost == 0, "defaults: error %.1f, lost %d",
+        worst, lost);
+  }
+  /* The paper's parts on the colour model alone, each finer. */
+  c.template_weight = 0.0;
+  c.scale_rate = 0.0;
   for (m = 0; m < LSPF_MEASURE_COUNT; m++) {
     double worst;
     c.measure = m;
@@ -725,7 +736,9 @@ test_formats (void)
       } else {
         double err;
         lspf_tracker_update (t, &f, &r);
-        err = hypot (r.box.x - tx, r.box.y - ty);
+        /* centres: the scale filter may resize the box */
+        err = hypot (r.box.x + r.box.width / 2.0 - (tx + TW / 2.0),
+            r.box.y + r.box.height / 2.0 - (ty + TH / 2.0));
         if (err > worst)
           worst = err;
       }

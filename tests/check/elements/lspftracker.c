@@ -187,7 +187,10 @@ set_initial_box (GstHarness * h, gint x, gint y, gint w, gint hh)
   fail_unless (ABS ((a) - (b)) <= (tol), "%s = %d, expected %d +- %d", \
       #a, (gint) (a), (gint) (b), (gint) (tol))
 
-/* Tracks the square over @n frames and checks every box. */
+/* Tracks the square over @n frames and checks every box, with the colour
+ * model alone: a box of fixed size that follows within 4 px.  (The
+ * defaults' template and scale filter see little in a plain square but its
+ * outline: test_track_defaults.) */
 static void
 track_and_check (const gchar * format, gint n_frames)
 {
@@ -197,7 +200,8 @@ track_and_check (const gchar * format, gint n_frames)
   Result r;
   gint n, tx, ty;
 
-  g_object_set (h->element, "seed", (guint64) 7, NULL);
+  g_object_set (h->element, "seed", (guint64) 7, "template-weight", 0.0,
+      "scale-rate", 0.0, NULL);
   target_pos (0, &tx, &ty);
   set_initial_box (h, tx, ty, SQ, SQ);
 
@@ -287,6 +291,46 @@ GST_START_TEST (test_track_i420_nv12_yuy2)
   track_and_check ("I420", 20);
   track_and_check ("NV12", 20);
   track_and_check ("YUY2", 20);
+}
+
+GST_END_TEST;
+
+/* The defaults on the same square: tracking on every frame, the box's
+ * centre inside the square and its size within a quarter of the
+ * square's. */
+GST_START_TEST (test_track_defaults)
+{
+  const gchar *fmts[] = { "RGB", "I420", "YUY2" };
+  guint k;
+
+  for (k = 0; k < G_N_ELEMENTS (fmts); k++) {
+    GstVideoInfo info;
+    GstBus *bus;
+    GstHarness *h = lspf_harness_new (fmts[k], W, H, &info, &bus);
+    Result r;
+    gint n, tx, ty;
+
+    g_object_set (h->element, "seed", (guint64) 7, NULL);
+    target_pos (0, &tx, &ty);
+    set_initial_box (h, tx, ty, SQ, SQ);
+    for (n = 0; n < 20; n++) {
+      gint cx, cy;
+
+      push_and_pull (h, make_frame (&info, n));
+      fail_unless (pop_result (bus, &r));
+      target_pos (n, &tx, &ty);
+      cx = r.x + r.width / 2;
+      cy = r.y + r.height / 2;
+      fail_unless_equals_string (r.state, "tracking");
+      fail_unless (cx >= tx && cx < tx + SQ && cy >= ty && cy < ty + SQ,
+          "%s frame %d: centre %d,%d outside the square at %d,%d", fmts[k],
+          n, cx, cy, tx, ty);
+      fail_unless (r.width >= SQ * 3 / 4 && r.width <= SQ * 5 / 4
+          && r.height >= SQ * 3 / 4 && r.height <= SQ * 5 / 4,
+          "%s frame %d: %dx%d", fmts[k], n, r.width, r.height);
+    }
+    lspf_harness_free (h, bus);
+  }
 }
 
 GST_END_TEST;
@@ -1398,6 +1442,7 @@ lspftracker_suite (void)
   tcase_add_test (tc, test_all_formats_track);
   tcase_add_test (tc, test_padded_stride);
   tcase_add_test (tc, test_track_rgb);
+  tcase_add_test (tc, test_track_defaults);
   tcase_add_test (tc, test_indistinct_target_warns);
   tcase_add_test (tc, test_track_i420_nv12_yuy2);
   tcase_add_test (tc, test_properties);
