@@ -349,13 +349,12 @@ static const LspfParam params[] = {
         "times the filter's answer, as Staple blends its two scores, and the "
         "filter's strongest place joins the particles.  It tells a look-alike "
         "of the same colours, and a grey target on grey, by the layout of "
-        "its gradients.  It acts once it has answered the target with the "
-        "peak-to-sidelobe ratio of a good track (Bolme et al. 2010: 20); a "
-        "target whose template never does is tracked by colour and edges "
-        "alone.  The confidence then blends, by the same weight, the colour "
-        "and edge match's with the ratio of a long-term copy of the filter "
-        "that learns only confident frames (LCT's), 7 (Bolme's failure cue) "
-        "at lost-threshold and 20 at 1; under 7 it is capped under "
+        "its gradients.  Once the filter has answered this target with the "
+        "peak-to-sidelobe ratio of a good track (Bolme et al. 2010: 20), the "
+        "confidence blends, by the same weight, the colour and edge match's "
+        "with the ratio of a long-term copy of the filter that learns only "
+        "confident frames (LCT's), 7 (Bolme's failure cue) at "
+        "lost-threshold and 20 at 1; under 7 it is capped under "
         "lost-threshold: the state says lost, nothing learns the box, and a "
         "place found again must pass the same test.  0 places boxes by "
         "colour and edges alone, the paper's tracker (docs/algorithm.md, "
@@ -372,10 +371,8 @@ static const LspfParam params[] = {
         "without a global search it sets the box's scale where it answers "
         "most strongly, within scale-min and scale-max, then learns the box "
         "there at this rate (DSST uses 0.025).  Width and height then follow "
-        "the target in the messages, metas and drawing.  With the template "
-        "on it waits, as the template does, for its first good answer.  0 "
-        "keeps the box at the target's size unless scale-spread moves it "
-        "(the paper).",
+        "the target in the messages, metas and drawing.  0 keeps the box at "
+        "the target's size unless scale-spread moves it (the paper).",
     .invalid = "scale filter rate out of range",
     .since = "0.2",
   },
