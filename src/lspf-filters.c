@@ -121,6 +121,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
 
   t->tf_cap = 1.0;
   t->tf_conf = conf;
+  t->tj_scale = 0.0;
   if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
   if (!global && !t->use_tf)
@@ -134,6 +135,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   if (lspf_template_detect (t->tj, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es) != LSPF_OK)
     return conf;
+  t->tj_scale = t->es;
   psr = lspf_template_psr (t->tj);
   if (psr < PSR_FAILURE) {
     tc = lt * psr / PSR_FAILURE;
@@ -170,11 +172,20 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
         t->es, c->scale_rate);
   }
   if (t->use_tf) {
-    lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
-        t->th * t->es, LSPF_TEMPLATE_RATE);
-    /* The judge learns only what would be found again after a loss. */
-    if (t->tj && t->tf_conf >= c->reacquire_threshold)
-      lspf_template_update (t->tj, frame, t->ex, t->ey, t->tw * t->es,
+    /* The judge sampled this very window unless the scale moved since:
+     * both learn it from that one sampling. */
+    int fresh = t->tj && t->tj_scale > 0.0 && t->tj_scale == t->es;
+    if (fresh)
+      lspf_template_update_from (t->tf, t->tj, LSPF_TEMPLATE_RATE);
+    else
+      lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es, LSPF_TEMPLATE_RATE);
+    /* The judge learns only what would be found again after a loss. */
+    if (t->tj && t->tf_conf >= c->reacquire_threshold) {
+      if (fresh)
+        lspf_template_update (t->tj, NULL, 0, 0, 0, 0, LSPF_TEMPLATE_RATE);
+      else
+        lspf_template_update_from (t->tj, t->tf, LSPF_TEMPLATE_RATE);
+    }
   }
 }

@@ -182,32 +182,47 @@ lspf_template_init (LspfTemplate * f, const LspfFrame * frame, double cx,
   return LSPF_OK;
 }
 
-void
-lspf_template_update (LspfTemplate * f, const LspfFrame * frame, double cx,
-    double cy, double w, double h, double rate)
+/* Learns the FFT'd features @x, @xi at @rate. */
+static void
+learn (LspfTemplate * f, const double *x, const double *xi, double rate)
 {
   int c, k;
 
-  /* frame NULL: the features of the window are made already (init). */
-  if (frame && features (f, frame, cx, cy, w, h) != LSPF_OK)
-    return;
   if (!f->trained)
     rate = 1.0;
   for (k = 0; k < NC; k++) {
     double den = 0.0;
     for (c = 0; c < CHANNELS; c++) {
-      double xr = f->x[c * NC + k], xi = f->xi[c * NC + k];
+      double xr = x[c * NC + k], xi_ = xi[c * NC + k];
       /* num = Y conj(X), den = sum |X|^2 */
-      double nr = f->y_re[k] * xr + f->y_im[k] * xi;
-      double ni = f->y_im[k] * xr - f->y_re[k] * xi;
+      double nr = f->y_re[k] * xr + f->y_im[k] * xi_;
+      double ni = f->y_im[k] * xr - f->y_re[k] * xi_;
       f->num_re[c][k] = (1.0 - rate) * f->num_re[c][k] + rate * nr;
       f->num_im[c][k] = (1.0 - rate) * f->num_im[c][k] + rate * ni;
-      den += xr * xr + xi * xi;
+      den += xr * xr + xi_ * xi_;
     }
     f->den[k] = (1.0 - rate) * f->den[k] + rate * den;
   }
   f->trained = 1;
 }
+
+void
+lspf_template_update (LspfTemplate * f, const LspfFrame * frame, double cx,
+    double cy, double w, double h, double rate)
+{
+  /* frame NULL: the features of the window are made already. */
+  if (frame && features (f, frame, cx, cy, w, h) != LSPF_OK)
+    return;
+  learn (f, f->x, f->xi, rate);
+}
+
+void
+lspf_template_update_from (LspfTemplate * f, const LspfTemplate * src,
+    double rate)
+{
+  learn (f, src->x, src->xi, rate);
+}
+
 
 /* Bolme's peak-to-sidelobe ratio of the answer @r: (peak - mean) / std
  * of the sidelobe, the answer outside the (circular) 11 x 11 window around

@@ -92,6 +92,8 @@ struct _LspfTracker
   struct _LspfTemplate *tj;     /* its long-term copy, the judge */
   int use_tf;                   /* it answered this frame */
   double tf_conf;               /* the confidence it gave this frame */
+  double tj_scale;              /* the judge sampled the estimate's window
+                                 * at this scale this frame (0: not) */
   double tf_cap;                /* its cap on this frame's confidence */
   int tf_armed;                 /* it has answered as on a tracked target */
 };
