@@ -9,9 +9,12 @@
  * Tracks one target, or up to #GstLspfTracker:max-targets of them, through
  * a video stream with the local-search particle filter (LSPF): particles
  * spread around the last estimate are weighed by how well their HSV
- * colour histogram matches the target's, the best one is refined by hill
- * climbing, and the particles are resampled.  Each target has its own
- * particles, model, state and id (from 1, never reused in a stream).
+ * colour histogram matches the target's (and, by default, by a correlation
+ * filter's answer: #GstLspfTracker:template-weight), the best one is
+ * refined by hill climbing, and the particles are resampled; a scale
+ * filter sets the box's size (#GstLspfTracker:scale-rate).  Each target
+ * has its own particles, model, state and id (from 1, never reused in a
+ * stream).
  *
  * The target is chosen by the object-initial-x, -y, -width and -height
  * properties (at any time: setting them while playing re-targets the
