@@ -15,6 +15,17 @@
 #define PSR_TRACKING 20.0
 #define PSR_FAILURE 7.0
 
+/* Makes *@f if needed and learns the estimate's box on @frame. */
+static int
+start_template (const LspfTracker * t, const LspfFrame * frame,
+    LspfTemplate ** f)
+{
+  if (!*f && !(*f = lspf_template_new ()))
+    return LSPF_ERROR_NO_MEMORY;
+  return lspf_template_init (*f, frame, t->ex, t->ey, t->tw * t->es,
+      t->th * t->es);
+}
+
 int
 lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
 {
@@ -24,17 +35,9 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
   t->tf_cap = 1.0;
   t->tf_armed = 0;
   if (t->cfg.template_weight > 0.0) {
-    if (!t->tf && !(t->tf = lspf_template_new ()))
-      return LSPF_ERROR_NO_MEMORY;
-    ret = lspf_template_init (t->tf, frame, t->ex, t->ey, t->tw * t->es,
-        t->th * t->es);
-    if (ret != LSPF_OK)
-      return ret;
-    if (!t->tj && !(t->tj = lspf_template_new ()))
-      return LSPF_ERROR_NO_MEMORY;
-    ret = lspf_template_init (t->tj, frame, t->ex, t->ey, t->tw * t->es,
-        t->th * t->es);
-    if (ret != LSPF_OK)
+    /* The template and its judge start from the same box. */
+    if ((ret = start_template (t, frame, &t->tf)) != LSPF_OK ||
+        (ret = start_template (t, frame, &t->tj)) != LSPF_OK)
       return ret;
   }
   if (t->cfg.scale_rate > 0.0) {
@@ -111,7 +114,7 @@ lspf_place_score (const LspfTracker * t, const LspfRect * box, double s)
  * window, must pass the same test to be taken back.  Only once the
  * template has answered in Bolme's tracking range on this target: one
  * whose template never does (too thin, too plain for its cells) is judged
- * by its colours alone.  Sets t->tf_cap (1: no cap) and t->tf_conf. */
+ * by its colours alone.  Sets t->tf_cap (1: no cap). */
 double
 lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     double conf)
@@ -120,7 +123,6 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   double psr, tc;
 
   t->tf_cap = 1.0;
-  t->tf_conf = conf;
   t->tj_scale = 0.0;
   if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
@@ -148,12 +150,11 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   conf = (1.0 - w) * conf + w * tc;
   if (conf > t->tf_cap)
     conf = t->tf_cap;
-  t->tf_conf = conf;
   return conf;
 }
 
 void
-lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
+lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
 {
   const LspfConfig *c = &t->cfg;
 
@@ -173,19 +174,17 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame)
   }
   if (t->use_tf) {
     /* The judge sampled this very window unless the scale moved since:
-     * both learn it from that one sampling. */
-    int fresh = t->tj && t->tj_scale > 0.0 && t->tj_scale == t->es;
-    if (fresh)
-      lspf_template_update_from (t->tf, t->tj, LSPF_TEMPLATE_RATE);
-    else
+     * then both learn it from that one sampling. */
+    const LspfTemplate *src = t->tf;
+    if (t->tj && t->tj_scale > 0.0 && t->tj_scale == t->es) {
+      src = t->tj;
+      lspf_template_update_from (t->tf, src, LSPF_TEMPLATE_RATE);
+    } else {
       lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es, LSPF_TEMPLATE_RATE);
-    /* The judge learns only what would be found again after a loss. */
-    if (t->tj && t->tf_conf >= c->reacquire_threshold) {
-      if (fresh)
-        lspf_template_update (t->tj, NULL, 0, 0, 0, 0, LSPF_TEMPLATE_RATE);
-      else
-        lspf_template_update_from (t->tj, t->tf, LSPF_TEMPLATE_RATE);
     }
+    /* The judge learns only what would be found again after a loss. */
+    if (t->tj && conf >= c->reacquire_threshold)
+      lspf_template_update_from (t->tj, src, LSPF_TEMPLATE_RATE);
   }
 }

@@ -43,9 +43,9 @@ double lspf_template_psr (const LspfTemplate * f);
 void lspf_template_update (LspfTemplate * f, const LspfFrame * frame,
     double cx, double cy, double w, double h, double rate);
 
-/* Blends into @f, at @rate, the window that @src (same target size) last
- * sampled, as lspf_template_update() on that window would, without
- * sampling it again. */
+/* Blends into @f, at @rate, the window that @src (same target size; @f
+ * itself too) last sampled, as lspf_template_update() on that window
+ * would, without sampling it again. */
 void lspf_template_update_from (LspfTemplate * f, const LspfTemplate * src,
     double rate);
 

@@ -91,7 +91,6 @@ struct _LspfTracker
   struct _LspfTemplate *tf;     /* the template term */
   struct _LspfTemplate *tj;     /* its long-term copy, the judge */
   int use_tf;                   /* it answered this frame */
-  double tf_conf;               /* the confidence it gave this frame */
   double tj_scale;              /* the judge sampled the estimate's window
                                  * at this scale this frame (0: not) */
   double tf_cap;                /* its cap on this frame's confidence */
@@ -234,6 +233,7 @@ double lspf_place_score (const LspfTracker * t, const LspfRect * box,
     double s);
 double lspf_filters_judge (LspfTracker * t, const LspfFrame * frame,
     int global, double conf);
-void lspf_filters_learn (LspfTracker * t, const LspfFrame * frame);
+void lspf_filters_learn (LspfTracker * t, const LspfFrame * frame,
+    double conf);
 
 #endif /* LSPF_TRACKER_PRIV_H */

@@ -678,7 +678,7 @@ step_state (LspfTracker * t, const LspfStep * u)
   t->run = t->state == LSPF_STATE_TRACKING ? t->run + 1 : 0;
   /* Tracked, so at least lost_threshold: the filters learn the box. */
   if (t->state == LSPF_STATE_TRACKING && !u->global)
-    lspf_filters_learn (t, u->frame);
+    lspf_filters_learn (t, u->frame, u->conf);
   t->use_tf = 0;
 
   if (t->state == LSPF_STATE_TRACKING && !u->global) {
