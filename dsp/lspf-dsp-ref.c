@@ -133,13 +133,21 @@ ref_grad_map (const LspfDspOps * ops, const LspfFrame * f,
   lspf_grad_map_ref (f, region, n_orient, g_min, map, map_stride, scratch);
 }
 
+static void
+ref_cell_features (const LspfDspOps * ops, const int *patch, int mw, int mh,
+    int cell, int grey, double *out)
+{
+  lspf_cell_features_ref (patch, mw, mh, cell, grey, out);
+}
+
 static const LspfDspOps ref_ops = {
   "none",
   ref_bin_map,
   ref_histograms,
   ref_scores,
   NULL,
-  ref_grad_map
+  ref_grad_map,
+  ref_cell_features
 };
 
 const LspfDspOps *

@@ -540,6 +540,145 @@ simd_grad_map (const LspfDspOps * ops, const LspfFrame * f,
 }
 
 /* ------------------------------------------------------------------ */
+/* Cell features: lspf_cell_features_ref, the same sums in the same order */
+
+/* Columns of a patch row whose gradients are found at once. */
+const int CELL_CHUNK = 256;
+
+/* Orientation sector and magnitude of the gradients of pixels i0 .. i1-1
+ * of row @row (@up, @down: the rows above and below, edges repeated), as
+ * the reference finds them.  The reference's three bisection steps find
+ * the largest k with cos14[k] dy - sin14[k] dx >= 0 (the sign of an exact
+ * cross product: true for the sectors' lower edges below the gradient's
+ * angle, a prefix of k), so the sector is the count of those tests that
+ * hold, k = 1..7.  With |dx|, |dy| < 2^14 (a resampled 8-bit luma has 12
+ * bits) they are exact in 16-bit lanes: k = 2, 4, 6 compare dy - dx, dx
+ * and dx + dy with 0 (their sin14 and cos14 are 0 or +-11585), the others
+ * are 16 x 16 -> 32-bit dot products of (dy, dx) with (cos14, -sin14).
+ * A zero gradient goes to the spare bin.  The magnitude is sqrt of the
+ * same exact double dx^2 + dy^2, and sqrt is correctly rounded in vector
+ * form as in scalar form.  Rows with larger differences take the
+ * reference's scalar steps from there on. */
+void
+cell_row (const int *up, const int *row, const int *down, int mw, int i0,
+    int i1, int16_t * bins, double *mags)
+{
+  int i = i0;
+
+  auto one = [&](int k) {
+    int il = k > 0 ? k - 1 : k, ir = k + 1 < mw ? k + 1 : k;
+    int dx = row[ir] - row[il], dy = down[k] - up[k];
+    bins[k - i0] = (int16_t) lspf_cell_bin (dx, dy);
+    mags[k - i0] = std::sqrt ((double) dx * dx + (double) dy * dy);
+  };
+  for (; i < i1 && (i == 0 || i + 1 >= mw); i++)
+    one (i);
+#if CV_SIMD128 && CV_SIMD128_64F
+  {
+    auto pair = [](int lo, int hi) {
+      return cv::v_reinterpret_as_s16 (cv::v_setall_u32 ((uint32_t) (uint16_t)
+              hi << 16 | (uint16_t) lo));
+    };
+    const cv::v_int16x8 k1 = pair (15137, -6270), k3 = pair (6270, -15137);
+    const cv::v_int16x8 k5 = pair (-6270, -15137), k7 = pair (-15137, -6270);
+    const cv::v_int16x8 z16 = cv::v_setzero_s16 ();
+    const cv::v_int16x8 spare = cv::v_setall_s16 (LSPF_CELL_ORIENT);
+    const cv::v_uint16x8 lim = cv::v_setall_u16 (1 << 14);
+    const cv::v_int32x4 four = cv::v_setall_s32 (4);
+    for (; i + 8 <= i1 && i + 9 <= mw; i += 8) {
+      /* saturating packs: a difference past 16 bits fails the bound */
+      cv::v_int16x8 dx = cv::v_pack (cv::v_load (row + i + 1) -
+          cv::v_load (row + i - 1), cv::v_load (row + i + 5) -
+          cv::v_load (row + i + 3));
+      cv::v_int16x8 dy = cv::v_pack (cv::v_load (down + i) - cv::v_load (up +
+              i), cv::v_load (down + i + 4) - cv::v_load (up + i + 4));
+      if (cv::v_check_any ((cv::v_abs (dx) | cv::v_abs (dy)) >= lim))
+        break;
+      /* unsigned orientation: the half plane dy > 0, or dy = 0, dx >= 0 */
+      cv::v_int16x8 flip = (dy < z16) | ((dy == z16) & (dx < z16));
+      cv::v_int16x8 ax = (dx ^ flip) - flip, ay = (dy ^ flip) - flip;
+      cv::v_int16x8 p0, p1;
+      cv::v_zip (ay, ax, p0, p1);
+      /* 4 + the sign masks of the four dot products: their count >= 0 */
+      cv::v_int32x4 c0 = four + (cv::v_dotprod (p0, k1) >> 31)
+          + (cv::v_dotprod (p0, k3) >> 31) + (cv::v_dotprod (p0, k5) >> 31)
+          + (cv::v_dotprod (p0, k7) >> 31);
+      cv::v_int32x4 c1 = four + (cv::v_dotprod (p1, k1) >> 31)
+          + (cv::v_dotprod (p1, k3) >> 31) + (cv::v_dotprod (p1, k5) >> 31)
+          + (cv::v_dotprod (p1, k7) >> 31);
+      cv::v_int16x8 n = cv::v_pack (c0, c1) - ((ay >= ax) + (ax <= z16)
+          + (ax + ay <= z16));
+      cv::v_store (bins + (i - i0), cv::v_select ((dx == z16) & (dy == z16),
+              spare, n));
+      /* dx^2 + dy^2 in double from the 14-bit differences: OpenCV's
+       * NEON int32 -> double conversion goes through float, exact only
+       * below 2^24, which the differences are and their squares not */
+      cv::v_int32x4 x[2], y[2];
+      cv::v_expand (dx, x[0], x[1]);
+      cv::v_expand (dy, y[0], y[1]);
+      double *m = mags + (i - i0);
+      for (int h = 0; h < 2; h++) {
+        cv::v_float64x2 xl = cv::v_cvt_f64 (x[h]);
+        cv::v_float64x2 xh = cv::v_cvt_f64_high (x[h]);
+        cv::v_float64x2 yl = cv::v_cvt_f64 (y[h]);
+        cv::v_float64x2 yh = cv::v_cvt_f64_high (y[h]);
+        cv::v_store (m + 4 * h, cv::v_sqrt (xl * xl + yl * yl));
+        cv::v_store (m + 4 * h + 2, cv::v_sqrt (xh * xh + yh * yh));
+      }
+    }
+  }
+#endif
+  for (; i < i1; i++)
+    one (i);
+}
+
+void
+simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
+    int cell, int grey, double *out)
+{
+  if (cell < 1 || mw < cell || mh < cell)
+    return;
+  if (cell > CELL_CHUNK) {
+    lspf_cell_features_ref (p, mw, mh, cell, grey, out);
+    return;
+  }
+  const int cw = mw / cell, ch = mh / cell, nc = cw * ch;
+  const int chunk = CELL_CHUNK / cell * cell;
+  int16_t bins[CELL_CHUNK];
+  double mags[CELL_CHUNK];
+  /* the chunk's cells' sums: each gets its pixels in the reference's
+   * order (rows down, then columns), row after row of the band */
+  double v[CELL_CHUNK][LSPF_CELL_ORIENT + 1];
+  int64_t lsum[CELL_CHUNK];
+
+  for (int cy = 0; cy < ch; cy++) {
+    for (int i0 = 0; i0 < cw * cell; i0 += chunk) {
+      int i1 = std::min (i0 + chunk, cw * cell), ncell = (i1 - i0) / cell;
+      std::memset (v, 0, sizeof (v[0]) * ncell);
+      std::memset (lsum, 0, sizeof (lsum[0]) * ncell);
+      for (int j = cy * cell; j < (cy + 1) * cell; j++) {
+        int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
+        const int *row = p + (size_t) j * mw;
+        cell_row (p + (size_t) ju * mw, row, p + (size_t) jd * mw, mw, i0,
+            i1, bins, mags);
+        for (int c = 0; c < ncell; c++) {
+          double *vc = v[c];
+          int64_t ls = 0;
+          for (int k = c * cell; k < (c + 1) * cell; k++) {
+            vc[bins[k]] += mags[k];
+            ls += row[i0 + k];
+          }
+          lsum[c] += ls;
+        }
+      }
+      for (int c = 0; c < ncell; c++)
+        lspf_cell_finish (v[c], lsum[c], cell, grey,
+            out + (size_t) cy * cw + i0 / cell + c, nc);
+    }
+  }
+}
+
+/* ------------------------------------------------------------------ */
 /* Scores: lspf_measure_score, same operations in the same order        */
 
 /* Bhattacharyya with the square roots of the counts from a table (sqrt is
@@ -629,6 +768,7 @@ lspf_dsp_simd_init (LspfDspOps * ops, const char **why)
   ops->histograms = simd_histograms;
   ops->scores = simd_scores;
   ops->grad_map = simd_grad_map;
+  ops->cell_features = simd_cell_features;
   ops->priv = st;
   return 0;
 }

@@ -330,9 +330,13 @@ double lspf_measure_score (LspfMeasure m, const LspfRefHist * ref,
  *   lspf_grad_map_ref() with the same arguments (@scratch as there, for
  *   an implementation that needs no more); NULL: callers use
  *   lspf_grad_map_ref()
+ * @cell_features: (optional) the correlation filters' cell features, bit
+ *   for bit as lspf_cell_features_ref() with the same arguments; NULL:
+ *   callers use lspf_cell_features_ref()
  *
  * One table of kernels.  An implementation may keep state in @priv.
- * Members added later (@grad_map) come after @priv, so tables written
+ * Members added later (@grad_map, @cell_features) come after @priv, so
+ * tables written
  * with positional initialisers before them stay valid (the new members
  * are NULL).
  */
@@ -353,6 +357,8 @@ struct _LspfDspOps
   void (*grad_map) (const LspfDspOps * ops, const LspfFrame * frame,
       const LspfRect * region, int n_orient, int g_min, uint8_t * map,
       int map_stride, uint8_t * scratch);
+  void (*cell_features) (const LspfDspOps * ops, const int *patch, int mw,
+      int mh, int cell, int grey, double *out);
 };
 
 /* The reference kernels: portable C, the "none" DSP path. */
@@ -389,6 +395,38 @@ uint8_t lspf_grad_to_bin (int dx, int dy, int n_orient, int g_min);
 void lspf_grad_map_ref (const LspfFrame * frame, const LspfRect * region,
     int n_orient, int g_min, uint8_t * map, int map_stride,
     uint8_t * scratch);
+
+
+/* ---- gradient-orientation cells, the correlation filters' features ---- */
+
+/* Fixed-point fraction bits of a resampled luma value (a patch's). */
+#define LSPF_LUMA_FRAC 4
+/* Gradient orientation bins of a cell feature; one more channel holds
+ * the cell's mean luma where asked for. */
+#define LSPF_CELL_ORIENT 8
+
+/**
+ * lspf_cell_features_ref:
+ * @patch: @mw x @mh luma values, rows @mw apart (LSPF_LUMA_FRAC fraction
+ *   bits; any values whose differences fit an int are read exactly)
+ * @cell: cell side in pixels; @mw and @mh are cut down to multiples of it
+ * @grey: add the cells' mean luma as one more channel
+ * @out: (LSPF_CELL_ORIENT + @grey) * (@mw / @cell) * (@mh / @cell) doubles
+ *
+ * Per cell, the magnitudes of the luma gradients (central differences,
+ * the patch's edge values repeated) summed by orientation (LSPF_CELL_ORIENT
+ * unsigned sectors, lspf_grad_to_bin's), in row order, normalised to unit
+ * length with a floor; then, with @grey, the cell's mean luma in [-0.5,
+ * 0.5].  Channel-major: channel c of cell i at @out[c * n_cells + i],
+ * cells in rows.  Nothing is written when @cell, @mw or @mh is below 1 or
+ * the patch is smaller than a cell.
+ */
+void lspf_cell_features_ref (const int *patch, int mw, int mh, int cell,
+    int grey, double *out);
+
+/* The orientation sector lspf_cell_features_ref() gives the gradient
+ * (@dx, @dy): lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1). */
+int lspf_cell_bin (int dx, int dy);
 
 
 /* ---- choosing an implementation ---- */

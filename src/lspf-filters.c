@@ -22,7 +22,7 @@ start_template (const LspfTracker * t, const LspfFrame * frame,
 {
   if (!*f && !(*f = lspf_template_new ()))
     return LSPF_ERROR_NO_MEMORY;
-  return lspf_template_init (*f, frame, t->ex, t->ey, t->tw * t->es,
+  return lspf_template_init (*f, t->ops, frame, t->ex, t->ey, t->tw * t->es,
       t->th * t->es);
 }
 
@@ -43,7 +43,8 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
   if (t->cfg.scale_rate > 0.0) {
     if (!t->sf && !(t->sf = lspf_scale_new ()))
       return LSPF_ERROR_NO_MEMORY;
-    ret = lspf_scale_init (t->sf, frame, t->ex, t->ey, t->tw, t->th, t->es);
+    ret = lspf_scale_init (t->sf, t->ops, frame, t->ex, t->ey, t->tw, t->th,
+        t->es);
     if (ret != LSPF_OK)
       return ret;
   }
@@ -72,7 +73,7 @@ lspf_filters_detect (LspfTracker * t, const LspfFrame * frame, int global)
    * was.  Nor for a target selected while the option was off. */
   if (t->cfg.template_weight <= 0.0 || !t->tf || global)
     return;
-  if (lspf_template_detect (t->tf, frame, t->ex, t->ey, t->tw * t->es,
+  if (lspf_template_detect (t->tf, t->ops, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es) != LSPF_OK)
     return;
   t->use_tf = 1;
@@ -134,7 +135,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     t->tf_armed = 1;
   if (!t->tf_armed)
     return conf;
-  if (lspf_template_detect (t->tj, frame, t->ex, t->ey, t->tw * t->es,
+  if (lspf_template_detect (t->tj, t->ops, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es) != LSPF_OK)
     return conf;
   t->tj_scale = t->es;
@@ -165,11 +166,11 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
 
   if (c->scale_rate > 0.0 && t->sf) {
     double was = t->es;
-    double s = lspf_scale_detect (t->sf, frame, t->ex, t->ey, t->es);
+    double s = lspf_scale_detect (t->sf, t->ops, frame, t->ex, t->ey, t->es);
     t->es = clampd (s, c->scale_min, c->scale_max);
     /* Most frames keep the scale: then the update learns the very
      * samples the detection took. */
-    lspf_scale_update (t->sf, t->es == was ? NULL : frame, t->ex, t->ey,
+    lspf_scale_update (t->sf, t->ops, t->es == was ? NULL : frame, t->ex, t->ey,
         t->es, c->scale_rate);
   }
   if (t->use_tf) {
@@ -180,7 +181,7 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
       src = t->tj;
       lspf_template_update_from (t->tf, src, LSPF_TEMPLATE_RATE);
     } else {
-      lspf_template_update (t->tf, frame, t->ex, t->ey, t->tw * t->es,
+      lspf_template_update (t->tf, t->ops, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es, LSPF_TEMPLATE_RATE);
     }
     /* The judge learns only what would be found again after a loss. */

@@ -1,4 +1,4 @@
-/* gst-lspf: resampled luma patches, cell features and transforms
+/* gst-lspf: resampled luma patches and transforms
  *
  * What the correlation filters (the scale filter, lspf-scale.c, and the
  * template term, lspf-template.c) read of a frame.  Pixels are read as
@@ -12,17 +12,6 @@
 #include <string.h>
 
 #include "lspf-patch.h"
-
-#if defined(__GNUC__)
-#define LSPF_RESTRICT __restrict
-/* Two doubles operated on element by element (GCC's and Clang's vector
- * extension): the same results as two scalar operations. */
-#define LSPF_HAVE_V2D 1
-typedef double lspf_v2d __attribute__ ((vector_size (16)));
-#else
-#define LSPF_RESTRICT
-#define LSPF_HAVE_V2D 0
-#endif
 
 /* ---- trigonometry and the FFT ---- */
 
@@ -309,16 +298,19 @@ lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
           s->h);
       const uint32_t *s0 = s->sat + (size_t) y0 * st;
       const uint32_t *s1 = s->sat + (size_t) y1 * st;
-      uint64_t rows = (uint64_t) (y1 - y0);
+      int64_t rows = y1 - y0;
       int *o = out + (size_t) j * mw + i0;
       for (i = 0; i < nc; i++) {
         int a = xa[i], b = xb[i];
+        int64_t sum = (int64_t) s1[b] + s0[a] - s0[b] - s1[a];
+        int64_t n = (b - a) * rows;
         /* The cells' rounded mean; no division where the patch pixel
-         * covers one cell (a patch finer than the region). */
-        uint64_t sum = (uint64_t) s1[b] + s0[a] - s0[b] - s1[a];
-        uint64_t n = (uint64_t) (b - a) * rows;
+         * covers one cell (a patch finer than the region), else the
+         * integer quotient by a double division, several times faster
+         * than a 64-bit one and exact here (numerator and n below 2^40:
+         * the rounded quotient stays in [q, q + 1) and truncates to q). */
         o[i] = n == 1 ? (int) (sum << LSPF_LUMA_FRAC)
-            : (int) (((sum << LSPF_LUMA_FRAC) + n / 2) / n);
+            : (int) ((double) ((sum << LSPF_LUMA_FRAC) + n / 2) / (double) n);
       }
     }
   }
@@ -330,86 +322,4 @@ lspf_sampler_clear (LspfLumaSampler * s)
   free (s->sat);
   free (s->cols);
   memset (s, 0, sizeof (*s));
-}
-
-/* ---- cell features ---- */
-
-/* lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1), in three bisection
- * steps instead of five: with 8 sectors of the 32 its table holds, the
- * last two steps cannot move lo / 4 (tests/core check both agree). */
-static inline int
-cell_bin (int dx, int dy)
-{
-  /* sin and cos of 0, 22.5, .. 157.5 degrees and 180, times 2^14, as
-   * lspf_grad_to_bin's sin14[4 k] and cos14[4 k]. */
-  static const int sin14[9] = { 0, 6270, 11585, 15137, 16384, 15137,
-    11585, 6270, 0
-  };
-  static const int cos14[9] = { 16384, 15137, 11585, 6270, 0, -6270,
-    -11585, -15137, -16384
-  };
-  int lo = 0, mid;
-
-  if (dx == 0 && dy == 0)
-    return LSPF_CELL_ORIENT;
-  if (dy < 0 || (dy == 0 && dx < 0)) {
-    dx = -dx;
-    dy = -dy;
-  }
-  mid = 4;
-  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
-    lo = mid;
-  mid = lo + 2;
-  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
-    lo = mid;
-  mid = lo + 1;
-  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
-    lo = mid;
-  return lo;
-}
-
-int
-lspf_cell_bin (int dx, int dy)
-{
-  return cell_bin (dx, dy);
-}
-
-void
-lspf_cell_features (const int *p, int mw, int mh, int cell, int grey,
-    double *out)
-{
-  int cw = mw / cell, ch = mh / cell, nc = cw * ch, cx, cy, i, j, k;
-  double v[LSPF_CELL_ORIENT + 1];
-
-  for (cy = 0; cy < ch; cy++) {
-    for (cx = 0; cx < cw; cx++) {
-      double norm = 0.0;
-      int64_t lsum = 0;
-      int idx = cy * cw + cx;
-      memset (v, 0, sizeof (v));
-      for (j = cy * cell; j < (cy + 1) * cell; j++) {
-        int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
-        const int *row = p + (size_t) j * mw;
-        const int *rup = p + (size_t) ju * mw, *rdn = p + (size_t) jd * mw;
-        for (i = cx * cell; i < (cx + 1) * cell; i++) {
-          int il = i > 0 ? i - 1 : i, ir = i + 1 < mw ? i + 1 : i;
-          int dx = row[ir] - row[il];
-          int dy = rdn[i] - rup[i];
-          int b = cell_bin (dx, dy);
-          /* A flat pixel adds its zero magnitude to the spare bin. */
-          v[b] += sqrt ((double) dx * dx + (double) dy * dy);
-          lsum += row[i];
-        }
-      }
-      for (k = 0; k < LSPF_CELL_ORIENT; k++)
-        norm += v[k] * v[k];
-      /* The floor keeps flat cells (noise only) near zero. */
-      norm = sqrt (norm) + (double) (cell * cell << LSPF_LUMA_FRAC);
-      for (k = 0; k < LSPF_CELL_ORIENT; k++)
-        out[(size_t) k * nc + idx] = v[k] / norm;
-      if (grey)
-        out[(size_t) LSPF_CELL_ORIENT * nc + idx] = (double) lsum /
-            ((double) (cell * cell) * (255 << LSPF_LUMA_FRAC)) - 0.5;
-    }
-  }
 }

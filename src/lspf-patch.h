@@ -7,13 +7,38 @@
 #define LSPF_PATCH_H
 
 #include <stddef.h>
+#include <string.h>
 #include "lspf.h"
 
-/* Fixed-point fraction bits of a resampled luma value. */
-#define LSPF_LUMA_FRAC 4
-/* Gradient orientation bins of a cell feature; one more channel holds
- * the cell's mean luma where asked for. */
-#define LSPF_CELL_ORIENT 8
+#if defined(__GNUC__)
+/* Pointers that alias nothing else in their loop: the compiler may then
+ * vectorise it (element by element, so with the same results). */
+#define LSPF_RESTRICT __restrict
+#define LSPF_HAVE_V2D 1
+#else
+#define LSPF_RESTRICT
+#define LSPF_HAVE_V2D 0
+#endif
+
+#if LSPF_HAVE_V2D
+/* Two doubles operated on element by element (GCC's and Clang's vector
+ * extension): the same IEEE results as two scalar operations. */
+typedef double lspf_v2d __attribute__ ((vector_size (16)));
+
+static inline lspf_v2d
+lspf_v2d_load (const double *p)
+{
+  lspf_v2d v;
+  memcpy (&v, p, sizeof (v));
+  return v;
+}
+
+static inline void
+lspf_v2d_store (double *p, lspf_v2d v)
+{
+  memcpy (p, &v, sizeof (v));
+}
+#endif
 
 /* Reads rectangles of a frame's luma through a summed-area table of a
  * region, decimated: the cost follows the patch's size, not the frame's
@@ -40,17 +65,17 @@ void lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
 
 void lspf_sampler_clear (LspfLumaSampler * s);
 
-/* Cell features of a @mw x @mh patch (multiples of @cell): per cell, the
- * gradient magnitudes summed by orientation (LSPF_CELL_ORIENT unsigned
- * sectors), normalised to unit length, then, with @grey, the cell's mean
- * luma in [-0.5, 0.5].  Channel-major: channel c of cell i at
- * @out[c * n_cells + i], cells in rows. */
-void lspf_cell_features (const int *patch, int mw, int mh, int cell,
-    int grey, double *out);
-
-/* The orientation sector lspf_cell_features gives the gradient
- * (@dx, @dy): lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1). */
-int lspf_cell_bin (int dx, int dy);
+/* The cell features of a patch (lspf_cell_features_ref) by @ops' kernel,
+ * the reference's where it has none: the same bits either way. */
+static inline void
+lspf_cell_features (const LspfDspOps * ops, const int *patch, int mw, int mh,
+    int cell, int grey, double *out)
+{
+  if (ops && ops->cell_features)
+    ops->cell_features (ops, patch, mw, mh, cell, grey, out);
+  else
+    lspf_cell_features_ref (patch, mw, mh, cell, grey, out);
+}
 
 /* sin and cos of 2 pi @k / @n with +, * and / only: equal on every
  * machine (libm's may differ in the last bit between platforms). */

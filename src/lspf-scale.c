@@ -46,7 +46,7 @@ struct _LspfScaleFilter
   double tw_re[LSPF_SCALE_COUNT], tw_im[LSPF_SCALE_COUNT];      /* twiddles */
   unsigned char tidx[LSPF_SCALE_COUNT][LSPF_SCALE_COUNT];       /* k i mod n */
   double den[LSPF_SCALE_COUNT];
-  double *num_re, *num_im;      /* dim x COUNT */
+  double *num_re, *num_im;      /* COUNT x dim, by scale */
   double *x;                    /* features, dim x COUNT */
   double *xf_re, *xf_im;        /* their DFT over the scales */
   int *patch;                   /* mw x mh resampled luma */
@@ -60,11 +60,12 @@ struct _LspfScaleFilter
 };
 
 /* The features of the samples at scale @scale * factor[k] around
- * (@cx, @cy), Hann-windowed over k, into s->x (feature-major), and their
- * DFT over k into s->xf_re/im. */
+ * (@cx, @cy), Hann-windowed over k, into s->x (sample by sample), and
+ * their DFT over k into s->xf_re/im (frequency by frequency): every loop
+ * over the features runs over neighbouring memory. */
 static int
-samples (LspfScaleFilter * s, const LspfFrame * f, double cx, double cy,
-    double scale)
+samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
+    double cx, double cy, double scale)
 {
   const int n = LSPF_SCALE_COUNT;
   double big = scale * s->factor[n - 1], small = scale * s->factor[0];
@@ -83,24 +84,36 @@ samples (LspfScaleFilter * s, const LspfFrame * f, double cx, double cy,
     double ph = s->th * scale * s->factor[k];
     lspf_sampler_patch (&s->sampler, cx - pw * 0.5, cy - ph * 0.5, pw, ph,
         s->mw, s->mh, s->patch);
-    lspf_cell_features (s->patch, s->mw, s->mh, CELL, 0, s->col);
+    lspf_cell_features (ops, s->patch, s->mw, s->mh, CELL, 0, s->col);
     for (l = 0; l < s->dim; l++)
-      s->x[(size_t) l * n + k] = s->col[l] * s->window[k];
+      s->x[(size_t) k * s->dim + l] = s->col[l] * s->window[k];
   }
 
-  /* DFT over the scales, one row per feature (17 points: direct). */
-  for (l = 0; l < s->dim; l++) {
-    const double *xr = s->x + (size_t) l * n;
-    double *fr = s->xf_re + (size_t) l * n, *fi = s->xf_im + (size_t) l * n;
-    for (k = 0; k < n; k++) {
-      double re = 0.0, im = 0.0;
-      for (i = 0; i < n; i++) {
-        int t = s->tidx[k][i];
-        re += xr[i] * s->tw_re[t];
-        im -= xr[i] * s->tw_im[t];
+  /* DFT over the scales (17 points: direct), all features at once; each
+   * feature's sums are taken over the samples in order. */
+  memset (s->xf_re, 0, sizeof (double) * s->dim * n);
+  memset (s->xf_im, 0, sizeof (double) * s->dim * n);
+  for (k = 0; k < n; k++) {
+    double *LSPF_RESTRICT fr = s->xf_re + (size_t) k * s->dim;
+    double *LSPF_RESTRICT fi = s->xf_im + (size_t) k * s->dim;
+    for (i = 0; i < n; i++) {
+      const double *LSPF_RESTRICT xr = s->x + (size_t) i * s->dim;
+      const double c = s->tw_re[s->tidx[k][i]], sn = s->tw_im[s->tidx[k][i]];
+      l = 0;
+#if LSPF_HAVE_V2D
+      {
+        const lspf_v2d vc = { c, c }, vs = { sn, sn };
+        for (; l + 1 < s->dim; l += 2) {
+          lspf_v2d x = lspf_v2d_load (xr + l);
+          lspf_v2d_store (fr + l, lspf_v2d_load (fr + l) + x * vc);
+          lspf_v2d_store (fi + l, lspf_v2d_load (fi + l) - x * vs);
+        }
       }
-      fr[k] = re;
-      fi[k] = im;
+#endif
+      for (; l < s->dim; l++) {
+        fr[l] += xr[l] * c;
+        fi[l] -= xr[l] * sn;
+      }
     }
   }
   s->fresh = 1;
@@ -205,8 +218,9 @@ model_size (int tw, int th, int *mw, int *mh)
 }
 
 int
-lspf_scale_init (LspfScaleFilter * s, const LspfFrame * frame, double cx,
-    double cy, int tw, int th, double scale)
+lspf_scale_init (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, int tw, int th,
+    double scale)
 {
   int mw, mh, dim;
   size_t nd;
@@ -253,13 +267,13 @@ lspf_scale_init (LspfScaleFilter * s, const LspfFrame * frame, double cx,
   s->mh = mh;
   s->dim = dim;
   s->trained = 0;
-  lspf_scale_update (s, frame, cx, cy, scale, 1.0);
+  lspf_scale_update (s, ops, frame, cx, cy, scale, 1.0);
   return s->trained ? LSPF_OK : LSPF_ERROR_NO_MEMORY;
 }
 
 void
-lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame, double cx,
-    double cy, double scale, double rate)
+lspf_scale_update (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double scale, double rate)
 {
   const int n = LSPF_SCALE_COUNT;
   int k, l;
@@ -270,7 +284,7 @@ lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame, double cx,
   if (!frame) {
     if (!s->fresh || s->at_cx != cx || s->at_cy != cy || s->at_scale != scale)
       return;
-  } else if (samples (s, frame, cx, cy, scale) != LSPF_OK) {
+  } else if (samples (s, ops, frame, cx, cy, scale) != LSPF_OK) {
     return;
   }
   if (!s->trained) {
@@ -283,7 +297,7 @@ lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame, double cx,
   for (k = 0; k < n; k++) {
     double den = 0.0;
     for (l = 0; l < s->dim; l++) {
-      size_t o = (size_t) l * n + k;
+      size_t o = (size_t) k * s->dim + l;
       double xr = s->xf_re[o], xi = s->xf_im[o];
       /* num = G conj(X), den = sum |X|^2 */
       double nr = s->g_re[k] * xr + s->g_im[k] * xi;
@@ -298,21 +312,21 @@ lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame, double cx,
 }
 
 double
-lspf_scale_detect (LspfScaleFilter * s, const LspfFrame * frame, double cx,
-    double cy, double scale)
+lspf_scale_detect (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double scale)
 {
   const int n = LSPF_SCALE_COUNT;
   double yr[LSPF_SCALE_COUNT], yi[LSPF_SCALE_COUNT], best = 0.0;
   int k, l, i, arg = n / 2;
 
   s->fresh = 0;
-  if (!s->trained || samples (s, frame, cx, cy, scale) != LSPF_OK)
+  if (!s->trained || samples (s, ops, frame, cx, cy, scale) != LSPF_OK)
     return scale;
   /* Y = sum_l num_l X_l / (den + lambda), answer = real (IDFT (Y)). */
   for (k = 0; k < n; k++) {
     double re = 0.0, im = 0.0, d = s->den[k] + LAMBDA;
     for (l = 0; l < s->dim; l++) {
-      size_t o = (size_t) l * n + k;
+      size_t o = (size_t) k * s->dim + l;
       re += s->num_re[o] * s->xf_re[o] - s->num_im[o] * s->xf_im[o];
       im += s->num_re[o] * s->xf_im[o] + s->num_im[o] * s->xf_re[o];
     }

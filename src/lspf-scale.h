@@ -18,22 +18,26 @@ LspfScaleFilter *lspf_scale_new (void);
 void lspf_scale_free (LspfScaleFilter * s);
 
 /* Learns the target of @tw x @th pixels at scale 1, shown at @scale and
- * centred on (@cx, @cy) in @frame, from scratch.  LSPF_OK, or
+ * centred on (@cx, @cy) in @frame, from scratch (features by @ops' kernel:
+ * any table gives the same answers).  LSPF_OK, or
  * LSPF_ERROR_NO_MEMORY. */
-int lspf_scale_init (LspfScaleFilter * s, const LspfFrame * frame,
+int lspf_scale_init (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame,
     double cx, double cy, int tw, int th, double scale);
 
 /* The scale among @scale * LSPF_SCALE_STEP^k, |k| <= LSPF_SCALE_COUNT / 2,
  * whose sample around (@cx, @cy) the filter answers most strongly to;
  * @scale when the filter has not learnt a target. */
-double lspf_scale_detect (LspfScaleFilter * s, const LspfFrame * frame,
+double lspf_scale_detect (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame,
     double cx, double cy, double scale);
 
 /* Blends the sample at @scale around (@cx, @cy) into the filter at
  * @rate (0..1).  @frame NULL: the samples the last lspf_scale_detect
  * took, of the same frame, at the same (@cx, @cy) and @scale (nothing
  * is learnt where they are not those). */
-void lspf_scale_update (LspfScaleFilter * s, const LspfFrame * frame,
+void lspf_scale_update (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame,
     double cx, double cy, double scale, double rate);
 
 #endif /* LSPF_SCALE_H */

@@ -117,8 +117,8 @@ window_side (double w, double h)
 
 /* Windowed features of the window around (@cx, @cy), FFT'd in f->x/xi. */
 static int
-features (LspfTemplate * f, const LspfFrame * frame, double cx, double cy,
-    double w, double h)
+features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
+    double cx, double cy, double w, double h)
 {
   double side = window_side (w, h), left = cx - side * 0.5,
       top = cy - side * 0.5;
@@ -131,7 +131,7 @@ features (LspfTemplate * f, const LspfFrame * frame, double cx, double cy,
     return ret;
   lspf_sampler_patch (&f->sampler, left, top, side, side, SIDE, SIDE,
       f->patch);
-  lspf_cell_features (f->patch, SIDE, SIDE, CELL, 1, f->x);
+  lspf_cell_features (ops, f->patch, SIDE, SIDE, CELL, 1, f->x);
   for (c = 0; c < CHANNELS; c++) {
     double *re = f->x + c * NC, *im = f->xi + c * NC;
     for (j = 0; j < GRID; j++)
@@ -168,50 +168,74 @@ make_label (LspfTemplate * f, double w, double h)
 }
 
 int
-lspf_template_init (LspfTemplate * f, const LspfFrame * frame, double cx,
-    double cy, double w, double h)
+lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double w, double h)
 {
   int ret;
 
   f->trained = 0;
-  ret = features (f, frame, cx, cy, w, h);
+  ret = features (f, ops, frame, cx, cy, w, h);
   if (ret != LSPF_OK)
     return ret;
   make_label (f, w, h);
-  lspf_template_update (f, NULL, cx, cy, w, h, 1.0);
+  lspf_template_update (f, ops, NULL, cx, cy, w, h, 1.0);
   return LSPF_OK;
 }
 
-/* Learns the FFT'd features @x, @xi at @rate. */
+/* Learns the FFT'd features @x, @xi at @rate.  Channel by channel, so
+ * that each loop runs over neighbouring memory; each frequency's sum over
+ * the channels is still taken in channel order. */
 static void
 learn (LspfTemplate * f, const double *x, const double *xi, double rate)
 {
+  double den[NC];
   int c, k;
 
   if (!f->trained)
     rate = 1.0;
-  for (k = 0; k < NC; k++) {
-    double den = 0.0;
-    for (c = 0; c < CHANNELS; c++) {
-      double xr = x[c * NC + k], xi_ = xi[c * NC + k];
-      /* num = Y conj(X), den = sum |X|^2 */
-      double nr = f->y_re[k] * xr + f->y_im[k] * xi_;
-      double ni = f->y_im[k] * xr - f->y_re[k] * xi_;
-      f->num_re[c][k] = (1.0 - rate) * f->num_re[c][k] + rate * nr;
-      f->num_im[c][k] = (1.0 - rate) * f->num_im[c][k] + rate * ni;
-      den += xr * xr + xi_ * xi_;
+  memset (den, 0, sizeof (den));
+  for (c = 0; c < CHANNELS; c++) {
+    const double *LSPF_RESTRICT xr = x + c * NC;
+    const double *LSPF_RESTRICT xc = xi + c * NC;
+    const double *LSPF_RESTRICT yr = f->y_re, *LSPF_RESTRICT yi = f->y_im;
+    double *LSPF_RESTRICT nre = f->num_re[c], *LSPF_RESTRICT nim =
+        f->num_im[c];
+    double *LSPF_RESTRICT dn = den;
+    k = 0;
+#if LSPF_HAVE_V2D
+    {
+      const lspf_v2d keep = { 1.0 - rate, 1.0 - rate }, r = { rate, rate };
+      for (; k + 1 < NC; k += 2) {
+        lspf_v2d a = lspf_v2d_load (xr + k), b = lspf_v2d_load (xc + k);
+        lspf_v2d gr = lspf_v2d_load (yr + k), gi = lspf_v2d_load (yi + k);
+        lspf_v2d nr = gr * a + gi * b, ni = gi * a - gr * b;
+        lspf_v2d_store (nre + k, keep * lspf_v2d_load (nre + k) + r * nr);
+        lspf_v2d_store (nim + k, keep * lspf_v2d_load (nim + k) + r * ni);
+        lspf_v2d_store (dn + k, lspf_v2d_load (dn + k) + (a * a + b * b));
+      }
     }
-    f->den[k] = (1.0 - rate) * f->den[k] + rate * den;
+#endif
+    for (; k < NC; k++) {
+      /* num = Y conj(X), den = sum |X|^2 */
+      double nr = yr[k] * xr[k] + yi[k] * xc[k];
+      double ni = yi[k] * xr[k] - yr[k] * xc[k];
+      nre[k] = (1.0 - rate) * nre[k] + rate * nr;
+      nim[k] = (1.0 - rate) * nim[k] + rate * ni;
+      dn[k] += xr[k] * xr[k] + xc[k] * xc[k];
+    }
   }
+  for (k = 0; k < NC; k++)
+    f->den[k] = (1.0 - rate) * f->den[k] + rate * den[k];
   f->trained = 1;
 }
 
 void
-lspf_template_update (LspfTemplate * f, const LspfFrame * frame, double cx,
-    double cy, double w, double h, double rate)
+lspf_template_update (LspfTemplate * f, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double w, double h,
+    double rate)
 {
   /* frame NULL: the features of the window are made already. */
-  if (frame && features (f, frame, cx, cy, w, h) != LSPF_OK)
+  if (frame && features (f, ops, frame, cx, cy, w, h) != LSPF_OK)
     return;
   learn (f, f->x, f->xi, rate);
 }
@@ -256,8 +280,8 @@ psr (const double *r)
 }
 
 int
-lspf_template_detect (LspfTemplate * f, const LspfFrame * frame, double cx,
-    double cy, double w, double h)
+lspf_template_detect (LspfTemplate * f, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double w, double h)
 {
   double re[NC], im[NC];
   int c, k, ret;
@@ -268,19 +292,25 @@ lspf_template_detect (LspfTemplate * f, const LspfFrame * frame, double cx,
   f->wcy = cy;
   if (!f->trained)
     return LSPF_ERROR_NO_TARGET;
-  ret = features (f, frame, cx, cy, w, h);
+  ret = features (f, ops, frame, cx, cy, w, h);
   if (ret != LSPF_OK)
     return ret;
-  for (k = 0; k < NC; k++) {
-    double sr = 0.0, si = 0.0, d = f->den[k] + LAMBDA;
-    for (c = 0; c < CHANNELS; c++) {
-      double nr = f->num_re[c][k], ni = f->num_im[c][k];
-      double xr = f->x[c * NC + k], xi = f->xi[c * NC + k];
-      sr += nr * xr - ni * xi;
-      si += nr * xi + ni * xr;
+  /* Y = sum_c num_c X_c / (den + lambda), channel by channel over
+   * neighbouring memory, each frequency's sum in channel order. */
+  memset (re, 0, sizeof (re));
+  memset (im, 0, sizeof (im));
+  for (c = 0; c < CHANNELS; c++) {
+    const double *nre = f->num_re[c], *nim = f->num_im[c];
+    const double *xr = f->x + c * NC, *xc = f->xi + c * NC;
+    for (k = 0; k < NC; k++) {
+      re[k] += nre[k] * xr[k] - nim[k] * xc[k];
+      im[k] += nre[k] * xc[k] + nim[k] * xr[k];
     }
-    re[k] = sr / d;
-    im[k] = si / d;
+  }
+  for (k = 0; k < NC; k++) {
+    double d = f->den[k] + LAMBDA;
+    re[k] /= d;
+    im[k] /= d;
   }
   fft2 (f, re, im, 1);
   for (k = 0; k < NC; k++)

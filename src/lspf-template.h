@@ -16,15 +16,18 @@ typedef struct _LspfTemplate LspfTemplate;
 LspfTemplate *lspf_template_new (void);
 void lspf_template_free (LspfTemplate * f);
 
-/* Learns the @w x @h box centred on (@cx, @cy) from scratch.  LSPF_OK or
+/* Learns the @w x @h box centred on (@cx, @cy) from scratch.  @ops: the
+ * kernels that compute the features (any table: the same answers).  LSPF_OK or
  * LSPF_ERROR_NO_MEMORY. */
-int lspf_template_init (LspfTemplate * f, const LspfFrame * frame,
+int lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
+    const LspfFrame * frame,
     double cx, double cy, double w, double h);
 
 /* Answers the frame in a window around (@cx, @cy) for a box of @w x @h:
  * afterwards lspf_template_at() scores places in it.  LSPF_OK, or an
  * error (then every place scores 0). */
-int lspf_template_detect (LspfTemplate * f, const LspfFrame * frame,
+int lspf_template_detect (LspfTemplate * f, const LspfDspOps * ops,
+    const LspfFrame * frame,
     double cx, double cy, double w, double h);
 
 /* The filter's answer (0..1, 1 where the target is as learnt) for a box
@@ -40,7 +43,8 @@ double lspf_template_peak (const LspfTemplate * f, double *x, double *y);
 double lspf_template_psr (const LspfTemplate * f);
 
 /* Blends the box centred on (@cx, @cy) into the filter at @rate. */
-void lspf_template_update (LspfTemplate * f, const LspfFrame * frame,
+void lspf_template_update (LspfTemplate * f, const LspfDspOps * ops,
+    const LspfFrame * frame,
     double cx, double cy, double w, double h, double rate);
 
 /* Blends into @f, at @rate, the window that @src (same target size; @f

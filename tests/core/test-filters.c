@@ -176,18 +176,18 @@ test_scale_filter (void)
   int i, ok;
 
   draw_target (rgb, W, H, 100, 80, 30, 0);
-  ok = lspf_scale_init (s, &f, 100, 80, 60, 60, 1.0) == LSPF_OK;
+  ok = lspf_scale_init (s, NULL, &f, 100, 80, 60, 60, 1.0) == LSPF_OK;
   CHECK (ok, "init");
   /* The same frame: the same scale. */
-  CHECK (lspf_scale_detect (s, &f, 100, 80, 1.0) == 1.0, "self");
+  CHECK (lspf_scale_detect (s, NULL, &f, 100, 80, 1.0) == 1.0, "self");
   /* Grow by 1.5x over 30 frames, then shrink to 0.7x: the estimate
    * follows within a step or two. */
   for (i = 1; i <= 60; i++) {
     r = i <= 30 ? 30 * (1.0 + 0.5 * i / 30) : 45 * (1.0 - 0.35 * (i - 30)
         / 30.0);
     draw_target (rgb, W, H, 100, 80, r, 0);
-    scale = lspf_scale_detect (s, &f, 100, 80, scale);
-    lspf_scale_update (s, &f, 100, 80, scale, 0.025);
+    scale = lspf_scale_detect (s, NULL, &f, 100, 80, scale);
+    lspf_scale_update (s, NULL, &f, 100, 80, scale, 0.025);
     if (getenv ("TEST_VERBOSE"))
       printf ("%d truth %.3f scale %.3f\n", i, r / 30, scale);
     if (i == 30)
@@ -198,9 +198,9 @@ test_scale_filter (void)
       scale, r / 30);
   /* Hostile: a huge box far outside the frame reads only edge pixels,
    * with bounded cost, and answers without crashing. */
-  CHECK (lspf_scale_init (s, &f, -1e7, 1e7, 100000, 100000, 1.0) == LSPF_OK,
-      "huge box");
-  scale = lspf_scale_detect (s, &f, 1e7, -1e7, 1.0);
+  CHECK (lspf_scale_init (s, NULL, &f, -1e7, 1e7, 100000, 100000,
+          1.0) == LSPF_OK, "huge box");
+  scale = lspf_scale_detect (s, NULL, &f, 1e7, -1e7, 1.0);
   CHECK (scale > 0.0 && scale < 2.0, "huge box scale %g", scale);
   lspf_scale_free (s);
   free (rgb);
@@ -216,10 +216,11 @@ test_template (void)
   double px, py, a, b;
 
   draw_target (rgb, W, H, 100, 80, 20, 0);
-  CHECK (lspf_template_init (t, &f, 100, 80, 40, 40) == LSPF_OK, "init");
+  CHECK (lspf_template_init (t, NULL, &f, 100, 80, 40, 40) == LSPF_OK, "init");
   /* Moved 9 px right and 6 down: the peak follows. */
   draw_target (rgb, W, H, 109, 86, 20, 0);
-  CHECK (lspf_template_detect (t, &f, 100, 80, 40, 40) == LSPF_OK, "detect");
+  CHECK (lspf_template_detect (t, NULL, &f, 100, 80, 40, 40) == LSPF_OK,
+      "detect");
   lspf_template_peak (t, &px, &py);
   CHECK (fabs (px - 109) < 4.0 && fabs (py - 86) < 4.0, "peak at %.1f,%.1f",
       px, py);
@@ -237,23 +238,23 @@ test_template (void)
     for (i = 0; i < W * H * 3; i++)
       rgb[i] = (uint8_t) (test_rand (&st) >> 24);
   }
-  lspf_template_detect (t, &f, 100, 80, 40, 40);
+  lspf_template_detect (t, NULL, &f, 100, 80, 40, 40);
   a = lspf_template_psr (t);
   CHECK (a < 7.0, "PSR %.1f on noise", a);
   /* A look-alike with the same grey levels but another layout (rings
    * shifted by half a period) answers lower than the target. */
   draw_target (rgb, W, H, 100, 80, 20, 1);
-  lspf_template_detect (t, &f, 100, 80, 40, 40);
+  lspf_template_detect (t, NULL, &f, 100, 80, 40, 40);
   b = lspf_template_at (t, 100, 80);
   draw_target (rgb, W, H, 100, 80, 20, 0);
-  lspf_template_detect (t, &f, 100, 80, 40, 40);
+  lspf_template_detect (t, NULL, &f, 100, 80, 40, 40);
   a = lspf_template_at (t, 100, 80);
   CHECK (a > b + 0.2, "target %.3f, look-alike %.3f", a, b);
   /* Out of the window: no answer. */
   CHECK (lspf_template_at (t, 100 + 500, 80) == 0.0, "outside");
   /* Hostile sizes. */
-  lspf_template_init (t, &f, 1e9, -1e9, 1e9, 1e9);
-  lspf_template_detect (t, &f, 0, 0, 1, 1);
+  lspf_template_init (t, NULL, &f, 1e9, -1e9, 1e9, 1e9);
+  lspf_template_detect (t, NULL, &f, 0, 0, 1, 1);
   a = lspf_template_at (t, 0, 0);
   CHECK (a >= 0.0 && a <= 1.0, "tiny box answer %g", a);
   lspf_template_free (t);

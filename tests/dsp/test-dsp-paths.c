@@ -2,7 +2,8 @@
  *
  * Usage: test-dsp-paths PATH [random|colours|real]
  * PATH (simd, opencl) must give the reference's bytes for the bin map
- * and the edge-orientation map, its counts for the histograms and its
+ * and the edge-orientation map, its counts for the histograms, its cell
+ * features bit for bit, and its
  * scores (bit for bit when the path computes in double; within 1e-6
  * otherwise) on random frames of
  * odd sizes and strides in all 16 formats, on every RGB colour and YUV
@@ -648,6 +649,117 @@ test_scores (void)
   CHECK (bad == 0, "%d scores differ", bad);
 }
 
+/* The cell features of patch @p, by the path (the reference's where it
+ * has no kernel) and by the reference, compared bit for bit; the output
+ * is filled with a marker first, so that writing less or more shows. */
+static int
+compare_cells (const int *p, int mw, int mh, int cell, int grey,
+    const char *what)
+{
+  int cells = cell > 0 ? mw / cell * (mh / cell) : 0;
+  int n = cells * (LSPF_CELL_ORIENT + 1);
+  size_t sz = sizeof (double) * (n > 0 ? n : 1) + 64;
+  double *a = malloc (sz), *b = malloc (sz);
+  int bad = 0;
+
+  memset (a, 0x5a, sz);
+  memset (b, 0x5a, sz);
+  lspf_cell_features_ref (p, mw, mh, cell, grey, a);
+  if (ops->cell_features)
+    ops->cell_features (ops, p, mw, mh, cell, grey, b);
+  else
+    lspf_cell_features_ref (p, mw, mh, cell, grey, b);
+  if (memcmp (a, b, sz) != 0) {
+    for (int i = 0; i < n; i++)
+      if (memcmp (&a[i], &b[i], sizeof (double)) != 0)
+        MISMATCH (bad, "%s: cells %s %dx%d cell %d grey %d value %d: "
+            "%.17g vs %.17g", ops->name, what, mw, mh, cell, grey, i, a[i],
+            b[i]);
+    if (!bad)
+      MISMATCH (bad, "%s: cells %s %dx%d: past the output", ops->name, what,
+          mw, mh);
+  }
+  free (a);
+  free (b);
+  return bad;
+}
+
+/* Patches of every kind the filters read (the resampler's 12-bit luma:
+ * random, smooth, flat, steps), wider values (the kernel's contract is
+ * exactness for any values whose differences fit an int: 16 bits and
+ * past them), gradients exactly on the sectors' edges, odd sizes, cells
+ * from 1 to past the kernels' chunk. */
+static void
+test_cells (void)
+{
+  static const int shapes[][3] = {
+    {128, 128, 4}, {32, 64, 4}, {20, 28, 4}, {23, 17, 4}, {5, 9, 4},
+    {4, 4, 4}, {3, 8, 4}, {1, 1, 1}, {7, 1, 1}, {1, 6, 1}, {9, 9, 1},
+    {33, 31, 2}, {48, 40, 8}, {600, 12, 3}, {1030, 8, 4}, {520, 520, 260},
+    {64, 64, 5}, {0, 5, 1}, {6, 6, 0}
+  };
+  /* (dx, dy) on the edges of the 8 sectors, from the tables' sin and
+   * cos, and their neighbours */
+  static const int edges[][2] = {
+    {16384, 0}, {15137, 6270}, {11585, 11585}, {6270, 15137}, {0, 16384},
+    {-6270, 15137}, {-11585, 11585}, {-15137, 6270}, {1, 1}, {-1, 1},
+    {1, 0}, {0, 1}, {-1, 0}, {0, -1}, {2, 5}, {5, 2}
+  };
+  uint64_t rng = 77;
+  int bad = 0, tried = 0;
+
+  for (size_t si = 0; si < sizeof (shapes) / sizeof (shapes[0]); si++) {
+    int mw = shapes[si][0], mh = shapes[si][1], cell = shapes[si][2];
+    size_t np = (size_t) (mw > 0 ? mw : 1) * (mh > 0 ? mh : 1);
+    int *p = malloc (sizeof (int) * np);
+
+    for (int kind = 0; kind < 8; kind++) {
+      for (int j = 0; j < mh; j++)
+        for (int i = 0; i < mw; i++) {
+          int v;
+          switch (kind) {
+            case 0:            /* the resampler's range */
+              v = test_rand (&rng) % 4081;
+              break;
+            case 1:            /* smooth */
+              v = 2000 + (int) (1500 * sin (i * 0.3 + j * 0.11));
+              break;
+            case 2:            /* flat: every gradient zero */
+              v = 1234;
+              break;
+            case 3:            /* steps: few gradients, many equal */
+              v = ((i / 3 + j / 2) & 1) ? 4080 : 0;
+              break;
+            case 4:            /* 16 bits */
+              v = test_rand (&rng) % 65536;
+              break;
+            case 5:            /* past 16 bits (the kernels' limit) */
+              v = (int) (test_rand (&rng) % (1u << 24)) - (1 << 23);
+              break;
+            case 6:            /* a plane of one sector edge's gradient */
+            {
+              const int *e = edges[(si + j / 4) % 16];
+              v = (e[0] * i + e[1] * j) / 2 % 30000;
+              break;
+            }
+            default:           /* 16 bits, then one huge value */
+              v = (i == mw / 2 && j == mh / 2) ? 1 << 20
+                  : (int) (test_rand (&rng) % 65536);
+              break;
+          }
+          p[(size_t) j * mw + i] = v;
+        }
+      for (int grey = 0; grey < 2; grey++) {
+        bad += compare_cells (p, mw, mh, cell, grey, "patch");
+        tried++;
+      }
+    }
+    free (p);
+  }
+  printf ("%s: cell features of %d patches compared\n", ops->name, tried);
+  CHECK (bad == 0, "%d cell feature values differ", bad);
+}
+
 /* ---------------------------------------------------------------------- */
 /* Real frames                                                              */
 
@@ -903,6 +1015,7 @@ main (int argc, char **argv)
     test_random_grad ();
     test_histograms ();
     test_scores ();
+    test_cells ();
   } else if (strcmp (what, "colours") == 0) {
     test_all_colours ();
   } else if (strcmp (what, "real") == 0) {

@@ -1,0 +1,107 @@
+/* gst-lspf: gradient-orientation cell features (reference kernel)
+ *
+ * What the correlation filters (the template term and the scale filter,
+ * src/) read of a resampled luma patch: per cell, the gradient magnitudes
+ * summed by orientation.  Integers in, then only +, -, *, / and sqrt, so
+ * every implementation can equal it to the last bit.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include <math.h>
+#include <string.h>
+
+#include "lspf-dsp-impl.h"
+
+/* lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1), in three bisection
+ * steps instead of five: with 8 sectors of the 32 its table holds, the
+ * last two steps cannot move lo / 4 (tests/core check both agree). */
+static inline int
+cell_bin (int dx, int dy)
+{
+  /* sin and cos of 0, 22.5, .. 157.5 degrees and 180, times 2^14, as
+   * lspf_grad_to_bin's sin14[4 k] and cos14[4 k]. */
+  static const int sin14[9] = { 0, 6270, 11585, 15137, 16384, 15137,
+    11585, 6270, 0
+  };
+  static const int cos14[9] = { 16384, 15137, 11585, 6270, 0, -6270,
+    -11585, -15137, -16384
+  };
+  int lo = 0, mid;
+
+  if (dx == 0 && dy == 0)
+    return LSPF_CELL_ORIENT;
+  if (dy < 0 || (dy == 0 && dx < 0)) {
+    dx = -dx;
+    dy = -dy;
+  }
+  mid = 4;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  mid = lo + 2;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  mid = lo + 1;
+  if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
+    lo = mid;
+  return lo;
+}
+
+int
+lspf_cell_bin (int dx, int dy)
+{
+  return cell_bin (dx, dy);
+}
+
+void
+lspf_cell_features_ref (const int *p, int mw, int mh, int cell, int grey,
+    double *out)
+{
+  int cw, ch, nc, cx, cy, i, j;
+  double v[LSPF_CELL_ORIENT + 1];
+
+  if (cell < 1 || mw < cell || mh < cell)
+    return;
+  cw = mw / cell;
+  ch = mh / cell;
+  nc = cw * ch;
+  for (cy = 0; cy < ch; cy++) {
+    for (cx = 0; cx < cw; cx++) {
+      int64_t lsum = 0;
+      int idx = cy * cw + cx;
+      memset (v, 0, sizeof (v));
+      for (j = cy * cell; j < (cy + 1) * cell; j++) {
+        int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
+        const int *row = p + (size_t) j * mw;
+        const int *rup = p + (size_t) ju * mw, *rdn = p + (size_t) jd * mw;
+        for (i = cx * cell; i < (cx + 1) * cell; i++) {
+          int il = i > 0 ? i - 1 : i, ir = i + 1 < mw ? i + 1 : i;
+          int dx = row[ir] - row[il];
+          int dy = rdn[i] - rup[i];
+          int b = cell_bin (dx, dy);
+          /* A flat pixel adds its zero magnitude to the spare bin. */
+          v[b] += sqrt ((double) dx * dx + (double) dy * dy);
+          lsum += row[i];
+        }
+      }
+      lspf_cell_finish (v, lsum, cell, grey, out + idx, nc);
+    }
+  }
+}
+
+void
+lspf_cell_finish (const double *v, int64_t lsum, int cell, int grey,
+    double *out, int nc)
+{
+  double norm = 0.0;
+  int k;
+
+  for (k = 0; k < LSPF_CELL_ORIENT; k++)
+    norm += v[k] * v[k];
+  /* The floor keeps flat cells (noise only) near zero. */
+  norm = sqrt (norm) + (double) (cell * cell << LSPF_LUMA_FRAC);
+  for (k = 0; k < LSPF_CELL_ORIENT; k++)
+    out[(size_t) k * nc] = v[k] / norm;
+  if (grey)
+    out[(size_t) LSPF_CELL_ORIENT * nc] = (double) lsum /
+        ((double) (cell * cell) * (255 << LSPF_LUMA_FRAC)) - 0.5;
+}
