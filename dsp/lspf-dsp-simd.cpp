@@ -585,15 +585,16 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
     const cv::v_int16x8 spare = cv::v_setall_s16 (LSPF_CELL_ORIENT);
     const cv::v_uint16x8 lim = cv::v_setall_u16 (1 << 14);
     const cv::v_int32x4 four = cv::v_setall_s32 (4);
-    for (; i + 8 <= i1 && i + 9 <= mw; i += 8) {
+    /* pixels k .. k+7; false where a difference is past the bound */
+    auto eight = [&](int k) -> bool {
       /* saturating packs: a difference past 16 bits fails the bound */
-      cv::v_int16x8 dx = cv::v_pack (cv::v_load (row + i + 1) -
-          cv::v_load (row + i - 1), cv::v_load (row + i + 5) -
-          cv::v_load (row + i + 3));
-      cv::v_int16x8 dy = cv::v_pack (cv::v_load (down + i) - cv::v_load (up +
-              i), cv::v_load (down + i + 4) - cv::v_load (up + i + 4));
+      cv::v_int16x8 dx = cv::v_pack (cv::v_load (row + k + 1) -
+          cv::v_load (row + k - 1), cv::v_load (row + k + 5) -
+          cv::v_load (row + k + 3));
+      cv::v_int16x8 dy = cv::v_pack (cv::v_load (down + k) - cv::v_load (up +
+              k), cv::v_load (down + k + 4) - cv::v_load (up + k + 4));
       if (cv::v_check_any ((cv::v_abs (dx) | cv::v_abs (dy)) >= lim))
-        break;
+        return false;
       /* unsigned orientation: the half plane dy > 0, or dy = 0, dx >= 0 */
       cv::v_int16x8 flip = (dy < z16) | ((dy == z16) & (dx < z16));
       cv::v_int16x8 ax = (dx ^ flip) - flip, ay = (dy ^ flip) - flip;
@@ -608,7 +609,7 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
           + (cv::v_dotprod (p1, k7) >> 31);
       cv::v_int16x8 n = cv::v_pack (c0, c1) - ((ay >= ax) + (ax <= z16)
           + (ax + ay <= z16));
-      cv::v_store (bins + (i - i0), cv::v_select ((dx == z16) & (dy == z16),
+      cv::v_store (bins + (k - i0), cv::v_select ((dx == z16) & (dy == z16),
               spare, n));
       /* dx^2 + dy^2 in double from the 14-bit differences: OpenCV's
        * NEON int32 -> double conversion goes through float, exact only
@@ -616,7 +617,7 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
       cv::v_int32x4 x[2], y[2];
       cv::v_expand (dx, x[0], x[1]);
       cv::v_expand (dy, y[0], y[1]);
-      double *m = mags + (i - i0);
+      double *m = mags + (k - i0);
       for (int h = 0; h < 2; h++) {
         cv::v_float64x2 xl = cv::v_cvt_f64 (x[h]);
         cv::v_float64x2 xh = cv::v_cvt_f64_high (x[h]);
@@ -625,7 +626,19 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
         cv::v_store (m + 4 * h, cv::v_sqrt (xl * xl + yl * yl));
         cv::v_store (m + 4 * h + 2, cv::v_sqrt (xh * xh + yh * yh));
       }
-    }
+      return true;
+    };
+    bool ok = true;
+    for (; ok && i + 8 <= i1 && i + 9 <= mw; i += 8)
+      ok = eight (i);
+    if (!ok)
+      i -= 8;                   /* that step wrote nothing */
+    /* the last pixels before the row's edge pixel (or the chunk's end):
+     * one more step ending there, over some pixels again (the same
+     * values) */
+    int end = std::min (i1, mw - 1), last = end - 8;
+    if (ok && i < end && last >= std::max (i0, 1) && last < i && eight (last))
+      i = end;
   }
 #endif
   for (; i < i1; i++)
@@ -663,12 +676,17 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
             i1, bins, mags);
         for (int c = 0; c < ncell; c++) {
           double *vc = v[c];
-          int64_t ls = 0;
-          for (int k = c * cell; k < (c + 1) * cell; k++) {
-            vc[bins[k]] += mags[k];
-            ls += row[i0 + k];
+          if (grey) {           /* the mean is read only with grey */
+            int64_t ls = 0;
+            for (int k = c * cell; k < (c + 1) * cell; k++) {
+              vc[bins[k]] += mags[k];
+              ls += row[i0 + k];
+            }
+            lsum[c] += ls;
+          } else {
+            for (int k = c * cell; k < (c + 1) * cell; k++)
+              vc[bins[k]] += mags[k];
           }
-          lsum[c] += ls;
         }
       }
       for (int c = 0; c < ncell; c++)

@@ -244,7 +244,8 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
   }
   for (i = 0; i < s->w; i++) {
     int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
-    s->cols[i] = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
+    int x = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
+    s->cols[i] = x * bpp + off;
   }
   for (j = 0; j < s->h; j++) {
     uint32_t run = 0;
@@ -255,10 +256,16 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     const uint8_t *src = f->planes[0] + (size_t) y * f->strides[0];
 
     row[0] = 0;
-    for (i = 0; i < s->w; i++) {
-      const uint8_t *p = src + (size_t) s->cols[i] * bpp;
-      run += (uint32_t) (rgb ? rgb_luma (p, ro, go, bo) : p[off]);
-      row[i + 1] = up[i + 1] + run;
+    if (rgb) {
+      for (i = 0; i < s->w; i++) {
+        run += (uint32_t) rgb_luma (src + s->cols[i], ro, go, bo);
+        row[i + 1] = up[i + 1] + run;
+      }
+    } else {
+      for (i = 0; i < s->w; i++) {
+        run += src[s->cols[i]];
+        row[i + 1] = up[i + 1] + run;
+      }
     }
   }
   return LSPF_OK;

@@ -48,7 +48,7 @@ typedef struct
   int x0, y0, w, h, step;
   uint32_t *sat;
   size_t cap;
-  int *cols;                    /* frame column of each region column */
+  int *cols;                    /* byte offset in a row of each column */
   size_t cols_cap;
 } LspfLumaSampler;
 

@@ -99,9 +99,11 @@ fft2 (LspfTemplate * f, double *re, double *im, int inverse)
 {
   /* The rows, then the columns, all 32 of each at once; the rows as the
    * columns of the transposed plane, where neighbouring transforms lie
-   * side by side. */
+   * side by side.  The forward transforms here are of real planes: their
+   * zero imaginary plane is its own transpose. */
   transpose (re);
-  transpose (im);
+  if (inverse)
+    transpose (im);
   lspf_fft_many (re, im, GRID, GRID, GRID, 1, inverse, f->tw_re, f->tw_im);
   transpose (re);
   transpose (im);
