@@ -125,6 +125,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
 
   t->tf_cap = 1.0;
   t->tj_scale = 0.0;
+  t->tj_src = NULL;
   if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
   if (!global && !t->use_tf)
@@ -135,9 +136,19 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     t->tf_armed = 1;
   if (!t->tf_armed)
     return conf;
-  if (lspf_template_detect (t->tj, t->ops, frame, t->ex, t->ey, t->tw * t->es,
-          t->th * t->es) != LSPF_OK)
-    return conf;
+  if (t->use_tf && lspf_template_sampled (t->tf, t->ex, t->ey,
+          t->tw * t->es, t->th * t->es)) {
+    /* The estimate stayed where the template sampled this frame (a still
+     * target, a third of the shipped sequences' frames): the judge
+     * answers that very sampling. */
+    lspf_template_detect_from (t->tj, t->tf);
+    t->tj_src = t->tf;
+  } else {
+    if (lspf_template_detect (t->tj, t->ops, frame, t->ex, t->ey,
+            t->tw * t->es, t->th * t->es) != LSPF_OK)
+      return conf;
+    t->tj_src = t->tj;
+  }
   t->tj_scale = t->es;
   psr = lspf_template_psr (t->tj);
   if (psr < PSR_FAILURE) {
@@ -174,11 +185,11 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
         t->es, c->scale_rate);
   }
   if (t->use_tf) {
-    /* The judge sampled this very window unless the scale moved since:
-     * then both learn it from that one sampling. */
+    /* The estimate's window was sampled for the judge unless the scale
+     * moved since: then both learn it from that one sampling. */
     const LspfTemplate *src = t->tf;
-    if (t->tj && t->tj_scale > 0.0 && t->tj_scale == t->es) {
-      src = t->tj;
+    if (t->tj_src && t->tj_scale > 0.0 && t->tj_scale == t->es) {
+      src = t->tj_src;
       lspf_template_update_from (t->tf, src, LSPF_TEMPLATE_RATE);
     } else {
       lspf_template_update (t->tf, t->ops, frame, t->ex, t->ey, t->tw * t->es,

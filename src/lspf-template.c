@@ -48,6 +48,8 @@ struct _LspfTemplate
   double xi[CHANNELS * NC];
   double resp[NC];              /* the last answer, circular */
   double psr;                   /* its peak-to-sidelobe ratio */
+  int sampled;                  /* x, xi hold the window's features: */
+  double scx, scy, sw, sh;      /* that window's centre and box */
   double tw_re[GRID / 2], tw_im[GRID / 2];
   int patch[SIDE * SIDE];
   double label_sigma;           /* of the answer, in cells */
@@ -127,6 +129,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
   int c, i, j, ret;
 
   f->cs = side / GRID;
+  f->sampled = 0;
   ret = lspf_sampler_prepare (&f->sampler, frame, left, top, left + side,
       top + side, (int) floor (side / SIDE));
   if (ret != LSPF_OK)
@@ -143,6 +146,11 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
       }
     fft2 (f, re, im, 0);
   }
+  f->sampled = 1;
+  f->scx = cx;
+  f->scy = cy;
+  f->sw = w;
+  f->sh = h;
   return LSPF_OK;
 }
 
@@ -281,29 +289,25 @@ psr (const double *r)
   return (r[best] - mean) / sqrt (var);
 }
 
-int
-lspf_template_detect (LspfTemplate * f, const LspfDspOps * ops,
-    const LspfFrame * frame, double cx, double cy, double w, double h)
+/* The answer of @f's filter to the FFT'd features @x, @xi of a window
+ * centred on (@cx, @cy), @cs frame pixels a cell. */
+static void
+answer (LspfTemplate * f, const double *x, const double *xi, double cx,
+    double cy, double cs)
 {
   double re[NC], im[NC];
-  int c, k, ret;
+  int c, k;
 
-  memset (f->resp, 0, sizeof (f->resp));
-  f->psr = 0.0;
   f->wcx = cx;
   f->wcy = cy;
-  if (!f->trained)
-    return LSPF_ERROR_NO_TARGET;
-  ret = features (f, ops, frame, cx, cy, w, h);
-  if (ret != LSPF_OK)
-    return ret;
+  f->cs = cs;
   /* Y = sum_c num_c X_c / (den + lambda), channel by channel over
    * neighbouring memory, each frequency's sum in channel order. */
   memset (re, 0, sizeof (re));
   memset (im, 0, sizeof (im));
   for (c = 0; c < CHANNELS; c++) {
     const double *nre = f->num_re[c], *nim = f->num_im[c];
-    const double *xr = f->x + c * NC, *xc = f->xi + c * NC;
+    const double *xr = x + c * NC, *xc = xi + c * NC;
     for (k = 0; k < NC; k++) {
       re[k] += nre[k] * xr[k] - nim[k] * xc[k];
       im[k] += nre[k] * xc[k] + nim[k] * xr[k];
@@ -318,7 +322,45 @@ lspf_template_detect (LspfTemplate * f, const LspfDspOps * ops,
   for (k = 0; k < NC; k++)
     f->resp[k] = re[k] / NC;
   f->psr = psr (f->resp);
+}
+
+int
+lspf_template_detect (LspfTemplate * f, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double w, double h)
+{
+  int ret;
+
+  memset (f->resp, 0, sizeof (f->resp));
+  f->psr = 0.0;
+  f->wcx = cx;
+  f->wcy = cy;
+  if (!f->trained)
+    return LSPF_ERROR_NO_TARGET;
+  ret = features (f, ops, frame, cx, cy, w, h);
+  if (ret != LSPF_OK)
+    return ret;
+  answer (f, f->x, f->xi, cx, cy, f->cs);
   return LSPF_OK;
+}
+
+void
+lspf_template_detect_from (LspfTemplate * f, const LspfTemplate * src)
+{
+  memset (f->resp, 0, sizeof (f->resp));
+  f->psr = 0.0;
+  f->wcx = src->scx;
+  f->wcy = src->scy;
+  if (!f->trained || !src->sampled)
+    return;
+  answer (f, src->x, src->xi, src->scx, src->scy, src->cs);
+}
+
+int
+lspf_template_sampled (const LspfTemplate * f, double cx, double cy,
+    double w, double h)
+{
+  return f->sampled && f->scx == cx && f->scy == cy && f->sw == w
+      && f->sh == h;
 }
 
 /* The answer at cell offset (i, j) from the window centre, circular. */

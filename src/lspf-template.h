@@ -42,6 +42,16 @@ double lspf_template_peak (const LspfTemplate * f, double *x, double *y);
  * failure; 0 without one. */
 double lspf_template_psr (const LspfTemplate * f);
 
+/* As lspf_template_detect() on the window @src (same target size; @f
+ * itself too) last sampled, of the same frame, without sampling it
+ * again. */
+void lspf_template_detect_from (LspfTemplate * f, const LspfTemplate * src);
+
+/* Whether @f's last sampling (by init, detect or update) was of the
+ * window lspf_template_detect() would sample for (@cx, @cy, @w, @h). */
+int lspf_template_sampled (const LspfTemplate * f, double cx, double cy,
+    double w, double h);
+
 /* Blends the box centred on (@cx, @cy) into the filter at @rate. */
 void lspf_template_update (LspfTemplate * f, const LspfDspOps * ops,
     const LspfFrame * frame,

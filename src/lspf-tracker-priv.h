@@ -93,6 +93,8 @@ struct _LspfTracker
   int use_tf;                   /* it answered this frame */
   double tj_scale;              /* the judge sampled the estimate's window
                                  * at this scale this frame (0: not) */
+  const struct _LspfTemplate *tj_src;   /* which of the two holds that
+                                         * sampling */
   double tf_cap;                /* its cap on this frame's confidence */
   int tf_armed;                 /* it has answered as on a tracked target */
 };

@@ -252,6 +252,32 @@ test_template (void)
   CHECK (a > b + 0.2, "target %.3f, look-alike %.3f", a, b);
   /* Out of the window: no answer. */
   CHECK (lspf_template_at (t, 100 + 500, 80) == 0.0, "outside");
+  {
+    /* A second filter answering the first one's sampling (the judge on
+     * a still estimate) answers as its own sampling of the same window
+     * would, to the bit; another window is not that sampling. */
+    LspfTemplate *j = lspf_template_new ();
+    double r1, r2, p1, p2, x1, y1, x2, y2;
+    draw_target (rgb, W, H, 104, 83, 20, 0);
+    CHECK (lspf_template_init (j, NULL, &f, 100, 80, 40, 40) == LSPF_OK,
+        "second init");
+    draw_target (rgb, W, H, 107, 85, 20, 0);
+    CHECK (lspf_template_sampled (j, 100, 80, 40, 40)
+        && !lspf_template_sampled (j, 100, 81, 40, 40)
+        && !lspf_template_sampled (j, 100, 80, 40, 42), "sampled window");
+    lspf_template_detect (j, NULL, &f, 100, 80, 40, 40);
+    r1 = lspf_template_at (j, 106, 84);
+    p1 = lspf_template_psr (j);
+    lspf_template_peak (j, &x1, &y1);
+    lspf_template_detect (t, NULL, &f, 100, 80, 40, 40);
+    lspf_template_detect_from (j, t);
+    r2 = lspf_template_at (j, 106, 84);
+    p2 = lspf_template_psr (j);
+    lspf_template_peak (j, &x2, &y2);
+    CHECK (r1 == r2 && p1 == p2 && x1 == x2 && y1 == y2,
+        "answer %.17g / %.17g, PSR %.17g / %.17g", r1, r2, p1, p2);
+    lspf_template_free (j);
+  }
   /* Hostile sizes. */
   lspf_template_init (t, NULL, &f, 1e9, -1e9, 1e9, 1e9);
   lspf_template_detect (t, NULL, &f, 0, 0, 1, 1);
