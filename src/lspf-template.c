@@ -97,14 +97,13 @@ transpose (double *a)
 }
 
 static void
-fft2 (LspfTemplate * f, double *re, double *im, int inverse)
+fft2 (LspfTemplate * f, double *re, double *im, int inverse, int real)
 {
   /* The rows, then the columns, all 32 of each at once; the rows as the
    * columns of the transposed plane, where neighbouring transforms lie
-   * side by side.  The forward transforms here are of real planes: their
-   * zero imaginary plane is its own transpose. */
+   * side by side.  @real: @im is zero, its own transpose. */
   transpose (re);
-  if (inverse)
+  if (!real)
     transpose (im);
   lspf_fft_many (re, im, GRID, GRID, GRID, 1, inverse, f->tw_re, f->tw_im);
   transpose (re);
@@ -138,13 +137,35 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
       f->patch);
   lspf_cell_features (ops, f->patch, SIDE, SIDE, CELL, 1, f->x);
   for (c = 0; c < CHANNELS; c++) {
-    double *re = f->x + c * NC, *im = f->xi + c * NC;
+    double *re = f->x + c * NC;
+    for (j = 0; j < GRID; j++)
+      for (i = 0; i < GRID; i++)
+        re[j * GRID + i] *= f->win[i] * f->win[j];
+  }
+  /* Two real channels a, b in one complex transform Z of a + i b, then
+   * split by symmetry: A(k) = (Z(k) + conj Z(-k)) / 2,
+   * B(k) = (Z(k) - conj Z(-k)) / 2i.  Five transforms for nine. */
+  for (c = 0; c + 1 < CHANNELS; c += 2) {
+    double *ar = f->x + c * NC, *ai = f->xi + c * NC;
+    double *br = f->x + (c + 1) * NC, *bi = f->xi + (c + 1) * NC;
+    double zr[NC], zi[NC];
+    memcpy (zr, ar, sizeof (zr));
+    memcpy (zi, br, sizeof (zi));
+    fft2 (f, zr, zi, 0, 0);
     for (j = 0; j < GRID; j++)
       for (i = 0; i < GRID; i++) {
-        re[j * GRID + i] *= f->win[i] * f->win[j];
-        im[j * GRID + i] = 0.0;
+        int k = j * GRID + i;
+        int m = ((GRID - j) % GRID) * GRID + (GRID - i) % GRID;
+        ar[k] = (zr[k] + zr[m]) * 0.5;
+        ai[k] = (zi[k] - zi[m]) * 0.5;
+        br[k] = (zi[k] + zi[m]) * 0.5;
+        bi[k] = (zr[m] - zr[k]) * 0.5;
       }
-    fft2 (f, re, im, 0);
+  }
+  if (c < CHANNELS) {
+    double *re = f->x + c * NC, *im = f->xi + c * NC;
+    memset (im, 0, sizeof (double) * NC);
+    fft2 (f, re, im, 0, 1);
   }
   f->sampled = 1;
   f->scx = cx;
@@ -174,7 +195,7 @@ make_label (LspfTemplate * f, double w, double h)
       f->y_im[j * GRID + i] = 0.0;
     }
   }
-  fft2 (f, f->y_re, f->y_im, 0);
+  fft2 (f, f->y_re, f->y_im, 0, 1);
 }
 
 int
@@ -318,7 +339,7 @@ answer (LspfTemplate * f, const double *x, const double *xi, double cx,
     re[k] /= d;
     im[k] /= d;
   }
-  fft2 (f, re, im, 1);
+  fft2 (f, re, im, 1, 0);
   for (k = 0; k < NC; k++)
     f->resp[k] = re[k] / NC;
   f->psr = psr (f->resp);
