@@ -138,21 +138,16 @@ lspf_fft_many (double *re, double *im, int n, int stride, int count,
         if (dist == 1) {
           const lspf_v2d vwr = { wr, wr }, vwi = { wi, wi };
           for (; m + 1 < count; m += 2) {
-            lspf_v2d vra, via, vrb, vib, xr, xi;
-            memcpy (&vra, ra + m, sizeof (vra));
-            memcpy (&via, ia + m, sizeof (via));
-            memcpy (&vrb, rb + m, sizeof (vrb));
-            memcpy (&vib, ib + m, sizeof (vib));
-            xr = vrb * vwr - vib * vwi;
-            xi = vrb * vwi + vib * vwr;
-            vrb = vra - xr;
-            vib = via - xi;
-            vra += xr;
-            via += xi;
-            memcpy (ra + m, &vra, sizeof (vra));
-            memcpy (ia + m, &via, sizeof (via));
-            memcpy (rb + m, &vrb, sizeof (vrb));
-            memcpy (ib + m, &vib, sizeof (vib));
+            lspf_v2d vra = lspf_v2d_load (ra + m);
+            lspf_v2d via = lspf_v2d_load (ia + m);
+            lspf_v2d vrb = lspf_v2d_load (rb + m);
+            lspf_v2d vib = lspf_v2d_load (ib + m);
+            lspf_v2d xr = vrb * vwr - vib * vwi;
+            lspf_v2d xi = vrb * vwi + vib * vwr;
+            lspf_v2d_store (rb + m, vra - xr);
+            lspf_v2d_store (ib + m, via - xi);
+            lspf_v2d_store (ra + m, vra + xr);
+            lspf_v2d_store (ia + m, via + xi);
           }
         }
 #endif

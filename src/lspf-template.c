@@ -345,16 +345,23 @@ answer (LspfTemplate * f, const double *x, const double *xi, double cx,
   f->psr = psr (f->resp);
 }
 
+/* No answer yet, in the window centred on (@cx, @cy). */
+static void
+clear_answer (LspfTemplate * f, double cx, double cy)
+{
+  memset (f->resp, 0, sizeof (f->resp));
+  f->psr = 0.0;
+  f->wcx = cx;
+  f->wcy = cy;
+}
+
 int
 lspf_template_detect (LspfTemplate * f, const LspfDspOps * ops,
     const LspfFrame * frame, double cx, double cy, double w, double h)
 {
   int ret;
 
-  memset (f->resp, 0, sizeof (f->resp));
-  f->psr = 0.0;
-  f->wcx = cx;
-  f->wcy = cy;
+  clear_answer (f, cx, cy);
   if (!f->trained)
     return LSPF_ERROR_NO_TARGET;
   ret = features (f, ops, frame, cx, cy, w, h);
@@ -367,10 +374,7 @@ lspf_template_detect (LspfTemplate * f, const LspfDspOps * ops,
 void
 lspf_template_detect_from (LspfTemplate * f, const LspfTemplate * src)
 {
-  memset (f->resp, 0, sizeof (f->resp));
-  f->psr = 0.0;
-  f->wcx = src->scx;
-  f->wcy = src->scy;
+  clear_answer (f, src->scx, src->scy);
   if (!f->trained || !src->sampled)
     return;
   answer (f, src->x, src->xi, src->scx, src->scy, src->cs);
