@@ -112,6 +112,17 @@ typedef struct
 /* Fills @cfg with the defaults of the parameter table. */
 void lspf_config_init (LspfConfig * cfg);
 
+/* The paper's tracker as settings (key=value, the element's property
+ * names): one 8x8x8 HSV histogram of the whole box, no edges, no
+ * template or scale filter; the rest at the defaults (250 particles,
+ * Bhattacharyya, local search, residual resampling).  docs/element.md
+ * gives it as a gst-launch line. */
+#define LSPF_PAPER_SETTINGS "grid-cols=1 grid-rows=1 edge-weight=0 " \
+    "h-bins=8 s-bins=8 v-bins=8 s-min=26 template-weight=0 scale-rate=0"
+
+/* Fills @cfg with the defaults, then LSPF_PAPER_SETTINGS. */
+void lspf_config_paper (LspfConfig * cfg);
+
 /* LSPF_OK when every field of @cfg is in range, else LSPF_ERROR_INVALID;
  * @why (may be NULL) receives a static description of the first problem. */
 int lspf_config_validate (const LspfConfig * cfg, const char **why);
@@ -175,6 +186,19 @@ const LspfParam *lspf_config_find_param (const char *name);
 /* The field of @p in @cfg (an int, double, int, uint64_t or enum as
  * @p->type says). */
 #define LSPF_PARAM_FIELD(cfg, p) ((void *) ((char *) (cfg) + (p)->offset))
+
+/* Sets the field of @p in @cfg from @text: a number, for enums also a
+ * value's name, for booleans also true or false.  LSPF_ERROR_INVALID (and
+ * @cfg unchanged) when @text is none of these; the range is
+ * lspf_config_validate()'s to check. */
+int lspf_config_set (LspfConfig * cfg, const LspfParam * p, const char *text);
+
+/* Applies @settings, "name=value" words separated by spaces, in order.
+ * LSPF_ERROR_INVALID at the first unknown name or unreadable value, with
+ * @why (may be NULL) set to a static description; the words before it
+ * stay applied. */
+int lspf_config_apply (LspfConfig * cfg, const char *settings,
+    const char **why);
 
 /**
  * LspfResult:

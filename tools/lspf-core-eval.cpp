@@ -16,7 +16,8 @@
  * a bigger target in a bigger frame), dsp=none|simd|opencl|auto (kernels;
  * default none), dump=1 (instead of the table, every frame's state, box,
  * confidence, score, spread and contrast at full precision, for
- * byte-for-byte comparisons of two builds).
+ * byte-for-byte comparisons of two builds), paper=1 (the paper's tracker,
+ * LSPF_PAPER_SETTINGS; the keys after it change it).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -166,38 +167,6 @@ find_param (const std::string & key)
   return lspf_config_find_param (key.c_str ());
 }
 
-/* Sets @p in @cfg from @text: a number, or for enums a value's name and
- * for booleans true/false.  False when @text is none of these. */
-static bool
-set_param (LspfConfig * cfg, const LspfParam * p, const char *text)
-{
-  void *f = LSPF_PARAM_FIELD (cfg, p);
-  char *end;
-  double v;
-
-  if (p->type == LSPF_PARAM_ENUM && lspf_name_find (p->names, text) >= 0) {
-    *(int *) f = lspf_name_find (p->names, text);
-    return true;
-  }
-  if (p->type == LSPF_PARAM_BOOLEAN && (!strcmp (text, "true")
-          || !strcmp (text, "false"))) {
-    *(int *) f = !strcmp (text, "true");
-    return true;
-  }
-  if (p->type == LSPF_PARAM_UINT64) {
-    *(uint64_t *) f = strtoull (text, &end, 10);
-    return *text && !*end;
-  }
-  v = strtod (text, &end);
-  if (!*text || *end)
-    return false;
-  if (p->type == LSPF_PARAM_DOUBLE)
-    *(double *) f = v;
-  else
-    *(int *) f = (int) v;
-  return true;
-}
-
 static void
 print_help (void)
 {
@@ -206,6 +175,8 @@ print_help (void)
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
       "  frames=N  verbose=1  upscale=F  dsp=none|simd|opencl|auto  dump=1\n"
+      "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
+      "    the keys after it change it)\n"
       "\nTracker parameters (lspftracker's properties):\n");
   for (int i = 0; i < n; i++) {
     std::string range;
@@ -273,7 +244,7 @@ main (int argc, char **argv)
     double v = atof (eq + 1);
     const LspfParam *prm = find_param (k);
     if (prm) {
-      if (!set_param (&cfg, prm, eq + 1)) {
+      if (lspf_config_set (&cfg, prm, eq + 1) != LSPF_OK) {
         fprintf (stderr, "bad value %s for %s\n", eq + 1, prm->name);
         return 2;
       }
@@ -281,6 +252,11 @@ main (int argc, char **argv)
     else if (k == "verbose") verbose = (int) v;
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
+    else if (k == "paper") {
+      /* The paper's tracker; the keys after it change it. */
+      if (v != 0.0)
+        lspf_config_paper (&cfg);
+    }
     else if (k == "dsp") {
       int p = lspf_dsp_path_from_name (eq + 1);
       if (p < 0) {

@@ -377,6 +377,81 @@ test_param_table (void)
   CHECK (lspf_config_find_param ("no-such-parameter") == NULL, "unknown");
 }
 
+/* Settings from text: every kind of value, the errors, and the paper's
+ * tracker as the paper describes it. */
+static void
+test_settings (void)
+{
+  LspfConfig c, d;
+  const char *why = NULL;
+
+  lspf_config_init (&d);
+  c = d;
+  CHECK (lspf_config_apply (&c, "  num-particles=500 distance=chi-square "
+          "local-search=false seed=18446744073709551615 spread=2.5 ", &why)
+      == LSPF_OK && why == NULL, "apply: %s", why);
+  CHECK (c.n_particles == 500 && c.measure == LSPF_MEASURE_CHI_SQUARE
+      && !c.local_search && c.seed == UINT64_MAX && c.sigma_pos == 2.5,
+      "applied values");
+  CHECK (lspf_config_apply (&c, "", &why) == LSPF_OK, "empty settings");
+  CHECK (lspf_config_apply (&c, "distance=1", &why) == LSPF_OK
+      && c.measure == 1, "an enum by number");
+  CHECK (lspf_config_apply (&c, "local-search=1", &why) == LSPF_OK
+      && c.local_search, "a boolean by number");
+  /* Each bad word: an error, a reason, and the field left as it was. */
+  {
+    static const char *bad[] = { "no-such-parameter=1", "num-particles",
+      "num-particles=", "num-particles=2.5", "num-particles=1e12",
+      "num-particles=abc", "spread=nan", "spread=1x", "seed=-1",
+      "seed=99999999999999999999", "distance=euclid", "local-search=yes",
+      "=3"
+    };
+    unsigned i;
+    for (i = 0; i < sizeof (bad) / sizeof (bad[0]); i++) {
+      LspfConfig e;
+      memcpy (&e, &c, sizeof (e));
+      why = NULL;
+      CHECK (lspf_config_apply (&e, bad[i], &why) == LSPF_ERROR_INVALID
+          && why != NULL && memcmp (&e, &c, sizeof (e)) == 0, "'%s'",
+          bad[i]);
+    }
+  }
+  CHECK (lspf_config_apply (NULL, "spread=1", &why) == LSPF_ERROR_INVALID
+      && why, "no config");
+  CHECK (lspf_config_apply (&c, NULL, NULL) == LSPF_ERROR_INVALID,
+      "no settings");
+  CHECK (lspf_config_set (&c, lspf_config_find_param ("spread"), NULL)
+      == LSPF_ERROR_INVALID, "no text");
+  CHECK (lspf_config_set (&c, NULL, "1") == LSPF_ERROR_INVALID, "no row");
+  {
+    char longer[300];
+    memset (longer, 'a', sizeof (longer) - 1);
+    longer[sizeof (longer) - 1] = '\0';
+    CHECK (lspf_config_apply (&c, longer, &why) == LSPF_ERROR_INVALID
+        && why, "a word longer than any setting");
+  }
+
+  /* The paper's tracker: one 8x8x8 HSV histogram (saturation threshold
+   * 0.1 of 255: 26), no edges, no filters; everything else the
+   * defaults. */
+  lspf_config_paper (&c);
+  CHECK (lspf_config_validate (&c, &why) == LSPF_OK, "paper: %s", why);
+  CHECK (c.grid_cols == 1 && c.grid_rows == 1 && c.grad_weight == 0.0
+      && c.binning.h_bins == 8 && c.binning.s_bins == 8
+      && c.binning.v_bins == 8 && c.binning.s_min == 26
+      && c.template_weight == 0.0 && c.scale_rate == 0.0, "paper's model");
+  c.grid_cols = d.grid_cols;
+  c.grid_rows = d.grid_rows;
+  c.grad_weight = d.grad_weight;
+  c.binning = d.binning;
+  c.template_weight = d.template_weight;
+  c.scale_rate = d.scale_rate;
+  CHECK (memcmp (&c, &d, sizeof (c)) == 0, "paper: the rest at defaults");
+  CHECK (d.n_particles == 250 && d.measure == LSPF_MEASURE_BHATTACHARYYA
+      && d.local_search && d.resampling == LSPF_RESAMPLE_RESIDUAL,
+      "the paper's particles, measure, search and resampling by default");
+}
+
 /* Each list names every value of its enum, once, and ends there. */
 static void
 check_names (const char *what, const LspfName * names, int count)
@@ -415,6 +490,7 @@ main (void)
   test_local_search ();
   test_config ();
   test_param_table ();
+  test_settings ();
   test_names ();
   return test_summary ("building-blocks");
 }

@@ -506,6 +506,18 @@ LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
         if ((op >> 3) == 0)
           lspf_tracker_reset (t);
         break;
+      case 5:{                 /* settings as text, from the bytes */
+        char text[80];
+        const char *why = NULL;
+        int n = fuzz_u8 (&r) % (int) sizeof (text), j;
+        for (j = 0; j < n; j++)
+          text[j] = (char) fuzz_u8 (&r);
+        text[n] = '\0';
+        lspf_config_init (&c2);
+        ret = lspf_config_apply (&c2, text, &why);
+        CHECK ((ret == LSPF_OK) == (why == NULL));
+        break;
+      }
       default:
         break;
     }
