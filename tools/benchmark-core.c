@@ -3,8 +3,8 @@
  * Decodes a sequence once into memory (and an upscaled copy), then times
  * lspf_tracker_update with each kernel table on the same frames: each
  * measure x each path x local search on/off (the layout of the paper's
- * Tables 1-3), at the paper's configuration (320x240, 40x80 template,
- * 250 particles) and at 1920x1080.  Prints a Markdown table.
+ * Tables 1-3), with the defaults at the paper's sizes (320x240, 40x80
+ * template, 250 particles) and at 1920x1080.  Prints a Markdown table.
  *
  * Usage: benchmark-core [--seq DIR] [--frames N] [--repeat R] [--big WxH]
  *                       [--paths LIST] [--no-tables]
@@ -14,8 +14,8 @@
  *   paths (none,simd,opencl; default all); --no-tables prints only the
  *   feature-cost and per-kernel tables.
  *
- * After the tables: the cost of the features (the default 2x2 grid
- * with edges against the paper's 1x1 colour-only model) and where the
+ * After the tables: the cost of the features (the defaults against the
+ * paper's tracker, LSPF_PAPER_SETTINGS) and where the
  * time goes, per kernel, through a table that forwards to each path
  * and times every call.
  *
@@ -184,21 +184,20 @@ static int want_path[LSPF_DSP_PATH_COUNT] = { 1, 1, 1, 0 };
 static int tables = 1;
 
 /* The default configuration at @scale (the same search in frame pixels
- * as at 320x240); @paper: the paper's 1x1 colour-only model. */
+ * as at 320x240); @paper: the paper's tracker (LSPF_PAPER_SETTINGS). */
 static void
 config_at (LspfConfig * cfg, double scale, int paper)
 {
-  lspf_config_init (cfg);
+  if (paper)
+    lspf_config_paper (cfg);
+  else
+    lspf_config_init (cfg);
   cfg->sigma_pos *= scale;
   cfg->ls_step = (int) (cfg->ls_step * scale + 0.5);
-  if (paper) {
-    cfg->grid_cols = cfg->grid_rows = 1;
-    cfg->grad_weight = 0.0;
-  }
 }
 
-/* The features' cost: each path, default model against the paper's
- * 1x1 colour-only one (Bhattacharyya, local search on); then the time
+/* The features' cost: each path, the defaults against the paper's
+ * tracker (Bhattacharyya, local search on); then the time
  * of each kernel, for the default model. */
 static void
 features_and_kernels (const LspfClip * clip, const LspfRect * box,
@@ -208,7 +207,7 @@ features_and_kernels (const LspfClip * clip, const LspfRect * box,
 
   printf ("\n#### cost of the features (Bhattacharyya, local search on)\n\n");
   printf ("| path | model | ms/frame | CPU ms/frame | speed-up vs none "
-      "| cost vs 1x1 colour |\n|---|---|---:|---:|---:|---:|\n");
+      "| cost vs the paper's |\n|---|---|---:|---:|---:|---:|\n");
   for (int p = 0; p < LSPF_DSP_PATH_AUTO; p++) {
     double ms[2];
     if (!have[p])
@@ -222,8 +221,8 @@ features_and_kernels (const LspfClip * clip, const LspfRect * box,
       if (p == LSPF_DSP_PATH_NONE)
         base[paper] = t.ms;
       printf ("| %s | %s | %.3f | %.3f | %.2fx | %s%.2fx |\n",
-          lspf_dsp_path_name (p), paper ? "1x1 colour (paper)"
-          : "2x2 colour + edges (default)", t.ms, t.cpu_ms,
+          lspf_dsp_path_name (p), paper ? "the paper's (1x1 colour)"
+          : "defaults (2x2 colour + edges, filters)", t.ms, t.cpu_ms,
           base[paper] > 0 ? base[paper] / t.ms : 0.0, paper ? "" : "",
           paper ? 1.0 : ms[0] / ms[1]);
       fflush (stdout);
@@ -374,7 +373,7 @@ main (int argc, char **argv)
 
   printf ("# lspf core benchmark: %s, I420, median of %d runs\n", path,
       repeat);
-  run_size ("paper configuration", &small, &box, 1.0, repeat);
+  run_size ("defaults at the paper's sizes", &small, &box, 1.0, repeat);
   if (bw > 0)
     run_size ("upscaled", &big, &bbox, sqrt (sx * sy), repeat);
   lspf_clip_clear (&small);

@@ -36,14 +36,11 @@ from gi.repository import Gst  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from eval import machine  # noqa: E402
-from benchmark import decode, push_frames, timing_probes  # noqa: E402
+from benchmark import PAPER, decode, push_frames, timing_probes  # noqa: E402
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
 PARTICLES = "50,100,250,500,1000,2000,5000"
-# the paper's colour model (docs/element.md)
-PAPER = ("grid-cols=1 grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 v-bins=8 "
-         "s-min=26 template-weight=0 scale-rate=0")
 
 
 def time_element(frames, w, h, element, repeat):

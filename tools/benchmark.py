@@ -27,9 +27,10 @@ from gi.repository import Gst  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from eval import machine  # noqa: E402
+from eval import machine, paper  # noqa: E402
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 CV_ALGOS = ["MOSSE", "KCF", "CSRT", "MedianFlow"]
+PAPER = paper.PAPER_SETTINGS
 
 
 def decode(path, width=0, height=0, max_frames=0):
@@ -149,6 +150,19 @@ def run_size(label, frames, w, h, box, scale, rows):
                             f"{d} ({in_use})", med, statistics.mean(ts)))
                 print(f"lspftracker {m:14s} ls={ls:5s} dsp={d}"
                       f" ({in_use}): median {med:.3f} ms/frame")
+    # The paper's tracker (Bhattacharyya, local search on): each path.
+    paper = {}
+    for d in paths:
+        el = (f"lspftracker {init} num-particles=250 {PAPER} dsp={d} "
+              f"spread={8 * scale:.1f} "
+              f"search-step={max(1, round(2 * scale))}")
+        ts, in_use = time_element(frames, w, h, el)
+        med = statistics.median(ts)
+        paper[d] = med
+        out.append((label, "lspftracker, the paper's tracker", "ls=true",
+                    f"{d} ({in_use})", med, statistics.mean(ts)))
+        print(f"lspftracker the paper's     ls=true  dsp={d}"
+              f" ({in_use}): median {med:.3f} ms/frame")
     cv = {}
     for a in CV_ALGOS:
         el = (f"cvtracker algorithm={a} object-initial-x={x} "
@@ -165,6 +179,14 @@ def run_size(label, frames, w, h, box, scale, rows):
         best = min(results.values())
         print(f"fastest lspftracker / cvtracker MOSSE: "
               f"{best / cv['MOSSE']:.2f}")
+        dflt = {d: results.get(("bhattacharyya", "true", d))
+                for d in ("auto", "none")}
+        for what, r in (("defaults", dflt), ("the paper's", paper)):
+            auto, none = r.get("auto"), r.get("none")
+            if auto and none:
+                print(f"{what}, dsp=auto: {auto / cv['MOSSE']:.2f}x "
+                      f"cvtracker MOSSE's time, dsp=none / dsp=auto "
+                      f"{none / auto:.2f}x")
     return results, cv
 
 
@@ -209,7 +231,7 @@ def main():
     rows = []
     frames, w, h = decode(video, max_frames=args.frames)
     box = (int(cx - 20), int(cy - 40), 40, 80)
-    run_size("paper configuration", frames, w, h, box, 1.0, rows)
+    run_size("the paper's sizes", frames, w, h, box, 1.0, rows)
     del frames
     big, bw, bh = decode(video, 1920, 1080, args.big_frames)
     sx, sy = bw / w, bh / h
@@ -227,7 +249,7 @@ def main():
                          + sys.argv[1:]),
             cpu=cpu, cores=os.cpu_count(), date=time.strftime("%Y-%m-%d"),
             gst=Gst.version_string()))
-        f.write(BENCH_NOTES)
+        f.write(BENCH_NOTES.format(paper=PAPER))
         f.write("\n## Core level (tools/benchmark-core)\n\n")
         f.write(core_md or "(not run)\n")
         f.write("\n## Element level (pipelines, median ms per frame)\n\n")
@@ -252,9 +274,12 @@ decoded into memory once (I420), per kernel table from `lspf_dsp_new`;
 the element level times the element between its sink and src pad probes
 on the same in-memory RGB frames, for each value of its `dsp` property
 (the `dsp (in use)` column is its `dsp-in-use`), and cvtracker the same
-way.  The paper's configuration is 320x240, a 40x80 template centred on
-the sequence's first box, 250 particles; the upscaled run scales the
-frames, the template, `spread` and `search-step` by the same factor.
+way.  The paper's sizes are 320x240, a 40x80 template centred on the
+sequence's first box, 250 particles: each measure with and without local
+search at the element's defaults, then the paper's tracker
+(`{paper}`, Bhattacharyya,
+local search on); the upscaled run scales the frames, the template,
+`spread` and `search-step` by the same factor.
 
 How to run it: build (`meson setup build && ninja -C build`), then
 `/usr/bin/python3 tools/benchmark.py --build build --write-docs` (about

@@ -10,8 +10,9 @@
  *       ! video/x-raw,format=I420 ! filesink location=david.i420
  *   The whole file is read whatever N is; the box is selected in frame 0
  *   and lspf_tracker_update runs on frames 1..N with the kernels of the
- *   path (default simd), the default model or, with --paper, the paper's
- *   1x1 colour-only one; 250 particles.  Two runs that differ only in N
+ *   path (default simd), the defaults or, with --paper, the paper's
+ *   tracker (LSPF_PAPER_SETTINGS: 1x1 colour only, no filters); 250
+ *   particles.  Two runs that differ only in N
  *   differ only by N2 - N1 updates: (count(N2) - count(N1)) / (N2 - N1)
  *   is the cost of one frame under any instruction counter (valgrind,
  *   qemu), without GStreamer or decoding in the count.
@@ -107,11 +108,10 @@ main (int argc, char **argv)
     return 77;
   }
 
-  lspf_config_init (&cfg);
-  if (paper) {
-    cfg.grid_cols = cfg.grid_rows = 1;
-    cfg.grad_weight = 0.0;
-  }
+  if (paper)
+    lspf_config_paper (&cfg);
+  else
+    lspf_config_init (&cfg);
   tr = lspf_tracker_new (&cfg, ops);
   for (int i = 0; i <= frames; i++) {
     const uint8_t *base = data + (size_t) i * frame_bytes;
@@ -135,7 +135,7 @@ main (int argc, char **argv)
   }
   printf ("%dx%d, path %s, %s model: %d frames tracked, %.1f histograms "
       "per frame, last box %d,%d %dx%d\n", w, h, path_name,
-      paper ? "1x1 colour" : "default", frames,
+      paper ? "paper's" : "default", frames,
       frames ? (double) evals / frames : 0.0, res.box.x, res.box.y,
       res.box.width, res.box.height);
   lspf_tracker_free (tr);

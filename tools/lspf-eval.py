@@ -34,7 +34,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 
-from eval import driver, machine, report, sequences  # noqa: E402
+from eval import driver, machine, paper, report, sequences  # noqa: E402
 
 DEFAULT_TRACKERS = ['lspf', 'lspf:local-search=false', 'cv:MOSSE', 'cv:KCF',
                     'cv:CSRT', 'cv:MedianFlow', 'cv:MIL']
@@ -118,9 +118,16 @@ def parse_args(argv=None):
                         'given as a GstVideoRegionOfInterestMeta every K '
                         'frames (roi-meta-input=update; needs an element '
                         'with that property)')
+    p.add_argument('--paper-tables', action='store_true',
+                   help="also run the paper's tracker with each measure, "
+                        "without and with local search, for its Tables 2 "
+                        "and 3 (" + paper.PAPER_SETTINGS + ")")
     p.add_argument('--title', default='lspf-eval report',
                    help='heading of report.md')
     args = p.parse_args(argv)
+    if args.paper_tables:
+        args.trackers = list(args.trackers) + [
+            t for t in paper.paper_specs() if t not in args.trackers]
     if any(k < 1 for k in args.roi_every):
         p.error('--roi-every: K must be at least 1')
     if args.seeds is not None and len(set(args.seeds)) != len(args.seeds):

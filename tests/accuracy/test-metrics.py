@@ -312,6 +312,30 @@ def main():
     check('the report has the box-off column and table',
           'box off target %' in md and '| `t` | 60.0 | 20.0 |' in md)
 
+    # The paper's Tables 2-3: the paper's tracker and the defaults apart,
+    # seeds averaged, a lone spec no table.
+    from eval import paper
+    specs = paper.paper_specs()
+    check("eight specs of the paper's tracker, each measure, search off "
+          "and on", len(set(specs)) == 8 and all(
+              ','.join(paper.PAPER_SETTINGS.split()) in t for t in specs))
+    tab = {}
+    for k, t in enumerate(specs):
+        for d in (0, 1):
+            tab[('a', driver.with_property(t, 'seed', d))] = dict(
+                s, auc=0.1 * k + 0.05 * d)
+    tab[('a', 'lspf:distance=chi-square')] = dict(s, auc=0.9)
+    tab[('a', 'lspf:local-search=false')] = dict(s, auc=0.8)
+    tab[('a', 'lspf:spread=3')] = dict(s, auc=0.7)
+    md = report.paper_tables(tab, [t for _, t in tab])
+    check("paper tables: the paper's tracker's and the defaults' apart",
+          md.count('### Table 2') == 2 and md.count('### Table 3') == 2
+          and "the paper's tracker" in md and "the element's defaults" in md)
+    check('paper tables: seeds averaged (chi-square, search off: '
+          '0.1 + 0.025)', '| chi-square | ' in md and '| 0.125 |' in md)
+    check('paper tables: a lone spec makes none', '0.700' not in md
+          and 'spread=3' not in md)
+
     # The paper's pixel measures.
     import numpy as np
     tpl = np.arange(64, dtype=np.float64).reshape(8, 8)

@@ -13,3 +13,7 @@ test('element-reference', doc_python,
           '--output', meson.current_build_dir() / 'element-reference.md',
           '--check', meson.project_source_root() / 'docs' / 'element-reference.md'],
   depends : gstlspf, suite : 'docs', timeout : 60)
+test('paper-settings', doc_python,
+  args : [meson.current_source_dir() / 'check-paper-settings.py',
+          meson.project_source_root()],
+  suite : 'docs', timeout : 30)

@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from . import metrics
+from . import metrics, paper
 
 
 # No tuning on one number: the shipped sequences in two halves by name.
@@ -445,42 +445,63 @@ def write_summary_json(scores, sequences, trackers, groups, path):
 def paper_tables(scores, trackers):
     """The paper's Tables 2 (no local search) and 3 (local search) as
     Markdown, from lspf specs that differ only in distance and
-    local-search; '' when the runs do not include them.
+    local-search: one pair of tables for each set of the other properties
+    (none: the element's defaults; the paper's tracker,
+    eval.paper.PAPER_SETTINGS, from --paper-tables), the seeds of a spec
+    averaged; '' when the runs do not include such specs.
     """
     summary = summarise(scores, trackers)
-    measures = ('bhattacharyya', 'chi-square', 'correlation', 'intersection')
 
     def spec_props(t):
         if not t.startswith('lspf') or ' ' in t:
             return None
-        props = dict(p.split('=', 1) for p in t.partition(':')[2].split(',')
-                     if '=' in p)
-        if set(props) - {'distance', 'local-search'}:
+        words = [p for p in t.partition(':')[2].split(',') if p]
+        if any('=' not in p for p in words):
             return None
-        return (props.get('distance', 'bhattacharyya'),
-                props.get('local-search', 'true') not in ('false', '0',
-                                                          'no'))
+        props = dict(p.split('=', 1) for p in words)
+        base = tuple(sorted((k, v) for k, v in props.items()
+                            if k not in ('distance', 'local-search', 'seed')))
+        return base, (props.get('distance', 'bhattacharyya'),
+                      props.get('local-search', 'true') not in
+                      ('false', '0', 'no'))
 
-    cells = {}
+    # The seeds of one spec (--seeds) are averaged.
+    runs = {}
     for t in trackers:
         key = spec_props(t)
         if key and t in summary:
-            cells[key] = summary[t]
+            runs.setdefault(key[0], {}).setdefault(key[1], []).append(
+                summary[t])
+    cells = {b: {k: mean_of(v) for k, v in c.items()}
+             for b, c in runs.items()}
     out = []
-    for ls, title in ((False, 'Table 2: particle filter without local '
-                       'search (local-search=false)'),
-                      (True, 'Table 3: with local search '
-                       '(local-search=true)')):
-        rows = [(m, cells[(m, ls)]) for m in measures if (m, ls) in cells]
-        if not rows:
+    for base in sorted(cells):
+        # A base run alone (no other measure, no search switch) is no
+        # table.
+        if len(cells[base]) < 2:
             continue
-        out += ['### %s' % title, '',
-                '| distance | PCC % | PD % | ms/frame | AUC | P@20 '
-                '| present→lost % |', '|---|---|---|---|---|---|---|']
-        for m, s in rows:
-            out.append('| %s | %s | %s | %s | %s | %s | %s |' % (
-                m, _fmt(s['pcc'], digits=1), _fmt(s['pd'], digits=1),
-                _fmt(s['ms'], digits=2), _fmt(s['auc']), _fmt(s['p20']),
-                _fmt(s['lost_present'], True)))
-        out.append('')
+        given = ' '.join('%s=%s' % kv for kv in base)
+        if sorted(given.split()) == sorted(paper.PAPER_SETTINGS.split()):
+            what = "the paper's tracker (`%s`)" % paper.PAPER_SETTINGS
+        elif given:
+            what = '`%s`' % given
+        else:
+            what = "the element's defaults"
+        for ls, title in ((False, 'Table 2: particle filter without local '
+                           'search (local-search=false)'),
+                          (True, 'Table 3: with local search '
+                           '(local-search=true)')):
+            rows = [(m, cells[base][(m, ls)]) for m in paper.MEASURES
+                    if (m, ls) in cells[base]]
+            if not rows:
+                continue
+            out += ['### %s, %s' % (title, what), '',
+                    '| distance | PCC % | PD % | ms/frame | AUC | P@20 '
+                    '| present→lost % |', '|---|---|---|---|---|---|---|']
+            for m, s in rows:
+                out.append('| %s | %s | %s | %s | %s | %s | %s |' % (
+                    m, _fmt(s['pcc'], digits=1), _fmt(s['pd'], digits=1),
+                    _fmt(s['ms'], digits=2), _fmt(s['auc']), _fmt(s['p20']),
+                    _fmt(s['lost_present'], True)))
+            out.append('')
     return '\n'.join(out)
