@@ -134,35 +134,28 @@ def run_size(label, frames, w, h, box, scale, rows):
         print("lspftracker not found (GST_PLUGIN_PATH?)")
         paths = []
     init = (f"object-initial-x={x} object-initial-y={y} "
-            f"object-initial-width={bw} object-initial-height={bh}")
+            f"object-initial-width={bw} object-initial-height={bh} "
+            f"num-particles=250 spread={8 * scale:.1f} "
+            f"search-step={max(1, round(2 * scale))}")
+
+    def timed(props, name, ls, d):
+        ts, in_use = time_element(frames, w, h, f"lspftracker {init} "
+                                  f"{props} dsp={d}")
+        med = statistics.median(ts)
+        out.append((label, f"lspftracker {name}", f"ls={ls}",
+                    f"{d} ({in_use})", med, statistics.mean(ts)))
+        print(f"lspftracker {name:14s} ls={ls:5s} dsp={d}"
+              f" ({in_use}): median {med:.3f} ms/frame")
+        return med
+
     results = {}
     for m in enum_values("distance") or []:
         for ls in ("false", "true"):
             for d in paths:
-                el = (f"lspftracker {init} num-particles=250 distance={m} "
-                      f"local-search={ls} dsp={d} "
-                      f"spread={8 * scale:.1f} "
-                      f"search-step={max(1, round(2 * scale))}")
-                ts, in_use = time_element(frames, w, h, el)
-                med = statistics.median(ts)
-                results[(m, ls, d)] = med
-                out.append((label, f"lspftracker {m}", f"ls={ls}",
-                            f"{d} ({in_use})", med, statistics.mean(ts)))
-                print(f"lspftracker {m:14s} ls={ls:5s} dsp={d}"
-                      f" ({in_use}): median {med:.3f} ms/frame")
+                results[(m, ls, d)] = timed(
+                    f"distance={m} local-search={ls}", m, ls, d)
     # The paper's tracker (Bhattacharyya, local search on): each path.
-    paper = {}
-    for d in paths:
-        el = (f"lspftracker {init} num-particles=250 {PAPER} dsp={d} "
-              f"spread={8 * scale:.1f} "
-              f"search-step={max(1, round(2 * scale))}")
-        ts, in_use = time_element(frames, w, h, el)
-        med = statistics.median(ts)
-        paper[d] = med
-        out.append((label, "lspftracker, the paper's tracker", "ls=true",
-                    f"{d} ({in_use})", med, statistics.mean(ts)))
-        print(f"lspftracker the paper's     ls=true  dsp={d}"
-              f" ({in_use}): median {med:.3f} ms/frame")
+    paper = {d: timed(PAPER, "the paper's", "true", d) for d in paths}
     cv = {}
     for a in CV_ALGOS:
         el = (f"cvtracker algorithm={a} object-initial-x={x} "
