@@ -946,17 +946,17 @@ test_real (void)
           CHECK (low == 0, "measure %d ls %d: %d of %d frames IoU < 0.99",
               m, ls, low, n);
       }
-    /* the paper's colour-only 1x1 model, and edges with other settings,
-     * so that both the table's grad_map and its absence are covered */
+    /* the paper's tracker (1x1, 512 colour bins, no edges, no filters),
+     * and edges with other settings, so that both the table's grad_map
+     * and its absence are covered */
     for (int v = 0; v < 2; v++) {
       LspfConfig cfg;
       int n = yuv.n < 120 ? yuv.n : 120, diff = 0;
 
-      lspf_config_init (&cfg);
       if (v == 0) {
-        cfg.grid_cols = cfg.grid_rows = 1;
-        cfg.grad_weight = 0.0;
+        lspf_config_paper (&cfg);
       } else {
+        lspf_config_init (&cfg);
         cfg.grad_bins = 16;
         cfg.grad_min = 4;
         cfg.grad_weight = 0.8;
@@ -969,7 +969,7 @@ test_real (void)
           diff++;
       printf ("%s: %s: %d frames, %d boxes differ\n", ops->name,
           v ? "16 orientations, g_min 4, edge weight 0.8"
-          : "1x1 colour only", n, diff);
+          : "the paper's tracker", n, diff);
       if (exact_scores)
         CHECK (diff == 0, "variant %d: %d of %d boxes differ", v, diff, n);
     }
