@@ -49,6 +49,14 @@
  * when the target is lost; with several targets, each with its id).  When nothing is drawn the element runs in
  * passthrough and only reads the frame.
  *
+ * The element is a #GstPreset with one built-in preset, "paper": the
+ * tracker of Majumdar et al. (one 8x8x8 HSV histogram of the box, no
+ * edges, no template or scale filter), the same properties as the
+ * gst-launch line below; `gst_preset_load_preset (GST_PRESET (tracker),
+ * "paper")` sets them and no others, and the model applies from the next
+ * target.  Presets an application saves under other names work as for any
+ * element.
+ *
  * ## Example launch lines
  * |[
  * gst-launch-1.0 v4l2src ! lspftracker ! videoconvert ! autovideosink
@@ -71,6 +79,11 @@
  *     autovideosink
  * ]| Several targets: click the first, Shift + click the others, Shift +
  * right click one to drop it.  Each box carries its id.
+ * |[
+ * gst-launch-1.0 v4l2src ! videoconvert ! lspftracker grid-cols=1 \
+ *     grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 v-bins=8 s-min=26 \
+ *     template-weight=0 scale-rate=0 ! videoconvert ! autovideosink
+ * ]| The paper's tracker (the "paper" preset).
  *
  * Since: 0.1
  */
@@ -87,6 +100,7 @@
 #include "gstlspfdraw.h"
 #include "gstlspfvideo.h"
 #include "gstlspftrackerprops.h"
+#include "gstlspfpreset.h"
 
 GST_DEBUG_CATEGORY (gst_lspf_tracker_debug);
 #define GST_CAT_DEFAULT gst_lspf_tracker_debug
@@ -122,7 +136,9 @@ static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
     GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (FORMATS)));
 
 #define gst_lspf_tracker_parent_class parent_class
-G_DEFINE_TYPE (GstLspfTracker, gst_lspf_tracker, GST_TYPE_VIDEO_FILTER);
+G_DEFINE_TYPE_WITH_CODE (GstLspfTracker, gst_lspf_tracker,
+    GST_TYPE_VIDEO_FILTER, G_IMPLEMENT_INTERFACE (GST_TYPE_PRESET,
+        gst_lspf_tracker_preset_init));
 GST_ELEMENT_REGISTER_DEFINE (lspftracker, "lspftracker", GST_RANK_NONE,
     GST_TYPE_LSPF_TRACKER);
 

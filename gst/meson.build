@@ -10,6 +10,7 @@ gstlspf_sources = files(
   'gstlspfdraw.c',
   'gstlspftargets.c',
   'gstlspfparams.c',
+  'gstlspfpreset.c',
   'gstlspfvideo.c',
 )
 

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The paper's tracker is written down in several places: the core's
 LSPF_PAPER_SETTINGS (src/lspf.h), PAPER_SETTINGS of tools/eval/paper.py
-(the benchmarks' and the evaluation's) and the gst-launch line of
-docs/element.md.  Fails when they disagree.
+(the benchmarks' and the evaluation's) and the gst-launch lines of
+docs/element.md and of the element's documentation.  Fails when they
+disagree.
 
 Usage: check-paper-settings.py SOURCE_ROOT
 """
@@ -36,6 +37,16 @@ def main():
     if not lines or not all(w in lines[0].split() for w in c):
         print("docs/element.md's gst-launch line for the paper's tracker "
               "lacks some of %r: %r" % (c, lines[:1]))
+        ok = False
+    # The element's own documentation gives the line as an example.
+    with open(os.path.join(root, "gst", "gstlspftracker.c")) as f:
+        src = f.read()
+    joined = re.sub(r"\\\n \*\s*", " ", src)
+    examples = [ln for ln in joined.splitlines()
+                if "gst-launch-1.0" in ln and "grid-cols=1" in ln]
+    if not examples or not all(w in examples[0].split() for w in c):
+        print("gst/gstlspftracker.c's example of the paper's tracker lacks "
+              "some of %r: %r" % (c, examples[:1]))
         ok = False
     if ok:
         print("the paper's settings agree: %s" % " ".join(c))

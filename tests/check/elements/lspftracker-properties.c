@@ -12,6 +12,8 @@
 #include <string.h>
 
 #include <gst/check/gstcheck.h>
+#include <gst/check/gstharness.h>
+#include <gst/video/video.h>
 #include "lspf.h"
 
 #define TABLE_FLAGS (G_PARAM_READWRITE | GST_PARAM_MUTABLE_PLAYING | \
@@ -258,6 +260,132 @@ GST_START_TEST (test_docs_are_the_properties)
 
 GST_END_TEST;
 
+/* ---- the built-in preset ---- */
+
+/* Whether property @p of @e holds the field of @p in @cfg. */
+static gboolean
+property_is (GstElement * e, const LspfParam * p, const LspfConfig * cfg)
+{
+  const void *f = LSPF_PARAM_FIELD ((LspfConfig *) cfg, p);
+  GValue v = G_VALUE_INIT;
+  gboolean same = FALSE;
+
+  g_object_get_property (G_OBJECT (e), p->name, g_value_init (&v,
+          G_PARAM_SPEC_VALUE_TYPE (g_object_class_find_property
+              (G_OBJECT_GET_CLASS (e), p->name))));
+  switch (p->type) {
+    case LSPF_PARAM_INT:
+      same = g_value_get_int (&v) == *(const int *) f;
+      break;
+    case LSPF_PARAM_DOUBLE:
+      same = g_value_get_double (&v) == *(const double *) f;
+      break;
+    case LSPF_PARAM_BOOLEAN:
+      same = !g_value_get_boolean (&v) == !*(const int *) f;
+      break;
+    case LSPF_PARAM_UINT64:
+      same = g_value_get_uint64 (&v) == *(const uint64_t *) f;
+      break;
+    case LSPF_PARAM_ENUM:
+      same = g_value_get_enum (&v) == *(const int *) f;
+      break;
+  }
+  g_value_unset (&v);
+  return same;
+}
+
+GST_START_TEST (test_paper_preset)
+{
+  GstElement *e = gst_element_factory_make ("lspftracker", NULL);
+  GstPreset *preset = GST_PRESET (e);
+  gchar **names, *comment = NULL;
+  const LspfParam *p;
+  LspfConfig want;
+  gint i, n;
+
+  names = gst_preset_get_preset_names (preset);
+  fail_unless (names && g_strv_contains ((const gchar * const *) names,
+          "paper"));
+  g_strfreev (names);
+
+  /* Only the paper's words are set: a property set before stays. */
+  g_object_set (e, "num-particles", 500, "seed", (guint64) 7, NULL);
+  fail_unless (gst_preset_load_preset (preset, "paper"));
+  lspf_config_paper (&want);
+  want.n_particles = 500;
+  want.seed = 7;
+  p = lspf_config_params (&n);
+  for (i = 0; i < n; i++)
+    fail_unless (property_is (e, &p[i], &want), "%s after the preset",
+        p[i].name);
+
+  /* Built in: not saved over, renamed or deleted; described. */
+  fail_if (gst_preset_save_preset (preset, "paper"));
+  fail_if (gst_preset_rename_preset (preset, "paper", "mine"));
+  fail_if (gst_preset_delete_preset (preset, "paper"));
+  fail_if (gst_preset_set_meta (preset, "paper", "comment", "x"));
+  fail_unless (gst_preset_get_meta (preset, "paper", "comment", &comment));
+  fail_unless (comment && strstr (comment, LSPF_PAPER_SETTINGS));
+  g_free (comment);
+  fail_if (gst_preset_load_preset (preset, "no-such-preset"));
+  gst_object_unref (e);
+}
+
+GST_END_TEST;
+
+/* The preset on an element about to track: the paper's model follows a
+ * plain coloured square, and with nothing drawn every pixel passes
+ * unchanged. */
+GST_START_TEST (test_paper_preset_tracks)
+{
+  GstHarness *h = gst_harness_new ("lspftracker");
+  GstElement *e = gst_harness_find_element (h, "lspftracker");
+  gint frame, cx = 0, cy = 0;
+
+  gst_harness_set_src_caps_str (h, "video/x-raw,format=RGB,width=64,"
+      "height=48,framerate=25/1");
+  g_object_set (e, "draw-rect", FALSE, "object-initial-x", 20,
+      "object-initial-y", 10, "object-initial-width", 16,
+      "object-initial-height", 16, NULL);
+  fail_unless (gst_preset_load_preset (GST_PRESET (e), "paper"));
+  for (frame = 0; frame < 10; frame++) {
+    GstBuffer *in = gst_buffer_new_allocate (NULL, 64 * 48 * 3, NULL), *out;
+    GstVideoRegionOfInterestMeta *roi;
+    GstMapInfo m;
+    gint x, y;
+
+    gst_buffer_map (in, &m, GST_MAP_WRITE);
+    memset (m.data, 40, m.size);
+    /* a red square moving right one pixel a frame */
+    for (y = 10; y < 26; y++)
+      for (x = 20 + frame; x < 36 + frame; x++) {
+        m.data[(y * 64 + x) * 3] = 230;
+        m.data[(y * 64 + x) * 3 + 1] = 20;
+        m.data[(y * 64 + x) * 3 + 2] = 20;
+      }
+    gst_buffer_unmap (in, &m);
+    out = gst_harness_push_and_pull (h, gst_buffer_copy (in));
+    fail_unless (out != NULL);
+    gst_buffer_map (in, &m, GST_MAP_READ);
+    fail_unless (gst_buffer_memcmp (out, 0, m.data, m.size) == 0,
+        "frame %d changed", frame);
+    gst_buffer_unmap (in, &m);
+    roi = gst_buffer_get_video_region_of_interest_meta (out);
+    fail_unless (roi != NULL, "frame %d: no box", frame);
+    cx = (gint) (roi->x + roi->w / 2);
+    cy = (gint) (roi->y + roi->h / 2);
+    gst_buffer_unref (out);
+    gst_buffer_unref (in);
+  }
+  /* the square's centre on the last frame: (37, 18) */
+  fail_unless (ABS (cx - 37) <= 3 && ABS (cy - 18) <= 3,
+      "box centre %d,%d", cx, cy);
+  gst_object_unref (e);
+  gst_harness_teardown (h);
+}
+
+GST_END_TEST;
+
 static Suite *
 lspftracker_properties_suite (void)
 {
@@ -267,6 +395,8 @@ lspftracker_properties_suite (void)
   suite_add_tcase (s, tc);
   tcase_add_test (tc, test_table_is_the_properties);
   tcase_add_test (tc, test_docs_are_the_properties);
+  tcase_add_test (tc, test_paper_preset);
+  tcase_add_test (tc, test_paper_preset_tracks);
   return s;
 }
 
