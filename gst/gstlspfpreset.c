@@ -5,8 +5,9 @@
  * "paper", the tracker of Majumdar et al. (LSPF_PAPER_SETTINGS: one 8x8x8
  * HSV histogram of the box, no edges, no template or scale filter).
  * Loading it sets those properties and no others, as gst-launch would
- * from the same words; like the properties themselves, the model applies
- * from the next target.  It cannot be saved over, renamed or deleted.
+ * from the same words, with the same effect (on a tracked target, from
+ * the next frame: the colour model is made again, the template and the
+ * scale filter stop).  It cannot be saved over, renamed or deleted.
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */

@@ -53,8 +53,10 @@
  * tracker of Majumdar et al. (one 8x8x8 HSV histogram of the box, no
  * edges, no template or scale filter), the same properties as the
  * gst-launch line below; `gst_preset_load_preset (GST_PRESET (tracker),
- * "paper")` sets them and no others, and the model applies from the next
- * target.  Presets an application saves under other names work as for any
+ * "paper")` sets them and no others, with the same effect as setting them
+ * one by one (on a tracked target, from the next frame: the colour model
+ * is made again, the template and the scale filter stop).
+ * Presets an application saves under other names work as for any
  * element.
  *
  * ## Example launch lines
