@@ -81,7 +81,8 @@ A8 = {
 }
 MEM = (1.0, 1.3)  # cache misses: none to +30%
 
-models = [("--paper", "1x1 colour (paper)"), ("default", "default (2x2 grid, edges)")]
+models = [("--paper", "the paper's tracker"),
+          ("default", "defaults (2x2 grid, edges, both filters)")]
 print("| path | model | x86-64 | arm64 | armhf | Cortex-A8 estimate, 1 GHz |")
 print("|---|---|---:|---:|---:|---:|")
 for path in ("none", "simd"):
