@@ -36,7 +36,8 @@ from gi.repository import Gst  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from eval import machine  # noqa: E402
-from benchmark import PAPER, decode, push_frames, timing_probes  # noqa: E402
+from eval.paper import PAPER_SETTINGS as PAPER  # noqa: E402
+from benchmark import decode, push_frames, timing_probes  # noqa: E402
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"

@@ -30,7 +30,6 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 from eval import machine, paper  # noqa: E402
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 CV_ALGOS = ["MOSSE", "KCF", "CSRT", "MedianFlow"]
-PAPER = paper.PAPER_SETTINGS
 
 
 def decode(path, width=0, height=0, max_frames=0):
@@ -155,7 +154,8 @@ def run_size(label, frames, w, h, box, scale, rows):
                 results[(m, ls, d)] = timed(
                     f"distance={m} local-search={ls}", m, ls, d)
     # The paper's tracker (Bhattacharyya, local search on): each path.
-    paper = {d: timed(PAPER, "the paper's", "true", d) for d in paths}
+    paper_ms = {d: timed(paper.PAPER_SETTINGS, "the paper's", "true", d)
+                for d in paths}
     cv = {}
     for a in CV_ALGOS:
         el = (f"cvtracker algorithm={a} object-initial-x={x} "
@@ -174,7 +174,7 @@ def run_size(label, frames, w, h, box, scale, rows):
               f"{best / cv['MOSSE']:.2f}")
         dflt = {d: results.get(("bhattacharyya", "true", d))
                 for d in ("auto", "none")}
-        for what, r in (("defaults", dflt), ("the paper's", paper)):
+        for what, r in (("defaults", dflt), ("the paper's", paper_ms)):
             auto, none = r.get("auto"), r.get("none")
             if auto and none:
                 print(f"{what}, dsp=auto: {auto / cv['MOSSE']:.2f}x "
@@ -242,7 +242,7 @@ def main():
                          + sys.argv[1:]),
             cpu=cpu, cores=os.cpu_count(), date=time.strftime("%Y-%m-%d"),
             gst=Gst.version_string()))
-        f.write(BENCH_NOTES.format(paper=PAPER))
+        f.write(BENCH_NOTES.format(paper=paper.PAPER_SETTINGS))
         f.write("\n## Core level (tools/benchmark-core)\n\n")
         f.write(core_md or "(not run)\n")
         f.write("\n## Element level (pipelines, median ms per frame)\n\n")
