@@ -274,18 +274,64 @@ cell_of (const LspfLumaSampler * s, double v, int axis)
   return c < -1e8 ? -100000000 : (c > 1e8 ? 100000000 : (int) floor (c));
 }
 
+/* The rounded mean of @n cells summing to @sum, in LSPF_LUMA_FRAC
+ * fixed point: no division for one cell (a patch finer than the region),
+ * else the integer quotient by a double division, several times faster
+ * than a 64-bit one and exact here (numerator and n below 2^40: the
+ * rounded quotient stays in [q, q + 1) and truncates to q). */
+static inline int
+cell_mean (int64_t sum, int64_t n)
+{
+  return n == 1 ? (int) (sum << LSPF_LUMA_FRAC)
+      : (int) ((double) ((sum << LSPF_LUMA_FRAC) + n / 2) / (double) n);
+}
+
+/* @d[i] = @s1[i] - @s0[i] for @n columns or, with @pixel, the cells
+ * themselves: @d[i] = (@s1[i + 1] - @s0[i + 1]) - (@s1[i] - @s0[i]) for
+ * the @n - 1 between them. */
+static void
+diff_cols (uint32_t * LSPF_RESTRICT d, const uint32_t * LSPF_RESTRICT s0,
+    const uint32_t * LSPF_RESTRICT s1, int n, int pixel)
+{
+  int i = 0;
+
+  if (pixel)
+    n--;
+#if LSPF_HAVE_V2D
+  {
+    typedef uint32_t v4u __attribute__ ((vector_size (16)));
+    for (; i + 4 <= n; i += 4) {
+      v4u a0, a1, b0, b1;
+      memcpy (&a0, s0 + i, sizeof (a0));
+      memcpy (&a1, s1 + i, sizeof (a1));
+      a1 -= a0;
+      if (pixel) {
+        memcpy (&b0, s0 + i + 1, sizeof (b0));
+        memcpy (&b1, s1 + i + 1, sizeof (b1));
+        a1 = (b1 - b0) - a1;
+      }
+      memcpy (d + i, &a1, sizeof (a1));
+    }
+  }
+#endif
+  for (; i < n; i++)
+    d[i] = pixel ? (s1[i + 1] - s0[i + 1]) - (s1[i] - s0[i]) : s1[i] - s0[i];
+}
+
 void
 lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
 {
   int xa[PATCH_COLS], xb[PATCH_COLS];
+  uint32_t d[PATCH_COLS + 1];
   size_t st = (size_t) s->w + 1;
   int i0, i, j;
 
   /* The columns' cells depend on the column only: found once (a block of
    * columns at a time), clamped to the region. */
   for (i0 = 0; i0 < mw; i0 += PATCH_COLS) {
-    int nc = mw - i0 < PATCH_COLS ? mw - i0 : PATCH_COLS;
+    int nc = mw - i0 < PATCH_COLS ? mw - i0 : PATCH_COLS, unit = 1;
+    int lo = s->w, hi = 0;
 
     for (i = 0; i < nc; i++) {
       int x0 = clampi (cell_of (s, left + pw * (i0 + i) / mw, 0), 0,
@@ -293,7 +339,16 @@ lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
       xa[i] = x0;
       xb[i] = clampi (cell_of (s, left + pw * (i0 + i + 1) / mw, 0), x0 + 1,
           s->w);
+      unit &= xb[i] == x0 + 1;
+      lo = x0 < lo ? x0 : lo;
+      hi = xb[i] > hi ? xb[i] : hi;
     }
+    /* Within the buffer's reach: columns counted from the first read. */
+    if (hi - lo <= PATCH_COLS)
+      for (i = 0; i < nc; i++) {
+        xa[i] -= lo;
+        xb[i] -= lo;
+      }
     for (j = 0; j < mh; j++) {
       int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
       int y1 = clampi (cell_of (s, top + ph * (j + 1) / mh, 1), y0 + 1,
@@ -302,18 +357,31 @@ lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
       const uint32_t *s1 = s->sat + (size_t) y1 * st;
       int64_t rows = y1 - y0;
       int *o = out + (size_t) j * mw + i0;
-      for (i = 0; i < nc; i++) {
-        int a = xa[i], b = xb[i];
-        int64_t sum = (int64_t) s1[b] + s0[a] - s0[b] - s1[a];
-        int64_t n = (b - a) * rows;
-        /* The cells' rounded mean; no division where the patch pixel
-         * covers one cell (a patch finer than the region), else the
-         * integer quotient by a double division, several times faster
-         * than a 64-bit one and exact here (numerator and n below 2^40:
-         * the rounded quotient stays in [q, q + 1) and truncates to q). */
-        o[i] = n == 1 ? (int) (sum << LSPF_LUMA_FRAC)
-            : (int) ((double) ((sum << LSPF_LUMA_FRAC) + n / 2) / (double) n);
+
+      /* A block spanning more region columns than the buffer holds (a
+       * patch much coarser than the region): the four corners each
+       * time. */
+      if (hi - lo > PATCH_COLS) {
+        for (i = 0; i < nc; i++) {
+          int a = xa[i], b = xb[i];
+          o[i] = cell_mean ((int64_t) s1[b] + s0[a] - s0[b] - s1[a],
+              (b - a) * rows);
+        }
+        continue;
       }
+      /* The band's column sums once (differences of sums below 2^32: a
+       * region holds at most MAX_REGION_CELLS cells of at most 255, so
+       * exact modulo 2^32), then fewer reads a patch pixel. */
+      if (unit && rows == 1) {
+        /* A patch finer than the region: each pixel is one cell's. */
+        diff_cols (d, s0 + lo, s1 + lo, hi - lo + 1, 1);
+        for (i = 0; i < nc; i++)
+          o[i] = (int) d[xa[i]] << LSPF_LUMA_FRAC;
+        continue;
+      }
+      diff_cols (d, s0 + lo, s1 + lo, hi - lo + 1, 0);
+      for (i = 0; i < nc; i++)
+        o[i] = cell_mean (d[xb[i]] - d[xa[i]], (xb[i] - xa[i]) * rows);
     }
   }
 }

@@ -1,7 +1,8 @@
 /* gst-lspf: tests of the correlation filters and what they are built of
  *
  * The deterministic sine and cosine against libm, the FFT against a
- * direct DFT, the scale filter on a target that grows and shrinks, the
+ * direct DFT, the luma sampler against its
+ * cells' means, the scale filter on a target that grows and shrinks, the
  * template term on a target that moves and beside a look-alike of the
  * same colours, its peak-to-sidelobe ratio, and hostile sizes.
  *
@@ -124,6 +125,93 @@ test_fft (void)
     }
     CHECK (same, "transforms at once differ from one at a time");
   }
+}
+
+/* The region cell of frame coordinate @v, clamped to [@lo, @hi]. */
+static int
+cell_index (double v, int origin, int step, int lo, int hi)
+{
+  double c = floor ((v - origin) / step);
+  return c < lo ? lo : (c > hi ? hi : (int) c);
+}
+
+/* A patch pixel is the rounded mean of the region cells it covers (each
+ * cell the luma every step-th pixel, edge pixels repeated), as written
+ * out here: patches finer and coarser than the region, regions out of
+ * the frame, steps 1 to 3, columns of more cells than the sampler holds
+ * at once, and more columns than it handles at once. */
+static void
+test_sampler (void)
+{
+  enum { W = 1500, H = 23 };
+  static const struct
+  {
+    double x0, y0, x1, y1;
+    int step;
+    double left, top, pw, ph;
+    int mw, mh;
+  } cases[] = {
+    {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 64, 32},
+    {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 8, 5},
+    {-7.5, -4, 30, 30, 2, -7.5, -4, 37.5, 34, 16, 16},
+    {100, 0, 400, 23, 3, 101, 1, 290, 20, 33, 7},
+    {0, 0, 1400, 23, 1, 0, 0, 1400, 23, 7, 3},
+    {5, 5, 1300, 20, 1, 5, 5, 1290, 14, 1200, 4},
+  };
+  static uint8_t luma[W * H];
+  LspfFrame f;
+  uint64_t st = 5;
+  int c, i, j, bad = 0;
+
+  for (i = 0; i < W * H; i++)
+    luma[i] = (uint8_t) (test_rand (&st) >> 24);
+  memset (&f, 0, sizeof (f));
+  f.format = LSPF_FORMAT_I420;
+  f.width = W;
+  f.height = H;
+  f.planes[0] = f.planes[1] = f.planes[2] = luma;
+  f.strides[0] = W;
+  f.strides[1] = f.strides[2] = W / 2;
+  for (c = 0; c < (int) (sizeof (cases) / sizeof (cases[0])); c++) {
+    LspfLumaSampler s;
+    int *out = malloc (sizeof (int) * cases[c].mw * cases[c].mh), wrong = 0;
+
+    memset (&s, 0, sizeof (s));
+    CHECK (out && lspf_sampler_prepare (&s, &f, cases[c].x0, cases[c].y0,
+            cases[c].x1, cases[c].y1, cases[c].step) == LSPF_OK,
+        "case %d: prepared", c);
+    lspf_sampler_patch (&s, cases[c].left, cases[c].top, cases[c].pw,
+        cases[c].ph, cases[c].mw, cases[c].mh, out);
+    for (j = 0; j < cases[c].mh; j++) {
+      double t = cases[c].top, ph = cases[c].ph;
+      int mh = cases[c].mh;
+      int y0 = cell_index (t + ph * j / mh, s.y0, s.step, 0, s.h - 1);
+      int y1 = cell_index (t + ph * (j + 1) / mh, s.y0, s.step, y0 + 1, s.h);
+      for (i = 0; i < cases[c].mw; i++) {
+        double l = cases[c].left, pw = cases[c].pw;
+        int mw = cases[c].mw, cx, cy;
+        int x0 = cell_index (l + pw * i / mw, s.x0, s.step, 0, s.w - 1);
+        int x1 = cell_index (l + pw * (i + 1) / mw, s.x0, s.step, x0 + 1,
+            s.w);
+        int64_t sum = 0, n = (int64_t) (x1 - x0) * (y1 - y0);
+        for (cy = y0; cy < y1; cy++)
+          for (cx = x0; cx < x1; cx++) {
+            int x = s.x0 + cx * s.step, y = s.y0 + cy * s.step;
+            x = x < 0 ? 0 : (x >= W ? W - 1 : x);
+            y = y < 0 ? 0 : (y >= H ? H - 1 : y);
+            sum += luma[y * W + x];
+          }
+        if (out[j * mw + i] != (int) ((sum * (1 << LSPF_LUMA_FRAC) + n / 2)
+                / n))
+          wrong++;
+      }
+    }
+    if (wrong)
+      MISMATCH (bad, "case %d: %d patch pixels wrong", c, wrong);
+    free (out);
+    lspf_sampler_clear (&s);
+  }
+  CHECK (bad == 0, "%d patches differ from the cells' means", bad);
 }
 
 /* A textured grey disc-and-bars target of radius @r at (cx, cy) over a
@@ -351,6 +439,7 @@ main (void)
   test_sincos ();
   test_cell_bin ();
   test_fft ();
+  test_sampler ();
   test_scale_filter ();
   test_template ();
   test_tracker_with_filters ();
