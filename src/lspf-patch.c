@@ -93,16 +93,130 @@ lspf_fft_twiddles (int n, double *tw_re, double *tw_im)
   }
 }
 
+/* One butterfly: b = a - w b, a = a + w b (the order of the
+ * operations is the transforms' definition: every form below keeps it). */
+#define BUTTERFLY(T, ra, ia, rb, ib, wr, wi) do {                       \
+    T xr_ = (rb) * (wr) - (ib) * (wi), xi_ = (rb) * (wi) + (ib) * (wr); \
+    (rb) = (ra) - xr_;                                                  \
+    (ib) = (ia) - xi_;                                                  \
+    (ra) = (ra) + xr_;                                                  \
+    (ia) = (ia) + xi_;                                                  \
+  } while (0)
+
+/* The butterflies of the stages of half @h and 2 @h at once, on the
+ * four points @k, @k + @h, @k + 2 @h, @k + 3 @h of a block (a radix-2^2
+ * step): each point gets the two stages' operations in their order, with
+ * a quarter of the loads and stores.  @w0: the first stage's twiddle;
+ * @w1, @w2: the second's for the points k and k + h. */
+typedef struct
+{
+  double r, i;
+} Twiddle;
+
+static void
+fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
+    size_t p3, int count, int dist, Twiddle w0, Twiddle w1, Twiddle w2)
+{
+  double *LSPF_RESTRICT r0 = re + p0, *LSPF_RESTRICT i0 = im + p0;
+  double *LSPF_RESTRICT r1 = re + p1, *LSPF_RESTRICT i1 = im + p1;
+  double *LSPF_RESTRICT r2 = re + p2, *LSPF_RESTRICT i2 = im + p2;
+  double *LSPF_RESTRICT r3 = re + p3, *LSPF_RESTRICT i3 = im + p3;
+  int m = 0;
+
+#if LSPF_HAVE_V2D
+  /* Neighbouring transforms two by two: element-wise the same IEEE
+   * operations as the loop below. */
+  if (dist == 1) {
+    const lspf_v2d a_r = { w0.r, w0.r }, a_i = { w0.i, w0.i };
+    const lspf_v2d b_r = { w1.r, w1.r }, b_i = { w1.i, w1.i };
+    const lspf_v2d c_r = { w2.r, w2.r }, c_i = { w2.i, w2.i };
+    for (; m + 1 < count; m += 2) {
+      lspf_v2d x0 = lspf_v2d_load (r0 + m), y0 = lspf_v2d_load (i0 + m);
+      lspf_v2d x1 = lspf_v2d_load (r1 + m), y1 = lspf_v2d_load (i1 + m);
+      lspf_v2d x2 = lspf_v2d_load (r2 + m), y2 = lspf_v2d_load (i2 + m);
+      lspf_v2d x3 = lspf_v2d_load (r3 + m), y3 = lspf_v2d_load (i3 + m);
+      BUTTERFLY (lspf_v2d, x0, y0, x1, y1, a_r, a_i);
+      BUTTERFLY (lspf_v2d, x2, y2, x3, y3, a_r, a_i);
+      BUTTERFLY (lspf_v2d, x0, y0, x2, y2, b_r, b_i);
+      BUTTERFLY (lspf_v2d, x1, y1, x3, y3, c_r, c_i);
+      lspf_v2d_store (r0 + m, x0);
+      lspf_v2d_store (i0 + m, y0);
+      lspf_v2d_store (r1 + m, x1);
+      lspf_v2d_store (i1 + m, y1);
+      lspf_v2d_store (r2 + m, x2);
+      lspf_v2d_store (i2 + m, y2);
+      lspf_v2d_store (r3 + m, x3);
+      lspf_v2d_store (i3 + m, y3);
+    }
+  }
+#endif
+  for (; m < count; m++) {
+    size_t o = (size_t) m * dist;
+    double x0 = r0[o], y0 = i0[o], x1 = r1[o], y1 = i1[o];
+    double x2 = r2[o], y2 = i2[o], x3 = r3[o], y3 = i3[o];
+    BUTTERFLY (double, x0, y0, x1, y1, w0.r, w0.i);
+    BUTTERFLY (double, x2, y2, x3, y3, w0.r, w0.i);
+    BUTTERFLY (double, x0, y0, x2, y2, w1.r, w1.i);
+    BUTTERFLY (double, x1, y1, x3, y3, w2.r, w2.i);
+    r0[o] = x0;
+    i0[o] = y0;
+    r1[o] = x1;
+    i1[o] = y1;
+    r2[o] = x2;
+    i2[o] = y2;
+    r3[o] = x3;
+    i3[o] = y3;
+  }
+}
+
+/* The butterflies of the stage of half @h alone, on the points @k and
+ * @k + @h. */
+static void
+one_stage (double *re, double *im, size_t pa, size_t pb, int count,
+    int dist, Twiddle w)
+{
+  double *LSPF_RESTRICT ra = re + pa, *LSPF_RESTRICT ia = im + pa;
+  double *LSPF_RESTRICT rb = re + pb, *LSPF_RESTRICT ib = im + pb;
+  int m = 0;
+
+#if LSPF_HAVE_V2D
+  if (dist == 1) {
+    const lspf_v2d vwr = { w.r, w.r }, vwi = { w.i, w.i };
+    for (; m + 1 < count; m += 2) {
+      lspf_v2d xa = lspf_v2d_load (ra + m), ya = lspf_v2d_load (ia + m);
+      lspf_v2d xb = lspf_v2d_load (rb + m), yb = lspf_v2d_load (ib + m);
+      BUTTERFLY (lspf_v2d, xa, ya, xb, yb, vwr, vwi);
+      lspf_v2d_store (rb + m, xb);
+      lspf_v2d_store (ib + m, yb);
+      lspf_v2d_store (ra + m, xa);
+      lspf_v2d_store (ia + m, ya);
+    }
+  }
+#endif
+  for (; m < count; m++) {
+    size_t o = (size_t) m * dist;
+    BUTTERFLY (double, ra[o], ia[o], rb[o], ib[o], w.r, w.i);
+  }
+}
+
+static Twiddle
+twiddle (const double *tw_re, const double *tw_im, int k, int inverse)
+{
+  Twiddle w = { tw_re[k], inverse ? -tw_im[k] : tw_im[k] };
+  return w;
+}
+
 void
 lspf_fft_many (double *re, double *im, int n, int stride, int count,
     int dist, int inverse, const double *tw_re, const double *tw_im)
 {
   int i, j, len, k, m;
 
-  /* Bit reversal, then iterative radix-2 butterflies; each butterfly
-   * for all @count transforms at once (they are independent: the same
-   * operations as one transform after the other, in fewer loads of the
-   * twiddles and, with @dist 1, on neighbouring memory). */
+  /* Bit reversal, then iterative radix-2 butterflies, two stages at a
+   * time where two are left; each butterfly for all @count transforms
+   * at once (they are independent: the same operations as one transform
+   * after the other, in fewer loads of the twiddles and, with @dist 1,
+   * on neighbouring memory). */
   for (i = 1, j = 0; i < n; i++) {
     int bit = n >> 1;
     for (; j & bit; bit >>= 1)
@@ -121,46 +235,28 @@ lspf_fft_many (double *re, double *im, int n, int stride, int count,
       }
     }
   }
-  for (len = 2; len <= n; len <<= 1) {
-    int half = len >> 1, step = n / len;
-    for (i = 0; i < n; i += len) {
-      for (k = 0; k < half; k++) {
-        const double wr = tw_re[k * step];
-        const double wi = inverse ? -tw_im[k * step] : tw_im[k * step];
-        double *LSPF_RESTRICT ra = re + (size_t) (i + k) * stride;
-        double *LSPF_RESTRICT ia = im + (size_t) (i + k) * stride;
-        double *LSPF_RESTRICT rb = re + (size_t) (i + k + half) * stride;
-        double *LSPF_RESTRICT ib = im + (size_t) (i + k + half) * stride;
-        m = 0;
-#if LSPF_HAVE_V2D
-        /* Neighbouring transforms two by two: element-wise the same
-         * IEEE operations as the loop below. */
-        if (dist == 1) {
-          const lspf_v2d vwr = { wr, wr }, vwi = { wi, wi };
-          for (; m + 1 < count; m += 2) {
-            lspf_v2d vra = lspf_v2d_load (ra + m);
-            lspf_v2d via = lspf_v2d_load (ia + m);
-            lspf_v2d vrb = lspf_v2d_load (rb + m);
-            lspf_v2d vib = lspf_v2d_load (ib + m);
-            lspf_v2d xr = vrb * vwr - vib * vwi;
-            lspf_v2d xi = vrb * vwi + vib * vwr;
-            lspf_v2d_store (rb + m, vra - xr);
-            lspf_v2d_store (ib + m, via - xi);
-            lspf_v2d_store (ra + m, vra + xr);
-            lspf_v2d_store (ia + m, via + xi);
-          }
-        }
-#endif
-        for (; m < count; m++) {
-          size_t o = (size_t) m * dist;
-          double xr = rb[o] * wr - ib[o] * wi;
-          double xi = rb[o] * wi + ib[o] * wr;
-          rb[o] = ra[o] - xr;
-          ib[o] = ia[o] - xi;
-          ra[o] += xr;
-          ia[o] += xi;
-        }
-      }
+  for (len = 2; len <= n; len <<= 2) {
+    int half = len >> 1;
+    if (2 * len <= n) {
+      /* The stages of blocks of len and 2 len: a block of 2 len holds
+       * two of the first and one of the second. */
+      int s1 = n / len, s2 = n / (2 * len);
+      for (i = 0; i < n; i += 2 * len)
+        for (k = 0; k < half; k++)
+          fused_stages (re, im, (size_t) (i + k) * stride,
+              (size_t) (i + k + half) * stride,
+              (size_t) (i + k + len) * stride,
+              (size_t) (i + k + len + half) * stride, count, dist,
+              twiddle (tw_re, tw_im, k * s1, inverse),
+              twiddle (tw_re, tw_im, k * s2, inverse),
+              twiddle (tw_re, tw_im, (k + half) * s2, inverse));
+    } else {
+      int step = n / len;
+      for (i = 0; i < n; i += len)
+        for (k = 0; k < half; k++)
+          one_stage (re, im, (size_t) (i + k) * stride,
+              (size_t) (i + k + half) * stride, count, dist,
+              twiddle (tw_re, tw_im, k * step, inverse));
     }
   }
 }

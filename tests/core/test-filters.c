@@ -1,7 +1,7 @@
 /* gst-lspf: tests of the correlation filters and what they are built of
  *
  * The deterministic sine and cosine against libm, the FFT against a
- * direct DFT, the luma sampler against its
+ * direct DFT and its radix-2 stages, the luma sampler against its
  * cells' means, the scale filter on a target that grows and shrinks, the
  * template term on a target that moves and beside a look-alike of the
  * same colours, its peak-to-sidelobe ratio, and hostile sizes.
@@ -125,6 +125,83 @@ test_fft (void)
     }
     CHECK (same, "transforms at once differ from one at a time");
   }
+}
+
+/* The FFT two stages at a time gives, bit for bit, what its radix-2
+ * stages one after the other give (written out here), for every size,
+ * count, layout and direction. */
+static void
+radix2 (double *re, double *im, int n, int inverse, const double *twr,
+    const double *twi)
+{
+  int i, j, len, k;
+
+  for (i = 1, j = 0; i < n; i++) {
+    int bit = n >> 1;
+    for (; j & bit; bit >>= 1)
+      j ^= bit;
+    j ^= bit;
+    if (i < j) {
+      double t = re[i];
+      re[i] = re[j];
+      re[j] = t;
+      t = im[i];
+      im[i] = im[j];
+      im[j] = t;
+    }
+  }
+  for (len = 2; len <= n; len <<= 1)
+    for (i = 0; i < n; i += len)
+      for (k = 0; k < len / 2; k++) {
+        int a = i + k, b = a + len / 2;
+        double wr = twr[k * (n / len)];
+        double wi = inverse ? -twi[k * (n / len)] : twi[k * (n / len)];
+        double xr = re[b] * wr - im[b] * wi, xi = re[b] * wi + im[b] * wr;
+        re[b] = re[a] - xr;
+        im[b] = im[a] - xi;
+        re[a] += xr;
+        im[a] += xi;
+      }
+}
+
+static void
+test_fft_stages (void)
+{
+  enum { MAXN = 128, M = 5 };
+  static double br[MAXN * M], bi[MAXN * M], er[MAXN * M], ei[MAXN * M];
+  double one_r[MAXN], one_i[MAXN], twr[MAXN / 2], twi[MAXN / 2];
+  uint64_t st = 11;
+  int n, cnt, d, inv, i, m, bad = 0;
+
+  for (n = 1; n <= MAXN; n <<= 1) {
+    lspf_fft_twiddles (n, twr, twi);
+    for (cnt = 1; cnt <= M; cnt++)
+      for (d = 0; d < 2; d++)
+        for (inv = 0; inv < 2; inv++) {
+          int stride = d ? 1 : cnt, dist = d ? n : 1, sz = n * cnt;
+          for (i = 0; i < sz; i++) {
+            br[i] = test_rand (&st) / 4294967296.0 - 0.5;
+            bi[i] = test_rand (&st) / 4294967296.0 - 0.5;
+          }
+          for (m = 0; m < cnt; m++) {
+            for (i = 0; i < n; i++) {
+              one_r[i] = br[m * dist + i * stride];
+              one_i[i] = bi[m * dist + i * stride];
+            }
+            radix2 (one_r, one_i, n, inv, twr, twi);
+            for (i = 0; i < n; i++) {
+              er[m * dist + i * stride] = one_r[i];
+              ei[m * dist + i * stride] = one_i[i];
+            }
+          }
+          lspf_fft_many (br, bi, n, stride, cnt, dist, inv, twr, twi);
+          if (memcmp (br, er, sizeof (double) * sz)
+              || memcmp (bi, ei, sizeof (double) * sz))
+            MISMATCH (bad, "n %d, %d transforms %s, %s", n, cnt,
+                d ? "apart" : "side by side", inv ? "inverse" : "forward");
+        }
+  }
+  CHECK (bad == 0, "%d batches differ from the stages one by one", bad);
 }
 
 /* The region cell of frame coordinate @v, clamped to [@lo, @hi]. */
@@ -439,6 +516,7 @@ main (void)
   test_sincos ();
   test_cell_bin ();
   test_fft ();
+  test_fft_stages ();
   test_sampler ();
   test_scale_filter ();
   test_template ();
