@@ -44,6 +44,7 @@ struct _LspfTemplate
   double den[NC];
   double y_re[NC], y_im[NC];    /* FFT of the desired answer */
   double win[GRID];             /* Hann window over a side */
+  double win2[NC];              /* and over the plane: win[i] win[j] */
   double x[CHANNELS * NC];      /* features, then their FFT in place */
   double xi[CHANNELS * NC];
   double resp[NC];              /* the last answer, circular */
@@ -60,7 +61,7 @@ LspfTemplate *
 lspf_template_new (void)
 {
   LspfTemplate *f = calloc (1, sizeof (LspfTemplate));
-  int i;
+  int i, j;
 
   if (!f)
     return NULL;
@@ -70,6 +71,9 @@ lspf_template_new (void)
     lspf_sincos_turn (i, GRID, &sn, &cs);
     f->win[i] = 0.5 * (1.0 - cs);
   }
+  for (j = 0; j < GRID; j++)
+    for (i = 0; i < GRID; i++)
+      f->win2[j * GRID + i] = f->win[i] * f->win[j];
   return f;
 }
 
@@ -125,7 +129,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
 {
   double side = window_side (w, h), left = cx - side * 0.5,
       top = cy - side * 0.5;
-  int c, i, j, ret;
+  int c, i, j, k, ret;
 
   f->cs = side / GRID;
   f->sampled = 0;
@@ -137,10 +141,10 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
       f->patch);
   lspf_cell_features (ops, f->patch, SIDE, SIDE, CELL, 1, f->x);
   for (c = 0; c < CHANNELS; c++) {
-    double *re = f->x + c * NC;
-    for (j = 0; j < GRID; j++)
-      for (i = 0; i < GRID; i++)
-        re[j * GRID + i] *= f->win[i] * f->win[j];
+    double *LSPF_RESTRICT re = f->x + c * NC;
+    const double *LSPF_RESTRICT w2 = f->win2;
+    for (k = 0; k < NC; k++)
+      re[k] *= w2[k];
   }
   /* Two real channels a, b in one complex transform Z of a + i b, then
    * split by symmetry: A(k) = (Z(k) + conj Z(-k)) / 2,
@@ -152,14 +156,27 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
     memcpy (zr, ar, sizeof (zr));
     memcpy (zi, br, sizeof (zi));
     fft2 (f, zr, zi, 0, 0);
+    /* Each frequency k with its mirror m = -k at once: the sums are the
+     * same both ways round and the differences the same but for their
+     * signs (IEEE addition commutes and rounds symmetrically). */
     for (j = 0; j < GRID; j++)
       for (i = 0; i < GRID; i++) {
-        int k = j * GRID + i;
         int m = ((GRID - j) % GRID) * GRID + (GRID - i) % GRID;
-        ar[k] = (zr[k] + zr[m]) * 0.5;
-        ai[k] = (zi[k] - zi[m]) * 0.5;
-        br[k] = (zi[k] + zi[m]) * 0.5;
-        bi[k] = (zr[m] - zr[k]) * 0.5;
+        double s_r, s_i, d_r, d_i;
+        k = j * GRID + i;
+        if (m < k)
+          continue;
+        s_r = (zr[k] + zr[m]) * 0.5;
+        s_i = (zi[k] + zi[m]) * 0.5;
+        d_r = (zr[m] - zr[k]) * 0.5;
+        d_i = (zi[k] - zi[m]) * 0.5;
+        /* the mirror first: k = m (four points) keeps the +0 of k */
+        ar[m] = ar[k] = s_r;
+        ai[m] = -d_i;
+        ai[k] = d_i;
+        br[m] = br[k] = s_i;
+        bi[m] = -d_r;
+        bi[k] = d_r;
       }
   }
   if (c < CHANNELS) {
