@@ -10,8 +10,15 @@ core-level benchmark (tools/benchmark-core).  Prints the results; writes
 them as a Markdown page only when asked: --out FILE, or --write-docs to
 rewrite docs/benchmarks.md.
 
+With --goals ROUNDS it times only the trackers of the speed goals'
+ratios (the defaults and the paper's tracker on dsp=auto and dsp=none,
+cvtracker MOSSE) at 320x240, once each a round in a turning order, by
+the streaming thread's CPU time, and prints each ratio's median and range
+over the rounds, each taken within its round.
+
 Usage: /usr/bin/python3 tools/benchmark.py [--build DIR] [--frames N]
        [--big-frames N] [--no-core] [--out FILE | --write-docs]
+       [--goals ROUNDS]
 """
 import argparse
 import os
@@ -91,15 +98,16 @@ def push_frames(src, frames, fps=30):
     src.emit("end-of-stream")
 
 
-def time_element(frames, w, h, element):
-    """Per-frame processing times (ms) of @element, first frame excluded."""
+def time_element(frames, w, h, element, cpu=False):
+    """Per-frame processing times (ms) of @element, first frame excluded;
+    with @cpu, (wall ms, CPU ms) pairs."""
     p = Gst.parse_launch(
         f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
         f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
         "fakesink sync=false")
     t = p.get_by_name("t")
     src = p.get_by_name("src")
-    times = timing_probes(t)
+    times = timing_probes(t, cpu)
     p.set_state(Gst.State.PLAYING)
     push_frames(src, frames)
     p.get_bus().timed_pop_filtered(Gst.CLOCK_TIME_NONE,
@@ -124,6 +132,23 @@ def dsp_values():
     return enum_values("dsp")
 
 
+def init_props(box, scale):
+    """lspftracker's properties for the target @box, the particles and
+    their spread at @scale times the paper's sizes."""
+    x, y, bw, bh = box
+    return (f"object-initial-x={x} object-initial-y={y} "
+            f"object-initial-width={bw} object-initial-height={bh} "
+            f"num-particles=250 spread={8 * scale:.1f} "
+            f"search-step={max(1, round(2 * scale))}")
+
+
+def cv_element(algo, box):
+    x, y, bw, bh = box
+    return (f"cvtracker algorithm={algo} object-initial-x={x} "
+            f"object-initial-y={y} object-initial-width={bw} "
+            f"object-initial-height={bh} draw-rect=false")
+
+
 def run_size(label, frames, w, h, box, scale, rows):
     x, y, bw, bh = box
     out = []
@@ -132,10 +157,7 @@ def run_size(label, frames, w, h, box, scale, rows):
     if paths is None:
         print("lspftracker not found (GST_PLUGIN_PATH?)")
         paths = []
-    init = (f"object-initial-x={x} object-initial-y={y} "
-            f"object-initial-width={bw} object-initial-height={bh} "
-            f"num-particles=250 spread={8 * scale:.1f} "
-            f"search-step={max(1, round(2 * scale))}")
+    init = init_props(box, scale)
 
     def timed(props, name, ls, d):
         ts, in_use = time_element(frames, w, h, f"lspftracker {init} "
@@ -158,10 +180,7 @@ def run_size(label, frames, w, h, box, scale, rows):
                 for d in paths}
     cv = {}
     for a in CV_ALGOS:
-        el = (f"cvtracker algorithm={a} object-initial-x={x} "
-              f"object-initial-y={y} object-initial-width={bw} "
-              f"object-initial-height={bh} draw-rect=false")
-        ts, _ = time_element(frames, w, h, el)
+        ts, _ = time_element(frames, w, h, cv_element(a, box))
         med = statistics.median(ts)
         cv[a] = med
         out.append((label, f"cvtracker {a}", "", "", med,
@@ -183,6 +202,56 @@ def run_size(label, frames, w, h, box, scale, rows):
     return results, cv
 
 
+# Issue 14's ratios: what each is of (numerator, denominator).
+GOAL_RATIOS = [
+    ("defaults auto / MOSSE", "defaults auto", "MOSSE"),
+    ("defaults none / auto", "defaults none", "defaults auto"),
+    ("paper's auto / MOSSE", "paper's auto", "MOSSE"),
+    ("paper's none / auto", "paper's none", "paper's auto"),
+]
+
+
+def run_goals(frames, w, h, box, rounds):
+    """The trackers of issue 14's ratios, each once a round in an order
+    that turns by one every round, timed by the streaming thread's CPU
+    time: the ratios are taken within each round (the same minutes of
+    the machine) and reported as their median and range over rounds.
+    Returns {ratio: [per round]} and {tracker: [median CPU ms a round]}."""
+    init = init_props(box, 1.0)
+    trackers = [
+        ("defaults auto", f"lspftracker {init} dsp=auto"),
+        ("defaults none", f"lspftracker {init} dsp=none"),
+        ("paper's auto", f"lspftracker {init} {paper.PAPER_SETTINGS} "
+         "dsp=auto"),
+        ("paper's none", f"lspftracker {init} {paper.PAPER_SETTINGS} "
+         "dsp=none"),
+        ("MOSSE", cv_element("MOSSE", box)),
+    ]
+    print(f"\n## issue 14's ratios: {w}x{h}, {len(frames)} frames, "
+          f"{rounds} rounds, CPU ms a frame")
+    ms = {name: [] for name, _ in trackers}
+    ratios = {r[0]: [] for r in GOAL_RATIOS}
+    for k in range(rounds):
+        now = {}
+        for name, el in trackers[k % len(trackers):] + \
+                trackers[:k % len(trackers)]:
+            ts, _ = time_element(frames, w, h, el, cpu=True)
+            now[name] = statistics.median(t[1] for t in ts)
+            ms[name].append(now[name])
+        for label, a, b in GOAL_RATIOS:
+            ratios[label].append(now[a] / now[b])
+        print(f"round {k + 1}: " + ", ".join(
+            f"{n} {now[n]:.3f}" for n, _ in trackers))
+    for name, _ in trackers:
+        print(f"{name:14s}: median {statistics.median(ms[name]):.3f} ms, "
+              f"{min(ms[name]):.3f}-{max(ms[name]):.3f}")
+    for label, _, _ in GOAL_RATIOS:
+        r = ratios[label]
+        print(f"{label:22s}: median {statistics.median(r):.2f}x, "
+              f"{min(r):.2f}-{max(r):.2f}x over {rounds} rounds")
+    return ratios, ms
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -190,6 +259,9 @@ def main():
     ap.add_argument("--frames", type=int, default=0)
     ap.add_argument("--big-frames", type=int, default=60)
     ap.add_argument("--no-core", action="store_true")
+    ap.add_argument("--goals", type=int, metavar="ROUNDS", default=0,
+                    help="only issue 14's ratios at 320x240, the trackers "
+                    "interleaved over ROUNDS rounds (CPU time)")
     out = ap.add_mutually_exclusive_group()
     out.add_argument("--out", metavar="FILE",
                      help="write the results as a Markdown page to FILE")
@@ -210,6 +282,12 @@ def main():
         x1, y1, x2, y2 = [float(v) for v in
                           f.read().replace(",", " ").split()[:4]]
     cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
+
+    if args.goals:
+        frames, w, h = decode(video, max_frames=args.frames)
+        run_goals(frames, w, h, (int(cx - 20), int(cy - 40), 40, 80),
+                  args.goals)
+        return 0
 
     core_md = ""
     core = os.path.join(args.build, "tools", "benchmark-core")
