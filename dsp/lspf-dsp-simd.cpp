@@ -5,7 +5,8 @@
  *  - bin map: cv::cvtColor (vectorised, bit exact with the reference by
  *    design, checked by test-kernels-opencv) to RGB and HSV in strips of
  *    rows that stay in the L1/L2 cache, then binning with OpenCV universal
- *    intrinsics (SSE2/NEON) in exact 16-bit arithmetic;
+ *    intrinsics (SSE2/NEON) in exact 16-bit arithmetic; on 32-bit ARM the
+ *    HSV conversion and the binning in one pass of our own;
  *  - histograms of many boxes: boxes sorted by rows; a histogram per map
  *    column over the rows of the current box ("column strips") is moved
  *    row by row from box to box, and a box's histogram is the vector sum
@@ -25,6 +26,7 @@
 #include "lspf-dsp-pixel.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 #include <new>
@@ -63,54 +65,175 @@ struct Binner
     }
   }
 
+#if CV_SIMD128
+  /* The binning's constants as vectors, made once a row (held in the
+   * caller's frame: the stores of bins could alias the members). */
+  struct Vecs
+  {
+    cv::v_uint16x8 hb, sb, vb, m45, base;
+    cv::v_uint8x16 smin, vmin;
+  };
+
+  Vecs vecs () const
+  {
+    Vecs c;
+    c.hb = cv::v_setall_u16 ((uint16_t) h_bins);
+    c.sb = cv::v_setall_u16 ((uint16_t) s_bins);
+    c.vb = cv::v_setall_u16 ((uint16_t) v_bins);
+    c.m45 = cv::v_setall_u16 (1457);
+    c.base = cv::v_setall_u16 ((uint16_t) grey_base);
+    c.smin = cv::v_setall_u8 ((uint8_t) s_min);
+    c.vmin = cv::v_setall_u8 ((uint8_t) v_min);
+    return c;
+  }
+
+  /* The bins of 16 HSV pixels: h * h_bins / 180 = ((h * h_bins) >> 2) /
+   * 45 (180 = 4 * 45), and y / 45 = (y * 1457) >> 16 for y <= 1432 (h <
+   * 180, h_bins <= 32): the error y * 29 / (45 * 2^16) < 1/45.  The rest
+   * is exact 16-bit arithmetic: s * s_bins and v * v_bins are below
+   * 2^12. */
+  static CV_ALWAYS_INLINE cv::v_uint8x16 bins16 (const Vecs & c,
+      const cv::v_uint8x16 & h, const cv::v_uint8x16 & s,
+      const cv::v_uint8x16 & v)
+  {
+    cv::v_uint16x8 h0, h1, s0, s1, v0, v1;
+
+    cv::v_expand (h, h0, h1);
+    cv::v_expand (s, s0, s1);
+    cv::v_expand (v, v0, v1);
+    /* the _wrap forms: the plain operators saturate (slower), and
+     * nothing here overflows */
+    h0 = cv::v_mul_hi (cv::v_mul_wrap (h0, c.hb) >> 2, c.m45);
+    h1 = cv::v_mul_hi (cv::v_mul_wrap (h1, c.hb) >> 2, c.m45);
+    cv::v_uint16x8 c0 = cv::v_add_wrap (cv::v_mul_wrap (h0, c.sb),
+        cv::v_mul_wrap (s0, c.sb) >> 8);
+    cv::v_uint16x8 c1 = cv::v_add_wrap (cv::v_mul_wrap (h1, c.sb),
+        cv::v_mul_wrap (s1, c.sb) >> 8);
+    cv::v_uint16x8 g0 = cv::v_add_wrap (c.base, cv::v_mul_wrap (v0, c.vb) >> 8);
+    cv::v_uint16x8 g1 = cv::v_add_wrap (c.base, cv::v_mul_wrap (v1, c.vb) >> 8);
+    cv::v_uint8x16 chroma = cv::v_pack (c0, c1);
+    cv::v_uint8x16 grey = cv::v_pack (g0, g1);
+    /* s_min and v_min may be 0 (every pixel chromatic): >= is exact */
+    cv::v_uint8x16 ok = (s >= c.smin) & (v >= c.vmin);
+    return cv::v_select (ok, chroma, grey);
+  }
+#endif
+
+  uint8_t bin_of (int h, int s, int v) const
+  {
+    return (s < s_min || v < v_min) ? vb[v] : (uint8_t) (hs[h] + sb[s]);
+  }
+
   void run (const uint8_t * hsv, uint8_t * out, int w) const
   {
     int i = 0;
 #if CV_SIMD128
-    /* h * h_bins / 180 = ((h * h_bins) >> 2) / 45 (180 = 4 * 45), and
-     * y / 45 = (y * 1457) >> 16 for y <= 1432 (h < 180, h_bins <= 32):
-     * the error y * 29 / (45 * 2^16) < 1/45.  The rest is exact 16-bit
-     * arithmetic: s * s_bins and v * v_bins are below 2^12. */
-    const cv::v_uint16x8 vhb = cv::v_setall_u16 ((uint16_t) h_bins);
-    const cv::v_uint16x8 vsb = cv::v_setall_u16 ((uint16_t) s_bins);
-    const cv::v_uint16x8 vvb = cv::v_setall_u16 ((uint16_t) v_bins);
-    const cv::v_uint16x8 vm45 = cv::v_setall_u16 (1457);
-    const cv::v_uint16x8 vbase = cv::v_setall_u16 ((uint16_t) grey_base);
-    const cv::v_uint8x16 vsmin = cv::v_setall_u8 ((uint8_t) s_min);
-    const cv::v_uint8x16 vvmin = cv::v_setall_u8 ((uint8_t) v_min);
-
+    const Vecs c = vecs ();
     for (; i + 16 <= w; i += 16) {
       cv::v_uint8x16 h, s, v;
-      cv::v_uint16x8 h0, h1, s0, s1, v0, v1;
-
       cv::v_load_deinterleave (hsv + 3 * i, h, s, v);
-      cv::v_expand (h, h0, h1);
-      cv::v_expand (s, s0, s1);
-      cv::v_expand (v, v0, v1);
-      /* the _wrap forms: the plain operators saturate (slower), and
-       * nothing here overflows */
-      h0 = cv::v_mul_hi (cv::v_mul_wrap (h0, vhb) >> 2, vm45);
-      h1 = cv::v_mul_hi (cv::v_mul_wrap (h1, vhb) >> 2, vm45);
-      cv::v_uint16x8 c0 = cv::v_add_wrap (cv::v_mul_wrap (h0, vsb),
-          cv::v_mul_wrap (s0, vsb) >> 8);
-      cv::v_uint16x8 c1 = cv::v_add_wrap (cv::v_mul_wrap (h1, vsb),
-          cv::v_mul_wrap (s1, vsb) >> 8);
-      cv::v_uint16x8 g0 = cv::v_add_wrap (vbase, cv::v_mul_wrap (v0, vvb) >> 8);
-      cv::v_uint16x8 g1 = cv::v_add_wrap (vbase, cv::v_mul_wrap (v1, vvb) >> 8);
-      cv::v_uint8x16 chroma = cv::v_pack (c0, c1);
-      cv::v_uint8x16 grey = cv::v_pack (g0, g1);
-      /* s_min and v_min may be 0 (every pixel chromatic): >= is exact */
-      cv::v_uint8x16 ok = (s >= vsmin) & (v >= vvmin);
-      cv::v_store (out + i, cv::v_select (ok, chroma, grey));
+      cv::v_store (out + i, bins16 (c, h, s, v));
     }
 #endif
     for (; i < w; i++) {
       const uint8_t *p = hsv + 3 * i;
-      out[i] = (p[1] < s_min || p[2] < v_min) ? vb[p[2]]
-          : (uint8_t) (hs[p[0]] + sb[p[1]]);
+      out[i] = bin_of (p[0], p[1], p[2]);
+    }
+  }
+
+  /* The bins of @w pixels of @scn (3 or 4) bytes each, R, G, B first or,
+   * with @bgr, B, G, R: OpenCV's integer HSV (lspf_rgb_to_hsv) and the
+   * bins in one pass, with no HSV row in between (FUSED_HSV). */
+  void run_rgb (const uint8_t * px, int scn, bool bgr, uint8_t * out,
+      int w) const
+  {
+    int i = 0;
+#if CV_SIMD128
+    alignas (16) uint8_t dq[16], vq[16];
+    alignas (16) int32_t hdiv[16], sdiv[16];
+    const cv::v_int32x4 half = cv::v_setall_s32 (1 << (HSV_SHIFT - 1));
+    const cv::v_int32x4 z32 = cv::v_setzero_s32 ();
+    const cv::v_int32x4 v180 = cv::v_setall_s32 (180);
+    const Vecs c = vecs ();
+
+    for (; i + 16 <= w; i += 16) {
+      cv::v_uint8x16 r, g, b, a;
+      if (scn == 3)
+        cv::v_load_deinterleave (px + 3 * i, r, g, b);
+      else
+        cv::v_load_deinterleave (px + 4 * i, r, g, b, a);
+      if (bgr)
+        std::swap (r, b);
+      cv::v_uint8x16 v = cv::v_max (r, cv::v_max (g, b));
+      cv::v_uint8x16 d = v - cv::v_min (r, cv::v_min (g, b));
+      /* the two division tables, lane by lane */
+      cv::v_store_aligned (dq, d);
+      cv::v_store_aligned (vq, v);
+      for (int k = 0; k < 16; k++) {
+        hdiv[k] = lspf_hdiv_table180[dq[k]];
+        sdiv[k] = lspf_sdiv_table[vq[k]];
+      }
+      cv::v_uint16x8 r16[2], g16[2], b16[2], v16[2], d16[2];
+      cv::v_expand (r, r16[0], r16[1]);
+      cv::v_expand (g, g16[0], g16[1]);
+      cv::v_expand (b, b16[0], b16[1]);
+      cv::v_expand (v, v16[0], v16[1]);
+      cv::v_expand (d, d16[0], d16[1]);
+      cv::v_int32x4 hq[4], sq[4];
+      for (int e = 0; e < 2; e++) {
+        cv::v_int16x8 rs = cv::v_reinterpret_as_s16 (r16[e]);
+        cv::v_int16x8 gs = cv::v_reinterpret_as_s16 (g16[e]);
+        cv::v_int16x8 bs = cv::v_reinterpret_as_s16 (b16[e]);
+        cv::v_int16x8 ds = cv::v_reinterpret_as_s16 (d16[e]);
+        cv::v_int16x8 vs = cv::v_reinterpret_as_s16 (v16[e]);
+        /* OpenCV's branches: R wins ties, then G */
+        cv::v_int16x8 is_r = vs == rs, is_g = vs == gs;
+        cv::v_int16x8 hg = bs - rs + ds + ds;
+        cv::v_int16x8 hb = rs - gs + ((ds + ds) + (ds + ds));
+        cv::v_int16x8 h = cv::v_select (is_r, gs - bs,
+            cv::v_select (is_g, hg, hb));
+        cv::v_expand (h, hq[2 * e], hq[2 * e + 1]);
+        cv::v_expand (ds, sq[2 * e], sq[2 * e + 1]);
+      }
+      for (int q = 0; q < 4; q++) {
+        /* floor (h * hdiv / 2^12 + 1/2), + 180 if negative (the
+         * arithmetic shift is the floor) */
+        cv::v_int32x4 h = (hq[q] * cv::v_load_aligned (hdiv + 4 * q) +
+            half) >> HSV_SHIFT;
+        hq[q] = h + (v180 & (h < z32));
+        sq[q] = (sq[q] * cv::v_load_aligned (sdiv + 4 * q) + half) >>
+            HSV_SHIFT;
+      }
+      /* h in 0..179 and s in 0..255: the packs do not saturate */
+      cv::v_uint8x16 hv = cv::v_pack_u (cv::v_pack (hq[0], hq[1]),
+          cv::v_pack (hq[2], hq[3]));
+      cv::v_uint8x16 sv = cv::v_pack_u (cv::v_pack (sq[0], sq[1]),
+          cv::v_pack (sq[2], sq[3]));
+      cv::v_store (out + i, bins16 (c, hv, sv, v));
+    }
+#endif
+    for (; i < w; i++) {
+      const uint8_t *p = px + (size_t) scn * i;
+      uint8_t h, s, v;
+      lspf_rgb_to_hsv (p[bgr ? 2 : 0], p[1], p[bgr ? 0 : 2], &h, &s, &v);
+      out[i] = bin_of (h, s, v);
     }
   }
 };
+
+/* Whether the bin map converts to HSV itself (Binner::run_rgb) rather
+ * than through cvtColor, unless LSPF_SIMD_HSV says "fused" or "opencv"
+ * (the tests run both ways on every machine).  On x86 OpenCV dispatches
+ * its conversion to AVX2 at run time, about half the instructions of
+ * this 128-bit one (whose two division tables are read lane by lane),
+ * and on arm64 to NEON; Debian's armhf OpenCV is built without NEON, so
+ * there our own, NEON with -mfpu=neon, is the faster (docs/benchmarks.md,
+ * "An HSV conversion of our own for armhf").  Either way the same bins. */
+#if CV_SIMD128 && defined(__arm__)
+const bool FUSED_HSV_DEFAULT = true;
+#else
+const bool FUSED_HSV_DEFAULT = false;
+#endif
 
 inline bool
 is_packed (LspfFormat f)
@@ -170,7 +293,12 @@ bin_map_packed (Simd * st, const LspfFrame * f, const LspfRect * r,
   for (int j0 = 0; j0 < r->height; j0 += strip) {
     int rows = std::min (strip, r->height - j0);
 
-    if (cw > 0) {
+    if (cw > 0 && st->fused_hsv) {
+      for (int j = 0; j < rows; j++)
+        bn.run_rgb (f->planes[0] + (size_t) (r->y + j0 + j) * f->strides[0]
+            + (size_t) r->x * bpp + offset, bpp, code == cv::COLOR_BGR2HSV,
+            map + (size_t) (j0 + j) * map_stride, cw);
+    } else if (cw > 0) {
       const uint8_t *src = f->planes[0] +
           (size_t) (r->y + j0) * f->strides[0] + (size_t) r->x * bpp + offset;
       cv::Mat in (rows, cw, CV_MAKETYPE (CV_8U, bpp), (void *) src,
@@ -323,6 +451,12 @@ bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
     }
 
     /* HSV of the rows and columns of the region only */
+    if (st->fused_hsv) {
+      for (int j = first; j < y1; j++)
+        bn.run_rgb (st->rgb.data () + ((size_t) (j - y0) * aw + dx) * 3, 3,
+            false, map + (size_t) (j - r->y) * map_stride, r->width);
+      continue;
+    }
     int rows = y1 - first;
     cv::Mat sub = rgb (cv::Rect (dx, first - y0, r->width, rows));
     cv::Mat hsv (rows, r->width, CV_8UC3, st->hsv.data ());
@@ -780,6 +914,11 @@ lspf_dsp_simd_init (LspfDspOps * ops, const char **why)
     delete st;
     *why = "simd: out of memory";
     return -1;
+  }
+  {
+    const char *hsv = std::getenv ("LSPF_SIMD_HSV");
+    st->fused_hsv = hsv && std::strcmp (hsv, "fused") == 0 ? true
+        : hsv && std::strcmp (hsv, "opencv") == 0 ? false : FUSED_HSV_DEFAULT;
   }
   ops->name = "simd";
   ops->bin_map = simd_bin_map;

@@ -42,3 +42,12 @@ foreach p : ['simd', 'opencl']
       suite : 'dsp', timeout : 120)
   endforeach
 endforeach
+# The simd path's bin map converts to HSV through cvtColor or, on 32-bit
+# ARM, its own kernel (LSPF_SIMD_HSV overrides): the other way is checked
+# too, so that each machine tests both.
+other_hsv = host_machine.cpu_family() == 'arm' ? 'opencv' : 'fused'
+foreach what : ['random', 'colours']
+  test('simd-@0@-hsv-@1@'.format(other_hsv, what), test_dsp_paths,
+    args : ['simd', what], env : ['LSPF_SIMD_HSV=' + other_hsv],
+    suite : 'dsp', timeout : 120)
+endforeach
