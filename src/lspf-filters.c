@@ -1,7 +1,8 @@
 /* gst-lspf: the tracker's use of the template term and the scale filter
  *
- * Both are options (template_weight, scale_rate; 0 by default, the
- * paper's tracker): docs/algorithm.md, "Two filters past the paper".
+ * Both are on by default (template_weight 0.5, scale_rate 0.025; 0 turns
+ * each off, as the paper's tracker has them): docs/algorithm.md, "Two
+ * filters past the paper".
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
