@@ -103,15 +103,17 @@ lspf_fft_twiddles (int n, double *tw_re, double *tw_im)
     (ia) = (ia) + xi_;                                                  \
   } while (0)
 
-/* The butterflies of the stages of half @h and 2 @h at once, on the
- * four points @k, @k + @h, @k + 2 @h, @k + 3 @h of a block (a radix-2^2
- * step): each point gets the two stages' operations in their order, with
- * a quarter of the loads and stores.  @w0: the first stage's twiddle;
- * @w1, @w2: the second's for the points k and k + h. */
 typedef struct
 {
   double r, i;
 } Twiddle;
+
+/* The butterflies of two stages, of halves h and 2 h, at once (a
+ * radix-2^2 step), on the four points at offsets @p0, @p1, @p2, @p3 (a
+ * block's k, k + h, k + 2 h, k + 3 h) of @count transforms @dist apart:
+ * each point gets the two stages' operations in their order, with a
+ * quarter of the loads and stores.  @w0: the first stage's twiddle; @w1,
+ * @w2: the second's for the points k and k + h. */
 
 static void
 fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
@@ -169,8 +171,8 @@ fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
   }
 }
 
-/* The butterflies of the stage of half @h alone, on the points @k and
- * @k + @h. */
+/* The butterflies of one stage alone, on the points at offsets @pa and
+ * @pb (k and k + h) of @count transforms @dist apart. */
 static void
 one_stage (double *re, double *im, size_t pa, size_t pb, int count,
     int dist, Twiddle w)
