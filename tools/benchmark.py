@@ -227,10 +227,16 @@ def run_goals(frames, w, h, box, rounds):
          "dsp=none"),
         ("MOSSE", cv_element("MOSSE", box)),
     ]
+    ratio_list = GOAL_RATIOS
+    if Gst.ElementFactory.find("cvtracker") is None:
+        print("cvtracker not found (gstreamer1.0-opencv): no ratios to "
+              "MOSSE")
+        trackers = trackers[:-1]
+        ratio_list = [r for r in GOAL_RATIOS if "MOSSE" not in r]
     print(f"\n## issue 14's ratios: {w}x{h}, {len(frames)} frames, "
           f"{rounds} rounds, CPU ms a frame")
     ms = {name: [] for name, _ in trackers}
-    ratios = {r[0]: [] for r in GOAL_RATIOS}
+    ratios = {r[0]: [] for r in ratio_list}
     for k in range(rounds):
         now = {}
         for name, el in trackers[k % len(trackers):] + \
@@ -238,14 +244,14 @@ def run_goals(frames, w, h, box, rounds):
             ts, _ = time_element(frames, w, h, el, cpu=True)
             now[name] = statistics.median(t[1] for t in ts)
             ms[name].append(now[name])
-        for label, a, b in GOAL_RATIOS:
+        for label, a, b in ratio_list:
             ratios[label].append(now[a] / now[b])
         print(f"round {k + 1}: " + ", ".join(
             f"{n} {now[n]:.3f}" for n, _ in trackers))
     for name, _ in trackers:
         print(f"{name:14s}: median {statistics.median(ms[name]):.3f} ms, "
               f"{min(ms[name]):.3f}-{max(ms[name]):.3f}")
-    for label, _, _ in GOAL_RATIOS:
+    for label, _, _ in ratio_list:
         r = ratios[label]
         print(f"{label:22s}: median {statistics.median(r):.2f}x, "
               f"{min(r):.2f}-{max(r):.2f}x over {rounds} rounds")

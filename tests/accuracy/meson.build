@@ -38,3 +38,16 @@ test('accuracy', debian_python,
   suite : 'accuracy',
   is_parallel : false,
   timeout : 240)
+
+# tools/benchmark.py --goals runs and reports issue 14's ratios (a few
+# frames; no speed is checked: that is the benchmark's job).
+test('benchmark-goals', debian_python,
+  args : [files('test-benchmark-goals.py'),
+          '--tools', meson.project_source_root() / 'tools',
+          '--build', meson.project_build_root(),
+          '--seq', meson.project_source_root() / '..' / 'shared' / 'data' / 'sequences' / 'david'],
+  env : accuracy_env,
+  depends : gstlspf,
+  suite : 'accuracy',
+  is_parallel : false,
+  timeout : 240)
