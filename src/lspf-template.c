@@ -43,8 +43,7 @@ struct _LspfTemplate
   double num_re[CHANNELS][NC], num_im[CHANNELS][NC];
   double den[NC];
   double y_re[NC], y_im[NC];    /* FFT of the desired answer */
-  double win[GRID];             /* Hann window over a side */
-  double win2[NC];              /* and over the plane: win[i] win[j] */
+  double win2[NC];              /* Hann window over the plane */
   double x[CHANNELS * NC];      /* features, then their FFT in place */
   double xi[CHANNELS * NC];
   double resp[NC];              /* the last answer, circular */
@@ -61,6 +60,7 @@ LspfTemplate *
 lspf_template_new (void)
 {
   LspfTemplate *f = calloc (1, sizeof (LspfTemplate));
+  double win[GRID];             /* over a side */
   int i, j;
 
   if (!f)
@@ -69,11 +69,11 @@ lspf_template_new (void)
   for (i = 0; i < GRID; i++) {
     double sn, cs;
     lspf_sincos_turn (i, GRID, &sn, &cs);
-    f->win[i] = 0.5 * (1.0 - cs);
+    win[i] = 0.5 * (1.0 - cs);
   }
   for (j = 0; j < GRID; j++)
     for (i = 0; i < GRID; i++)
-      f->win2[j * GRID + i] = f->win[i] * f->win[j];
+      f->win2[j * GRID + i] = win[i] * win[j];
   return f;
 }
 
