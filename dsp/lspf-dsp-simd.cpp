@@ -253,6 +253,29 @@ pixel_bin (const LspfFrame * f, int x, int y, const LspfBinning * bn)
   return lspf_hsv_to_bin (bn, h, s, v);
 }
 
+/* The bins of @rows rows of @w pixels, @scn (3 or 4) bytes each, R, G, B
+ * first or (@bgr) B, G, R, rows @stride bytes apart, into @map: HSV by
+ * cvtColor into st->hsv and then the binning, or both in one pass
+ * (st->fused_hsv, Binner::run_rgb).  The same bins either way. */
+void
+hsv_bins (Simd * st, const Binner & bn, const uint8_t * src, size_t stride,
+    int scn, bool bgr, int w, int rows, uint8_t * map, int map_stride)
+{
+  if (st->fused_hsv) {
+    for (int j = 0; j < rows; j++)
+      bn.run_rgb (src + j * stride, scn, bgr, map + (size_t) j * map_stride,
+          w);
+    return;
+  }
+  grow (st->hsv, (size_t) rows * w * 3);
+  cv::Mat in (rows, w, CV_MAKETYPE (CV_8U, scn), (void *) src, stride);
+  cv::Mat hsv (rows, w, CV_8UC3, st->hsv.data ());
+  cv::cvtColor (in, hsv, bgr ? cv::COLOR_BGR2HSV : cv::COLOR_RGB2HSV);
+  for (int j = 0; j < rows; j++)
+    bn.run (st->hsv.data () + (size_t) j * w * 3,
+        map + (size_t) j * map_stride, w);
+}
+
 /* Packed RGB: cvtColor straight from the frame (a Mat with its stride).
  * xRGB-like orders start one byte later and are read as RGBx; a pixel
  * at the end of a frame row is then done by hand, since its fourth byte
@@ -264,14 +287,15 @@ bin_map_packed (Simd * st, const LspfFrame * f, const LspfRect * r,
 {
   int bpp = (f->format == LSPF_FORMAT_RGB || f->format == LSPF_FORMAT_BGR)
       ? 3 : 4;
-  int offset = 0, code = cv::COLOR_RGB2HSV;
+  int offset = 0;
   int w = r->width, cw;
+  bool bgr = false;
 
   switch (f->format) {
     case LSPF_FORMAT_BGR:
     case LSPF_FORMAT_BGRX:
     case LSPF_FORMAT_BGRA:
-      code = cv::COLOR_BGR2HSV;
+      bgr = true;
       break;
     case LSPF_FORMAT_XRGB:
     case LSPF_FORMAT_ARGB:
@@ -280,7 +304,7 @@ bin_map_packed (Simd * st, const LspfFrame * f, const LspfRect * r,
     case LSPF_FORMAT_XBGR:
     case LSPF_FORMAT_ABGR:
       offset = 1;
-      code = cv::COLOR_BGR2HSV;
+      bgr = true;
       break;
     default:
       break;
@@ -288,27 +312,14 @@ bin_map_packed (Simd * st, const LspfFrame * f, const LspfRect * r,
   cw = (offset && r->x + w == f->width) ? w - 1 : w;
 
   int strip = std::max (1, STRIP_PIXELS / std::max (cw, 1));
-  grow (st->hsv, (size_t) strip * cw * 3);
 
   for (int j0 = 0; j0 < r->height; j0 += strip) {
     int rows = std::min (strip, r->height - j0);
 
-    if (cw > 0 && st->fused_hsv) {
-      for (int j = 0; j < rows; j++)
-        bn.run_rgb (f->planes[0] + (size_t) (r->y + j0 + j) * f->strides[0]
-            + (size_t) r->x * bpp + offset, bpp, code == cv::COLOR_BGR2HSV,
-            map + (size_t) (j0 + j) * map_stride, cw);
-    } else if (cw > 0) {
-      const uint8_t *src = f->planes[0] +
-          (size_t) (r->y + j0) * f->strides[0] + (size_t) r->x * bpp + offset;
-      cv::Mat in (rows, cw, CV_MAKETYPE (CV_8U, bpp), (void *) src,
-          f->strides[0]);
-      cv::Mat hsv (rows, cw, CV_8UC3, st->hsv.data ());
-      cv::cvtColor (in, hsv, code);
-      for (int j = 0; j < rows; j++)
-        bn.run (st->hsv.data () + (size_t) j * cw * 3,
-            map + (size_t) (j0 + j) * map_stride, cw);
-    }
+    if (cw > 0)
+      hsv_bins (st, bn, f->planes[0] + (size_t) (r->y + j0) * f->strides[0]
+          + (size_t) r->x * bpp + offset, f->strides[0], bpp, bgr, cw, rows,
+          map + (size_t) j0 * map_stride, map_stride);
     for (int j = 0; j < rows && cw < w; j++)
       map[(size_t) (j0 + j) * map_stride + cw] =
           pixel_bin (f, f->width - 1, r->y + j0 + j, binning);
@@ -388,7 +399,6 @@ bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
   bool opencv = cf == lspf_yuv_coeffs (LSPF_YUV_BT601, LSPF_YUV_LIMITED);
 
   grow (st->rgb, (size_t) strip * aw * 3);
-  grow (st->hsv, (size_t) strip * r->width * 3);
   if (!is422)
     grow (st->yuv, (size_t) strip * aw * 3 / 2);
 
@@ -451,19 +461,9 @@ bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
     }
 
     /* HSV of the rows and columns of the region only */
-    if (st->fused_hsv) {
-      for (int j = first; j < y1; j++)
-        bn.run_rgb (st->rgb.data () + ((size_t) (j - y0) * aw + dx) * 3, 3,
-            false, map + (size_t) (j - r->y) * map_stride, r->width);
-      continue;
-    }
-    int rows = y1 - first;
-    cv::Mat sub = rgb (cv::Rect (dx, first - y0, r->width, rows));
-    cv::Mat hsv (rows, r->width, CV_8UC3, st->hsv.data ());
-    cv::cvtColor (sub, hsv, cv::COLOR_RGB2HSV);
-    for (int j = 0; j < rows; j++)
-      bn.run (st->hsv.data () + (size_t) j * r->width * 3,
-          map + (size_t) (first - r->y + j) * map_stride, r->width);
+    hsv_bins (st, bn, st->rgb.data () + ((size_t) (first - y0) * aw + dx) * 3,
+        (size_t) aw * 3, 3, false, r->width, y1 - first,
+        map + (size_t) (first - r->y) * map_stride, map_stride);
   }
 }
 
