@@ -13,11 +13,14 @@
  * from the core's table, with ranges and defaults), the short names of
  * older versions (particles, measure, sigma, ...: see aliases below), and
  * frames=N, verbose=1, upscale=F (frames and boxes resized by this factor:
- * a bigger target in a bigger frame), dsp=none|simd|opencl|auto (kernels;
- * default none), dump=1 (instead of the table, every frame's state, box,
- * confidence, score, spread and contrast at full precision, for
- * byte-for-byte comparisons of two builds), paper=1 (the paper's tracker,
- * LSPF_PAPER_SETTINGS; the keys after it change it).
+ * a bigger target in a bigger frame), every=K (frames 0, K, 2K, ... only,
+ * their ground truth likewise: K times the motion between frames, as at a
+ * K times lower frame rate; frames=N counts the frames read),
+ * dsp=none|simd|opencl|auto (kernels; default none), dump=1 (instead of
+ * the table, every frame's state, box, confidence, score, spread and
+ * contrast at full precision, for byte-for-byte comparisons of two
+ * builds), paper=1 (the paper's tracker, LSPF_PAPER_SETTINGS; the keys
+ * after it change it).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -174,7 +177,8 @@ print_help (void)
   const LspfParam *p = lspf_config_params (&n);
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
-      "  frames=N  verbose=1  upscale=F  dsp=none|simd|opencl|auto  dump=1\n"
+      "  frames=N  verbose=1  upscale=F  every=K  dsp=none|simd|opencl|auto\n"
+      "  dump=1\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
       "\nTracker parameters (lspftracker's properties):\n");
@@ -221,7 +225,7 @@ int
 main (int argc, char **argv)
 {
   LspfConfig cfg;
-  int max_frames = 1 << 30, verbose = 0, dump = 0;
+  int max_frames = 1 << 30, verbose = 0, dump = 0, every = 1;
   LspfDspPath dsp_path = LSPF_DSP_PATH_NONE;
   double upscale = 1.0;
   std::vector < std::string > dirs;
@@ -252,6 +256,13 @@ main (int argc, char **argv)
     else if (k == "verbose") verbose = (int) v;
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
+    else if (k == "every") {
+      every = (int) v;
+      if (every < 1) {
+        fprintf (stderr, "bad value %s for every\n", eq + 1);
+        return 2;
+      }
+    }
     else if (k == "paper") {
       /* The paper's tracker; the keys after it change it. */
       if (v != 0.0)
@@ -284,6 +295,16 @@ main (int argc, char **argv)
     if (!load (d, frames, gt, max_frames)) {
       fprintf (stderr, "%s: cannot read\n", d.c_str ());
       continue;
+    }
+    if (every > 1) {
+      /* Frames 0, K, 2K, ...: the sequence at a K times lower rate. */
+      size_t k = 0;
+      for (size_t i = 0; i < frames.size () && i < gt.size (); i += every) {
+        frames[k] = frames[i];
+        gt[k++] = gt[i];
+      }
+      frames.resize (k);
+      gt.resize (k);
     }
     if (upscale > 0.0 && upscale != 1.0) {
       for (cv::Mat & m:frames)
