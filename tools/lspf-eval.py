@@ -118,6 +118,11 @@ def parse_args(argv=None):
                         'given as a GstVideoRegionOfInterestMeta every K '
                         'frames (roi-meta-input=update; needs an element '
                         'with that property)')
+    p.add_argument('--every', type=int, default=1, metavar='K',
+                   help='take every sequence at 1/K of its frame rate: '
+                        'frames 0, K, 2K, ... only, their ground truth '
+                        'likewise (K times the motion between frames; '
+                        '--max-frames counts the frames kept)')
     p.add_argument('--paper-tables', action='store_true',
                    help="also run the paper's tracker with each measure, "
                         "without and with local search, for its Tables 2 "
@@ -130,6 +135,8 @@ def parse_args(argv=None):
             t for t in paper.paper_specs() if t not in args.trackers]
     if any(k < 1 for k in args.roi_every):
         p.error('--roi-every: K must be at least 1')
+    if args.every < 1:
+        p.error('--every: K must be at least 1')
     if args.seeds is not None and len(set(args.seeds)) != len(args.seeds):
         p.error('--seeds: a seed is given twice')
     return args
@@ -144,7 +151,8 @@ def main(argv=None):
         return 2
     driver.setup_environment(plugin_dir)
     try:
-        seqs = sequences.find_sequences(args.sequences, args.data)
+        seqs = sequences.find_sequences(args.sequences, args.data,
+                                        args.every)
         rows, groups = driver.plan(args.trackers, seeds=args.seeds,
                                    roi_every=args.roi_every)
     except (sequences.SequenceError, ValueError) as e:
@@ -175,8 +183,11 @@ def main(argv=None):
         '- machine: %s' % _machine(),
         '- plugin: %s/libgstlspf.so (%s; checkout now %s)' % (
             plugin_dir, _plugin_id(plugin_dir), _git_describe()),
-        '- sequences: %s' % ', '.join(_sequence_note(q, args.max_frames)
-                                      for q in seqs),
+        '- sequences: %s%s' % (', '.join(_sequence_note(q, args.max_frames)
+                                         for q in seqs),
+                               '; one frame in %d of each (1/%d of its '
+                               'frame rate)' % (args.every, args.every)
+                               if args.every > 1 else ''),
         '- ms/frame: time from the tracker\'s sink pad to its src pad, '
         'with %d pipelines at once' % args.jobs,
         '- cvtracker: (a) its last box held on a frame where its update '

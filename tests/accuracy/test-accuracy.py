@@ -35,6 +35,10 @@ FLOORS = {
     'panda': (0.33, 0.67, 0.39, 0.88),
     'bag': (0.43, 0.43, 0.35, None),
 }
+# At a third of its frame rate (--every 3: frames 0, 3, 6, ...): every
+# kept frame reaches the tracker and gets its message, and the box holds
+# the faster walker (crossing 0.621 measured, 40 of 120 frames).
+LOW_RATE = ('crossing', 3, 0.55)
 # TLD sequences are MPEG-1 video: without a decoder they are left out.
 MPEG_DECODERS = ('avdec_mpegvideo', 'avdec_mpeg2video', 'mpeg2dec')
 TRACKER = 'lspf'
@@ -121,6 +125,23 @@ def main():
                 failures.append('%s: %.1f%% of absent frames lost < %.0f%%'
                                 % (q.name, 100 * s['lost_absent'],
                                    100 * absent_min))
+    name, every, auc_min = LOW_RATE
+    low = sequences.find_sequences([name], args.data, every)[0]
+    s = driver.run_all([low], [TRACKER], jobs=1, pixel=False,
+                       progress=False)[(name, TRACKER)]
+    print('%-10s at 1/%d of its frame rate: AUC %.3f (floor %.2f), %d of '
+          '%d frames, %d without a message' % (
+              name, every, s['auc'], auc_min, s['run_frames'], low.n_frames,
+              s['run_missing']))
+    if (s['run_frames'] != low.n_frames or s['run_missing']
+            or s['run_ts_mismatch']):
+        failures.append('%s at 1/%d: %d of %d frames came through, %d '
+                        'without a message, %d timestamp mismatches' % (
+                            name, every, s['run_frames'], low.n_frames,
+                            s['run_missing'], s['run_ts_mismatch']))
+    if s['auc'] < auc_min:
+        failures.append('%s at 1/%d: AUC %.3f < %.2f' % (
+            name, every, s['auc'], auc_min))
     for f in failures:
         print('FAIL: ' + f)
     if not failures:

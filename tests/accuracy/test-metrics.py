@@ -346,6 +346,36 @@ def main():
     check('no patch gives no pixel measures',
           metrics.pixel_accuracies(tpl, None) == (None, None))
 
+    # A sequence at a lower frame rate: frames 0, K, 2K, ... and their
+    # boxes, from a hand-made OTB folder (the files are never decoded).
+    import os
+    import tempfile
+    from eval import sequences
+    with tempfile.TemporaryDirectory() as d:
+        os.mkdir(os.path.join(d, 'img'))
+        rows = []
+        for i in range(10):
+            open(os.path.join(d, 'img', '%04d.jpg' % (i + 1)), 'w').close()
+            rows.append('NaN,NaN,NaN,NaN' if i == 3 else
+                        '%d,5,10,20' % i)
+        with open(os.path.join(d, 'groundtruth_rect.txt'), 'w') as f:
+            f.write('\n'.join(rows) + '\n')
+        full = sequences.Sequence(d)
+        low = sequences.Sequence(d, 3)
+        check('every=1 keeps all 10 frames', full.n_frames == 10
+              and full.every == 1)
+        check('every=3 keeps frames 0, 3, 6, 9 and their boxes',
+              low.n_frames == 4 and low.every == 3
+              and low.boxes == [full.boxes[i] for i in (0, 3, 6, 9)]
+              and low.boxes[1] is None
+              and [os.path.basename(f) for f in low.frame_files]
+              == ['0001.jpg', '0004.jpg', '0007.jpg', '0010.jpg'])
+        try:
+            sequences.Sequence(d, 0)
+            check('every=0 is refused', False)
+        except sequences.SequenceError:
+            check('every=0 is refused', True)
+
     if failures:
         print('%d check(s) failed' % len(failures))
         return 1

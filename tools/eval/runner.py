@@ -134,6 +134,10 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
     where the target is present carry their ground-truth box as a
     GstVideoRegionOfInterestMeta, and the tracker gets
     roi-meta-input=update.
+
+    A sequence taken at a lower rate (seq.every K > 1) has its other
+    frames dropped before the tracker; the frames above count the ones
+    it sees.
     """
     import gi
     gi.require_version('Gst', '1.0')
@@ -170,7 +174,8 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
     else:
         src.set_property('location', seq.frame_pattern)
         src.set_property('index', seq.first_index)
-        src.set_property('stop-index', seq.first_index + n_frames - 1)
+        src.set_property('stop-index', seq.first_index
+                         + (n_frames - 1) * seq.every)
 
     # Settings first, the target last: lspftracker takes a box when its
     # width and height are set.
@@ -194,7 +199,7 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
     pcc = [None] * n_frames
     pd = [None] * n_frames
     pts = [None] * n_frames
-    state = {'cur': -1, 'count': 0, 't_in': 0, 'template': None,
+    state = {'cur': -1, 'count': 0, 'raw': 0, 't_in': 0, 'template': None,
              'ts_mismatch': 0, 'messages': 0, 'done_posted': False,
              'width': None, 'height': None, 'inner': False, 'roi_metas': 0,
              'roi_flow': None}
@@ -236,6 +241,13 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
                 st = caps.get_structure(0)
                 state['width'] = st.get_value('width')
                 state['height'] = st.get_value('height')
+        if not state['inner']:
+            # Frames between those of the lower rate never reach the
+            # tracker.
+            raw = state['raw']
+            state['raw'] = raw + 1
+            if raw % seq.every:
+                return Gst.PadProbeReturn.DROP
         i = state['count']
         if (roi_every and not state['inner'] and 0 < i < n_frames
                 and i % roi_every == 0 and seq.boxes[i] is not None):

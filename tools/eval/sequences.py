@@ -43,9 +43,15 @@ class Sequence:
             ``location``), or None for a video.
         first_index: number of the first frame file.
         frame_files: the frame files, in order (image layouts only).
+        every: K when the sequence is taken at 1/K of its frame rate
+            (frames 0, K, 2K, ...; @boxes and @frame_files are those
+            frames'), else 1.
     """
 
-    def __init__(self, path):
+    def __init__(self, path, every=1):
+        if every < 1:
+            raise SequenceError('%s: every must be at least 1' % path)
+        self.every = every
         self.path = os.path.abspath(path)
         self.name = os.path.basename(self.path.rstrip('/'))
         self.video = None
@@ -65,6 +71,10 @@ class Sequence:
         if not self.boxes or self.boxes[0] is None:
             raise SequenceError('%s: the first frame has no target box'
                                 % self.path)
+        # A lower frame rate: K times the motion between frames, the same
+        # scenes and ground truth.
+        self.boxes = self.boxes[::every]
+        self.frame_files = self.frame_files[::every]
 
     def _find_frames(self):
         """Finds the frame folder and a printf pattern for its files."""
@@ -183,8 +193,9 @@ def parse_groundtruth(path, corners=False):
     return boxes
 
 
-def find_sequences(specs, data_dir):
-    """Resolves names (under @data_dir) or paths to Sequence objects.
+def find_sequences(specs, data_dir, every=1):
+    """Resolves names (under @data_dir) or paths to Sequence objects,
+    taken at 1/@every of their frame rate.
 
     With no @specs, every folder in @data_dir that reads as a sequence.
     """
@@ -196,5 +207,5 @@ def find_sequences(specs, data_dir):
     out = []
     for s in specs:
         path = s if os.path.isdir(s) else os.path.join(data_dir, s)
-        out.append(Sequence(path))
+        out.append(Sequence(path, every))
     return out
