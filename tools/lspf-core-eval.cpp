@@ -15,7 +15,8 @@
  * frames=N, verbose=1, upscale=F (frames and boxes resized by this factor:
  * a bigger target in a bigger frame), every=K (frames 0, K, 2K, ... only,
  * their ground truth likewise: K times the motion between frames, as at a
- * K times lower frame rate; frames=N counts the frames read),
+ * K times lower frame rate; frames=N counts the frames read), grey=1
+ * (frames without colour: each pixel its luma in all three channels),
  * dsp=none|simd|opencl|auto (kernels; default none), dump=1 (instead of
  * the table, every frame's state, box, confidence, score, spread and
  * contrast at full precision, for byte-for-byte comparisons of two
@@ -177,8 +178,8 @@ print_help (void)
   const LspfParam *p = lspf_config_params (&n);
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
-      "  frames=N  verbose=1  upscale=F  every=K  dsp=none|simd|opencl|auto\n"
-      "  dump=1\n"
+      "  frames=N  verbose=1  upscale=F  every=K  grey=1\n"
+      "  dsp=none|simd|opencl|auto  dump=1\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
       "\nTracker parameters (lspftracker's properties):\n");
@@ -225,7 +226,7 @@ int
 main (int argc, char **argv)
 {
   LspfConfig cfg;
-  int max_frames = 1 << 30, verbose = 0, dump = 0, every = 1;
+  int max_frames = 1 << 30, verbose = 0, dump = 0, every = 1, grey = 0;
   LspfDspPath dsp_path = LSPF_DSP_PATH_NONE;
   double upscale = 1.0;
   std::vector < std::string > dirs;
@@ -256,6 +257,7 @@ main (int argc, char **argv)
     else if (k == "verbose") verbose = (int) v;
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
+    else if (k == "grey") grey = (int) v;
     else if (k == "every") {
       every = (int) v;
       if (every < 1) {
@@ -305,6 +307,15 @@ main (int argc, char **argv)
       }
       frames.resize (k);
       gt.resize (k);
+    }
+    if (grey) {
+      /* No colour: the luma (BT.601, as videobalance saturation=0 keeps
+       * it) in all three channels. */
+      for (cv::Mat & m:frames) {
+        cv::Mat g;
+        cv::cvtColor (m, g, cv::COLOR_BGR2GRAY);
+        cv::cvtColor (g, m, cv::COLOR_GRAY2BGR);
+      }
     }
     if (upscale > 0.0 && upscale != 1.0) {
       for (cv::Mat & m:frames)

@@ -76,6 +76,17 @@ def _sequence_note(q, max_frames):
                                  ', %d absent' % absent if absent else '')
 
 
+def _conditions(args):
+    """How the frames differ from the sequences' own."""
+    out = []
+    if args.every > 1:
+        out.append('one frame in %d (1/%d of the frame rate)'
+                   % (args.every, args.every))
+    if args.pre:
+        out.append('through `%s` before every tracker' % args.pre)
+    return '; '.join(out) or 'as recorded'
+
+
 def parse_args(argv=None):
     p = argparse.ArgumentParser(
         description=__doc__.split('\n\n')[0],
@@ -123,6 +134,11 @@ def parse_args(argv=None):
                         'frames 0, K, 2K, ... only, their ground truth '
                         'likewise (K times the motion between frames; '
                         '--max-frames counts the frames kept)')
+    p.add_argument('--pre', metavar='CHAIN',
+                   help='gst-launch elements the frames pass through before '
+                        'every tracker, on the same ground truth: changed '
+                        "conditions, e.g. 'videobalance saturation=0' (no "
+                        'colour); the chain must keep the frame size')
     p.add_argument('--paper-tables', action='store_true',
                    help="also run the paper's tracker with each measure, "
                         "without and with local search, for its Tables 2 "
@@ -152,7 +168,7 @@ def main(argv=None):
     driver.setup_environment(plugin_dir)
     try:
         seqs = sequences.find_sequences(args.sequences, args.data,
-                                        args.every)
+                                        args.every, args.pre)
         rows, groups = driver.plan(args.trackers, seeds=args.seeds,
                                    roi_every=args.roi_every)
     except (sequences.SequenceError, ValueError) as e:
@@ -183,11 +199,9 @@ def main(argv=None):
         '- machine: %s' % _machine(),
         '- plugin: %s/libgstlspf.so (%s; checkout now %s)' % (
             plugin_dir, _plugin_id(plugin_dir), _git_describe()),
-        '- sequences: %s%s' % (', '.join(_sequence_note(q, args.max_frames)
-                                         for q in seqs),
-                               '; one frame in %d of each (1/%d of its '
-                               'frame rate)' % (args.every, args.every)
-                               if args.every > 1 else ''),
+        '- sequences: %s' % ', '.join(_sequence_note(q, args.max_frames)
+                                      for q in seqs),
+        '- conditions: %s' % _conditions(args),
         '- ms/frame: time from the tracker\'s sink pad to its src pad, '
         'with %d pipelines at once' % args.jobs,
         '- cvtracker: (a) its last box held on a frame where its update '

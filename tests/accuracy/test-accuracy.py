@@ -35,10 +35,15 @@ FLOORS = {
     'panda': (0.33, 0.67, 0.39, 0.88),
     'bag': (0.43, 0.43, 0.35, None),
 }
-# At a third of its frame rate (--every 3: frames 0, 3, 6, ...): every
-# kept frame reaches the tracker and gets its message, and the box holds
-# the faster walker (crossing 0.621 measured, 40 of 120 frames).
-LOW_RATE = ('crossing', 3, 0.55)
+# Changed conditions (lspf-eval's --every and --pre): every frame the
+# tracker is given gets its message, and the box holds the walker at a
+# third of the frame rate (frames 0, 3, 6, ...: 40 of 120; 0.621
+# measured) and without colour (0.567 measured).  (sequence, every,
+# chain, minimum AUC)
+CONDITIONS = [
+    ('crossing', 3, None, 0.55),
+    ('crossing', 1, 'videobalance saturation=0', 0.50),
+]
 # TLD sequences are MPEG-1 video: without a decoder they are left out.
 MPEG_DECODERS = ('avdec_mpegvideo', 'avdec_mpeg2video', 'mpeg2dec')
 TRACKER = 'lspf'
@@ -125,23 +130,28 @@ def main():
                 failures.append('%s: %.1f%% of absent frames lost < %.0f%%'
                                 % (q.name, 100 * s['lost_absent'],
                                    100 * absent_min))
-    name, every, auc_min = LOW_RATE
-    low = sequences.find_sequences([name], args.data, every)[0]
-    s = driver.run_all([low], [TRACKER], jobs=1, pixel=False,
-                       progress=False)[(name, TRACKER)]
-    print('%-10s at 1/%d of its frame rate: AUC %.3f (floor %.2f), %d of '
-          '%d frames, %d without a message' % (
-              name, every, s['auc'], auc_min, s['run_frames'], low.n_frames,
-              s['run_missing']))
-    if (s['run_frames'] != low.n_frames or s['run_missing']
-            or s['run_ts_mismatch']):
-        failures.append('%s at 1/%d: %d of %d frames came through, %d '
-                        'without a message, %d timestamp mismatches' % (
-                            name, every, s['run_frames'], low.n_frames,
-                            s['run_missing'], s['run_ts_mismatch']))
-    if s['auc'] < auc_min:
-        failures.append('%s at 1/%d: AUC %.3f < %.2f' % (
-            name, every, s['auc'], auc_min))
+    for name, every, pre, auc_min in CONDITIONS:
+        what = name + (' at 1/%d of its frame rate' % every
+                       if every > 1 else '') + (' through %s' % pre
+                                                if pre else '')
+        if pre and not Gst.ElementFactory.find(pre.split()[0]):
+            print('%s: left out, no %s element' % (what, pre.split()[0]))
+            continue
+        seq = sequences.find_sequences([name], args.data, every, pre)[0]
+        s = driver.run_all([seq], [TRACKER], jobs=1, pixel=False,
+                           progress=False)[(name, TRACKER)]
+        print('%s: AUC %.3f (floor %.2f), %d of %d frames, %d without a '
+              'message' % (what, s['auc'], auc_min, s['run_frames'],
+                           seq.n_frames, s['run_missing']))
+        if (s['run_frames'] != seq.n_frames or s['run_missing']
+                or s['run_ts_mismatch']):
+            failures.append('%s: %d of %d frames came through, %d without '
+                            'a message, %d timestamp mismatches' % (
+                                what, s['run_frames'], seq.n_frames,
+                                s['run_missing'], s['run_ts_mismatch']))
+        if s['auc'] < auc_min:
+            failures.append('%s: AUC %.3f < %.2f' % (what, s['auc'],
+                                                     auc_min))
     for f in failures:
         print('FAIL: ' + f)
     if not failures:

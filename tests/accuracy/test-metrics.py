@@ -375,6 +375,16 @@ def main():
             check('every=0 is refused', False)
         except sequences.SequenceError:
             check('every=0 is refused', True)
+        # Changed conditions: the chain between two conversions, before
+        # the tracker; none without one.
+        from eval import runner
+        grey = sequences.Sequence(d, pre='videobalance saturation=0')
+        desc = runner.pipeline_description(grey, 'lspftracker')
+        check('the frames pass through --pre before the tracker',
+              'videoconvert ! videobalance saturation=0 ! videoconvert ! '
+              'video/x-raw,format=RGB ! lspftracker name=trk' in desc)
+        check('no chain without --pre', 'videobalance' not in
+              runner.pipeline_description(full, 'lspftracker'))
 
     if failures:
         print('%d check(s) failed' % len(failures))

@@ -64,12 +64,15 @@ def _cache_key(seq, spec, max_frames, pixel, roi_every=0):
         parts.append('roi-every=%d' % roi_every)
     if seq.every > 1:
         parts.append('every=%d' % seq.every)
+    if seq.pre:
+        parts.append('pre=%s' % seq.pre)
     return hashlib.sha1('|'.join(parts).encode()).hexdigest()
 
 
-def _job(seq_path, spec, max_frames, pixel, roi_every=0, every=1):
+def _job(seq_path, spec, max_frames, pixel, roi_every=0, every=1,
+         pre=None):
     """One worker's job: re-read the sequence (cheap) and run it."""
-    seq = sequences.Sequence(seq_path, every)
+    seq = sequences.Sequence(seq_path, every, pre)
     return runner.run_job(seq, spec, max_frames=max_frames, pixel=pixel,
                           roi_every=roi_every)
 
@@ -253,7 +256,7 @@ def run_results(seqs, runs, jobs=2, max_frames=0, pixel=True,
             # Longest first so that the last job does not run alone.
             todo.sort(key=lambda t: -t[0].n_frames)
             futs = {pool.submit(_job, q.path, s[0], max_frames, pixel, s[1],
-                                q.every):
+                                q.every, q.pre):
                     (q, s, path) for q, s, path in todo}
             for fut in concurrent.futures.as_completed(futs):
                 q, s, path = futs[fut]

@@ -87,6 +87,15 @@ def _source_description(seq):
             % ('png' if png else 'jpeg', 'pngdec' if png else 'jpegdec'))
 
 
+def pipeline_description(seq, factory):
+    """The gst-launch description of a run of @factory on @seq: its
+    frames as RGB, through seq.pre first when it has one."""
+    pre = ' ! %s ! videoconvert' % seq.pre if seq.pre else ''
+    return ('%s ! videoconvert%s ! video/x-raw,format=RGB ! %s name=trk '
+            '! fakesink name=sink sync=false async=false'
+            % (_source_description(seq), pre, factory))
+
+
 ROI_PROPERTY = 'roi-meta-input'
 
 
@@ -137,7 +146,8 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
 
     A sequence taken at a lower rate (seq.every K > 1) has its other
     frames dropped before the tracker; the frames above count the ones
-    it sees.
+    it sees.  A sequence with seq.pre has its frames pass through that
+    chain of elements first.
     """
     import gi
     gi.require_version('Gst', '1.0')
@@ -163,10 +173,7 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
         raise RuntimeError('no %s element: is GST_PLUGIN_PATH right? (%s)'
                            % (spec.factory,
                               os.environ.get('GST_PLUGIN_PATH', 'unset')))
-    desc = ('%s ! videoconvert ! video/x-raw,format=RGB ! %s name=trk '
-            '! fakesink name=sink sync=false async=false'
-            % (_source_description(seq), spec.factory))
-    pipeline = Gst.parse_launch(desc)
+    pipeline = Gst.parse_launch(pipeline_description(seq, spec.factory))
     src = pipeline.get_by_name('src')
     trk = pipeline.get_by_name('trk')
     if seq.video:

@@ -46,12 +46,16 @@ class Sequence:
         every: K when the sequence is taken at 1/K of its frame rate
             (frames 0, K, 2K, ...; @boxes and @frame_files are those
             frames'), else 1.
+        pre: a gst-launch chain of elements the frames pass through
+            before the tracker (changed conditions on the same frames and
+            ground truth: ``videobalance saturation=0``), or None.
     """
 
-    def __init__(self, path, every=1):
+    def __init__(self, path, every=1, pre=None):
         if every < 1:
             raise SequenceError('%s: every must be at least 1' % path)
         self.every = every
+        self.pre = pre or None
         self.path = os.path.abspath(path)
         self.name = os.path.basename(self.path.rstrip('/'))
         self.video = None
@@ -193,9 +197,9 @@ def parse_groundtruth(path, corners=False):
     return boxes
 
 
-def find_sequences(specs, data_dir, every=1):
+def find_sequences(specs, data_dir, every=1, pre=None):
     """Resolves names (under @data_dir) or paths to Sequence objects,
-    taken at 1/@every of their frame rate.
+    taken at 1/@every of their frame rate, their frames through @pre.
 
     With no @specs, every folder in @data_dir that reads as a sequence.
     """
@@ -207,5 +211,5 @@ def find_sequences(specs, data_dir, every=1):
     out = []
     for s in specs:
         path = s if os.path.isdir(s) else os.path.join(data_dir, s)
-        out.append(Sequence(path, every))
+        out.append(Sequence(path, every, pre))
     return out
