@@ -197,6 +197,11 @@ struct Strips
       uint16_t oa[16], orr[16];
       lanes (lo, hi);
       for (; x + 16 <= span1; x += 16) {
+        /* the same bins in and out, column by column (flat background):
+         * every count stays as it is */
+        cv::v_uint8x16 va = cv::v_load (ra + x), vr = cv::v_load (rr + x);
+        if (cv::v_check_all (va == vr))
+          continue;
         uint16_t *g = c + (size_t) x * cstride;
         offsets16 (oa, ra + x, lo, hi);
         offsets16 (orr, rr + x, lo, hi);
