@@ -618,6 +618,35 @@ count_batch_direct (Simd * st, const uint8_t * map, int stride,
   }
 }
 
+/* Sorts the @m distinct @keys (m >= 1; @tmp has room for as many) by
+ * their bits from 16 up, byte by byte from the lowest, each pass stable:
+ * the order of a full sort, since the low 16 bits are the keys' order as
+ * given.  Passes whose byte all keys share (boxes of one size, one row)
+ * are skipped.  Returns @keys or @tmp, whichever holds the sorted keys. */
+uint64_t *
+radix_sort_keys (uint64_t * keys, uint64_t * tmp, int m)
+{
+  uint32_t count[6][256] = { };
+
+  for (int k = 0; k < m; k++)
+    for (int d = 0; d < 6; d++)
+      count[d][(keys[k] >> (16 + 8 * d)) & 0xff]++;
+  for (int d = 0; d < 6; d++) {
+    uint32_t *c = count[d], sum = 0;
+    if (c[(keys[0] >> (16 + 8 * d)) & 0xff] == (uint32_t) m)
+      continue;
+    for (int b = 0; b < 256; b++) {
+      uint32_t v = c[b];
+      c[b] = sum;
+      sum += v;
+    }
+    for (int k = 0; k < m; k++)
+      tmp[c[(keys[k] >> (16 + 8 * d)) & 0xff]++] = keys[k];
+    std::swap (keys, tmp);
+  }
+  return keys;
+}
+
 /* Clips and sorts the non-empty boxes into st->boxes by rows, then
  * columns; the same boxes as the last call's (the other feature's map)
  * are not sorted again.  Returns how many, and their span of columns. */
@@ -657,10 +686,12 @@ sort_boxes (Simd * st, const LspfRect * region, const LspfRect * boxes,
   if (m == 0)
     return 0;
   if (region->width < 4096 && region->height < 4096 && m <= 65536) {
-    std::sort (st->keys.begin (), st->keys.begin () + m);
+    grow (st->keys_tmp, (size_t) m);
+    uint64_t *sorted = radix_sort_keys (st->keys.data (),
+        st->keys_tmp.data (), m);
     grow (st->tmp_boxes, (size_t) m);
     for (int k = 0; k < m; k++)
-      st->tmp_boxes[k] = st->boxes[st->keys[k] & 0xffff];
+      st->tmp_boxes[k] = st->boxes[sorted[k] & 0xffff];
     std::copy (st->tmp_boxes.begin (), st->tmp_boxes.begin () + m,
         st->boxes.begin ());
   } else {

@@ -1,7 +1,8 @@
 /* gst-lspf: the state of the "simd" kernels, shared by their files
  *
  * Private to dsp/: lspf-dsp-simd.cpp (bin map, edge map, scores, the
- * table) and lspf-dsp-simd-hist.cpp (histograms of many boxes).
+ * table) and lspf-dsp-simd-hist.cpp (histograms of many boxes), and to
+ * the dsp tests of their helpers.
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -54,7 +55,7 @@ struct Simd
   /* strips_pay's sums over the sorted boxes, valid with them */
   bool pay_summed = false;
   long long pay_area = 0, pay_rows = 0, pay_width = 0;
-  std::vector<uint64_t> keys;
+  std::vector<uint64_t> keys, keys_tmp;
   std::vector<Box> tmp_boxes;
   std::vector<uint16_t> cols;   /* per map column: cstride counts */
   std::vector<uint16_t> acc16;
@@ -90,6 +91,10 @@ grow (std::vector<T> &v, size_t n)
   if (v.size () < n)
     v.resize (n);
 }
+
+/* The sort of the boxes' keys (lspf-dsp-simd-hist.cpp; its test is
+ * tests/dsp/test-simd-sort.cpp) */
+uint64_t *radix_sort_keys (uint64_t * keys, uint64_t * tmp, int m);
 
 void simd_histograms (const LspfDspOps * ops, const uint8_t * map,
     int stride, const LspfRect * region, const LspfRect * boxes, int n,

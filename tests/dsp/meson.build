@@ -22,6 +22,13 @@ else
   message('OpenCV not found: test-kernels-opencv (bit-exactness against cv::cvtColor) is not built')
 endif
 
+# The simd histograms' helpers (built with the simd path only).
+if have_simd
+  test_simd_sort = executable('test-simd-sort', 'test-simd-sort.cpp',
+    dependencies : [lspf_dsp_dep], include_directories : test_common_inc)
+  test('simd-sort', test_simd_sort, suite : 'dsp', timeout : 60)
+endif
+
 # Every accelerated path against the reference: random frames, all
 # colours, real frames and end-to-end boxes.  A path not built or without
 # a device here is reported as skipped (exit 77).
