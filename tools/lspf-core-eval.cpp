@@ -17,6 +17,9 @@
  * their ground truth likewise: K times the motion between frames, as at a
  * K times lower frame rate; frames=N counts the frames read), grey=1
  * (frames without colour: each pixel its luma in all three channels),
+ * zoom=F (a camera zooming in steadily about the frame's centre, by F
+ * over the sequence, frame and ground truth alike: the target's size
+ * changes F times; F < 1 zooms out, the borders repeated),
  * dsp=none|simd|opencl|auto (kernels; default none), dump=1 (instead of
  * the table, every frame's state, box, confidence, score, spread and
  * contrast at full precision, for byte-for-byte comparisons of two
@@ -178,7 +181,7 @@ print_help (void)
   const LspfParam *p = lspf_config_params (&n);
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
-      "  frames=N  verbose=1  upscale=F  every=K  grey=1\n"
+      "  frames=N  verbose=1  upscale=F  every=K  grey=1  zoom=F\n"
       "  dsp=none|simd|opencl|auto  dump=1\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
@@ -228,7 +231,7 @@ main (int argc, char **argv)
   LspfConfig cfg;
   int max_frames = 1 << 30, verbose = 0, dump = 0, every = 1, grey = 0;
   LspfDspPath dsp_path = LSPF_DSP_PATH_NONE;
-  double upscale = 1.0;
+  double upscale = 1.0, zoom = 1.0;
   std::vector < std::string > dirs;
   double sum_auc = 0, sum_p20 = 0;
   long absent = 0, absent_lost = 0, present = 0, present_lost = 0;
@@ -258,6 +261,13 @@ main (int argc, char **argv)
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
     else if (k == "grey") grey = (int) v;
+    else if (k == "zoom") {
+      zoom = v;
+      if (!(zoom >= 0.05 && zoom <= 20.0)) {
+        fprintf (stderr, "bad value %s for zoom (0.05 .. 20)\n", eq + 1);
+        return 2;
+      }
+    }
     else if (k == "every") {
       every = (int) v;
       if (every < 1) {
@@ -315,6 +325,23 @@ main (int argc, char **argv)
         cv::Mat g;
         cv::cvtColor (m, g, cv::COLOR_BGR2GRAY);
         cv::cvtColor (g, m, cv::COLOR_GRAY2BGR);
+      }
+    }
+    if (zoom != 1.0 && frames.size () > 1) {
+      /* Frame i magnified by zoom^(i / (n - 1)) about the centre. */
+      size_t nz = std::min (frames.size (), gt.size ());
+      for (size_t i = 0; i < nz; i++) {
+        double z = std::pow (zoom, (double) i / (double) (nz - 1));
+        double cx = frames[i].cols * 0.5, cy = frames[i].rows * 0.5;
+        cv::Mat a = (cv::Mat_ < double >(2, 3) << z, 0, (1 - z) * cx, 0, z,
+            (1 - z) * cy);
+        cv::Mat out;
+        cv::warpAffine (frames[i], out, a, frames[i].size (),
+            cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+        frames[i] = out;
+        Box & b = gt[i];
+        b = { z * b.x + (1 - z) * cx, z * b.y + (1 - z) * cy, z * b.w,
+          z * b.h, b.present };
       }
     }
     if (upscale > 0.0 && upscale != 1.0) {
