@@ -174,6 +174,11 @@ def main(argv=None):
     except (sequences.SequenceError, ValueError) as e:
         print('lspf-eval: %s' % e, file=sys.stderr)
         return 2
+    if args.pre:
+        why = driver.runner.chain_error(args.pre)
+        if why:
+            print('lspf-eval: --pre: %s' % why, file=sys.stderr)
+            return 2
     if args.roi_every and any(r.roi_every for r in rows):
         why = driver.runner.roi_support_error()
         if why:

@@ -130,6 +130,11 @@ def main():
                 failures.append('%s: %.1f%% of absent frames lost < %.0f%%'
                                 % (q.name, 100 * s['lost_absent'],
                                    100 * absent_min))
+    # A chain gst-launch cannot make is refused before any run.
+    bad = driver.runner.chain_error('nosuchelement-lspf x=1')
+    print('a chain with an unknown element: %s' % bad)
+    if not bad or 'nosuchelement-lspf' not in bad:
+        failures.append('--pre: an unknown element is not reported')
     for name, every, pre, auc_min in CONDITIONS:
         what = name + (' at 1/%d of its frame rate' % every
                        if every > 1 else '') + (' through %s' % pre

@@ -96,6 +96,22 @@ def pipeline_description(seq, factory):
             % (_source_description(seq), pre, factory))
 
 
+def chain_error(chain):
+    """Why @chain is not a chain of elements gst-launch can make (a
+    syntax error, an element not installed), or None."""
+    import gi
+    gi.require_version('Gst', '1.0')
+    from gi.repository import GLib, Gst
+
+    if not Gst.is_initialized():
+        Gst.init(None)
+    try:
+        Gst.parse_bin_from_description(chain, True)
+    except GLib.Error as e:
+        return '%r: %s' % (chain, e.message)
+    return None
+
+
 ROI_PROPERTY = 'roi-meta-input'
 
 
