@@ -115,16 +115,17 @@ struct Strips
   }
 
 #if CV_SIMD128
-  /* The strip offsets of 16 columns from x at once: each column's start
-   * within the group plus its bin, below 2^16 where grouped() (cstride
-   * <= 4096).  The increments stay scalar (no scatter), but the
-   * address arithmetic and the loop are shared by 16 columns. */
+  /* The strip offsets of 16 columns at once from their bins @r: each
+   * column's start within the group plus its bin, below 2^16 where
+   * grouped() (cstride <= 4096).  The increments stay scalar (no
+   * scatter), but the address arithmetic and the loop are shared by 16
+   * columns. */
   static inline void
-  offsets16 (uint16_t * off, const uint8_t * r, const cv::v_uint16x8 & lo,
-      const cv::v_uint16x8 & hi)
+  offsets16 (uint16_t * off, const cv::v_uint8x16 & r,
+      const cv::v_uint16x8 & lo, const cv::v_uint16x8 & hi)
   {
     cv::v_uint16x8 a, b;
-    cv::v_expand (cv::v_load (r), a, b);
+    cv::v_expand (r, a, b);
     cv::v_store (off, cv::v_add_wrap (a, lo));
     cv::v_store (off + 8, cv::v_add_wrap (b, hi));
   }
@@ -170,7 +171,7 @@ struct Strips
       lanes (lo, hi);
       for (; x + 16 <= span1; x += 16) {
         uint16_t *g = c + (size_t) x * cstride;
-        offsets16 (off, r + x, lo, hi);
+        offsets16 (off, cv::v_load (r + x), lo, hi);
         if (sign > 0)
           bump16<1> (g, off);
         else
@@ -203,8 +204,8 @@ struct Strips
         if (cv::v_check_all (va == vr))
           continue;
         uint16_t *g = c + (size_t) x * cstride;
-        offsets16 (oa, ra + x, lo, hi);
-        offsets16 (orr, rr + x, lo, hi);
+        offsets16 (oa, va, lo, hi);
+        offsets16 (orr, vr, lo, hi);
         /* a column's in and out may hit the same bin: still two
          * increments in turn, as one at a time */
         bump16<1> (g, oa);
