@@ -174,6 +174,59 @@ find_param (const std::string & key)
   return lspf_config_find_param (key.c_str ());
 }
 
+/* The sequence under changed conditions (the keys every, grey, zoom and
+ * upscale of the header), frames and ground truth alike. */
+static void
+change_conditions (std::vector < cv::Mat > &frames, std::vector < Box > &gt,
+    int every, int grey, double zoom, double upscale)
+{
+  size_t n;
+
+  if (every > 1) {
+    /* Frames 0, K, 2K, ...: the sequence at a K times lower rate. */
+    size_t k = 0;
+    for (size_t i = 0; i < frames.size () && i < gt.size (); i += every) {
+      frames[k] = frames[i];
+      gt[k++] = gt[i];
+    }
+    frames.resize (k);
+    gt.resize (k);
+  }
+  if (grey) {
+    /* No colour: the luma (BT.601, as videobalance saturation=0 keeps
+     * it) in all three channels. */
+    for (cv::Mat & m:frames) {
+      cv::Mat g;
+      cv::cvtColor (m, g, cv::COLOR_BGR2GRAY);
+      cv::cvtColor (g, m, cv::COLOR_GRAY2BGR);
+    }
+  }
+  n = std::min (frames.size (), gt.size ());
+  if (zoom != 1.0 && n > 1) {
+    /* Frame i magnified by zoom^(i / (n - 1)) about the centre. */
+    for (size_t i = 0; i < n; i++) {
+      double z = std::pow (zoom, (double) i / (double) (n - 1));
+      double cx = frames[i].cols * 0.5, cy = frames[i].rows * 0.5;
+      cv::Mat a = (cv::Mat_ < double >(2, 3) << z, 0, (1 - z) * cx, 0, z,
+          (1 - z) * cy);
+      cv::Mat out;
+      cv::warpAffine (frames[i], out, a, frames[i].size (),
+          cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      frames[i] = out;
+      Box & b = gt[i];
+      b = { z * b.x + (1 - z) * cx, z * b.y + (1 - z) * cy, z * b.w,
+        z * b.h, b.present };
+    }
+  }
+  if (upscale > 0.0 && upscale != 1.0) {
+    for (cv::Mat & m:frames)
+      cv::resize (m, m, cv::Size (), upscale, upscale, cv::INTER_LINEAR);
+    for (Box & b:gt)
+      b = { b.x * upscale, b.y * upscale, b.w * upscale, b.h * upscale,
+        b.present };
+  }
+}
+
 static void
 print_help (void)
 {
@@ -308,49 +361,7 @@ main (int argc, char **argv)
       fprintf (stderr, "%s: cannot read\n", d.c_str ());
       continue;
     }
-    if (every > 1) {
-      /* Frames 0, K, 2K, ...: the sequence at a K times lower rate. */
-      size_t k = 0;
-      for (size_t i = 0; i < frames.size () && i < gt.size (); i += every) {
-        frames[k] = frames[i];
-        gt[k++] = gt[i];
-      }
-      frames.resize (k);
-      gt.resize (k);
-    }
-    if (grey) {
-      /* No colour: the luma (BT.601, as videobalance saturation=0 keeps
-       * it) in all three channels. */
-      for (cv::Mat & m:frames) {
-        cv::Mat g;
-        cv::cvtColor (m, g, cv::COLOR_BGR2GRAY);
-        cv::cvtColor (g, m, cv::COLOR_GRAY2BGR);
-      }
-    }
-    if (zoom != 1.0 && frames.size () > 1) {
-      /* Frame i magnified by zoom^(i / (n - 1)) about the centre. */
-      size_t nz = std::min (frames.size (), gt.size ());
-      for (size_t i = 0; i < nz; i++) {
-        double z = std::pow (zoom, (double) i / (double) (nz - 1));
-        double cx = frames[i].cols * 0.5, cy = frames[i].rows * 0.5;
-        cv::Mat a = (cv::Mat_ < double >(2, 3) << z, 0, (1 - z) * cx, 0, z,
-            (1 - z) * cy);
-        cv::Mat out;
-        cv::warpAffine (frames[i], out, a, frames[i].size (),
-            cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-        frames[i] = out;
-        Box & b = gt[i];
-        b = { z * b.x + (1 - z) * cx, z * b.y + (1 - z) * cy, z * b.w,
-          z * b.h, b.present };
-      }
-    }
-    if (upscale > 0.0 && upscale != 1.0) {
-      for (cv::Mat & m:frames)
-        cv::resize (m, m, cv::Size (), upscale, upscale, cv::INTER_LINEAR);
-      for (Box & b:gt)
-        b = { b.x * upscale, b.y * upscale, b.w * upscale, b.h * upscale,
-          b.present };
-    }
+    change_conditions (frames, gt, every, grey, zoom, upscale);
     size_t n = std::min (frames.size (), gt.size ());
     LspfDspPath got;
     LspfDspOps *ops = lspf_dsp_new (dsp_path, &got, NULL);
