@@ -139,8 +139,9 @@ def main():
         what = name + (' at 1/%d of its frame rate' % every
                        if every > 1 else '') + (' through %s' % pre
                                                 if pre else '')
-        if pre and not Gst.ElementFactory.find(pre.split()[0]):
-            print('%s: left out, no %s element' % (what, pre.split()[0]))
+        why = pre and driver.runner.chain_error(pre)
+        if why:
+            print('%s: left out, %s' % (what, why))
             continue
         seq = sequences.find_sequences([name], args.data, every, pre)[0]
         s = driver.run_all([seq], [TRACKER], jobs=1, pixel=False,
