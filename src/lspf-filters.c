@@ -125,6 +125,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   double psr, tc;
 
   t->tf_cap = 1.0;
+  t->tj_conf = -1.0;
   t->tj_scale = 0.0;
   t->tj_src = NULL;
   if (w <= 0.0 || !t->tf || !t->tj)
@@ -160,6 +161,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     if (tc > 1.0)
       tc = 1.0;
   }
+  t->tj_conf = tc;
   conf = (1.0 - w) * conf + w * tc;
   if (conf > t->tf_cap)
     conf = t->tf_cap;
@@ -180,8 +182,10 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
     double was = t->es;
     double s = lspf_scale_detect (t->sf, t->ops, frame, t->ex, t->ey, t->es);
     t->es = clampd (s, c->scale_min, c->scale_max);
-    /* Most frames keep the scale: then the update learns the very
-     * samples the detection took. */
+    /* Where the scale moved (between the steps too, so on most
+     * frames), the update samples afresh there, as DSST does: learning
+     * the detection's samples would teach the model the old scale as
+     * the new one.  Where it did not, they are the very samples. */
     lspf_scale_update (t->sf, t->ops, t->es == was ? NULL : frame, t->ex, t->ey,
         t->es, c->scale_rate);
   }
@@ -196,8 +200,13 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
       lspf_template_update (t->tf, t->ops, frame, t->ex, t->ey, t->tw * t->es,
           t->th * t->es, LSPF_TEMPLATE_RATE);
     }
-    /* The judge learns only what would be found again after a loss. */
-    if (t->tj && conf >= c->reacquire_threshold)
+    /* The judge learns only what would be found again after a loss, and
+     * where it answered, only what it is itself that sure of (LCT's
+     * long-term filter learns on its own confident answers): colours
+     * that match an occluder of the target's colour do not teach it the
+     * occluder. */
+    if (t->tj && conf >= c->reacquire_threshold
+        && (t->tj_conf < 0.0 || t->tj_conf >= c->reacquire_threshold))
       lspf_template_update_from (t->tj, src, LSPF_TEMPLATE_RATE);
   }
 }

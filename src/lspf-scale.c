@@ -41,6 +41,7 @@ struct _LspfScaleFilter
   int dim;                      /* features per sample */
   int trained;
   double factor[LSPF_SCALE_COUNT];      /* STEP^(k - middle) */
+  double ln_step;               /* ln STEP, for its fractional powers */
   double window[LSPF_SCALE_COUNT];      /* Hann over the scales */
   double g_re[LSPF_SCALE_COUNT], g_im[LSPF_SCALE_COUNT];
   double tw_re[LSPF_SCALE_COUNT], tw_im[LSPF_SCALE_COUNT];      /* twiddles */
@@ -125,6 +126,50 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
 
 /* ---- the filter ---- */
 
+/* ln x for x > 0: x = m 2^e, m in [sqrt 1/2, sqrt 2), ln m = 2 atanh
+ * (z), z = (m - 1) / (m + 1), |z| < 0.18, by its series: + - * / only,
+ * so the same bits on every machine, as everything after it. */
+static double
+ln_pos (double x)
+{
+  static const double ln2 = 0.693147180559945309417;
+  int e, i;
+  double m = frexp (x, &e), z, t, sum = 0.0;
+
+  if (m < 0.70710678118654752440) {
+    m *= 2.0;
+    e--;
+  }
+  z = (m - 1.0) / (m + 1.0);
+  for (i = 1, t = z; i < 40; i += 2, t *= z * z)
+    sum += t / i;
+  return 2.0 * sum + e * ln2;
+}
+
+/* STEP^d, d the peak's offset from scale @arg between its neighbours:
+ * the vertex of a parabola through the three answers (KCF's sub-pixel
+ * peak).  The strongest of the 17 scales alone moves by whole steps of
+ * 3 %: a slower change is learnt into the model before it adds up to
+ * one, and the size stays behind for good. */
+static double
+peak_offset (const LspfScaleFilter * s, const double *ans, int arg)
+{
+  double a, b, c, curv, d;
+
+  if (arg == 0 || arg == LSPF_SCALE_COUNT - 1)
+    return 1.0;
+  a = ans[arg - 1];
+  b = ans[arg];
+  c = ans[arg + 1];
+  curv = a - 2.0 * b + c;
+  if (!(curv < 0.0))
+    return 1.0;
+  /* b is the largest, so |d| <= 1/2. */
+  d = 0.5 * (a - c) / curv;
+  return d < 0.0 ? lspf_exp_neg (-d * s->ln_step)
+      : 1.0 / lspf_exp_neg (d * s->ln_step);
+}
+
 LspfScaleFilter *
 lspf_scale_new (void)
 {
@@ -135,6 +180,7 @@ lspf_scale_new (void)
 
   if (!s)
     return NULL;
+  s->ln_step = ln_pos (LSPF_SCALE_STEP);
   for (k = 0; k < n; k++) {
     int i;
     for (i = 0; i < n; i++)
@@ -316,7 +362,8 @@ lspf_scale_detect (LspfScaleFilter * s, const LspfDspOps * ops,
     const LspfFrame * frame, double cx, double cy, double scale)
 {
   const int n = LSPF_SCALE_COUNT;
-  double yr[LSPF_SCALE_COUNT], yi[LSPF_SCALE_COUNT], best = 0.0;
+  double yr[LSPF_SCALE_COUNT], yi[LSPF_SCALE_COUNT], ans[LSPF_SCALE_COUNT];
+  double best = 0.0;
   int k, l, i, arg = n / 2;
 
   s->fresh = 0;
@@ -339,10 +386,11 @@ lspf_scale_detect (LspfScaleFilter * s, const LspfDspOps * ops,
       int t = s->tidx[k][i];
       v += yr[k] * s->tw_re[t] - yi[k] * s->tw_im[t];
     }
+    ans[i] = v;
     if (i == 0 || v > best) {
       best = v;
       arg = i;
     }
   }
-  return scale * s->factor[arg];
+  return scale * s->factor[arg] * peak_offset (s, ans, arg);
 }

@@ -26,8 +26,10 @@ int lspf_scale_init (LspfScaleFilter * s, const LspfDspOps * ops,
     double cx, double cy, int tw, int th, double scale);
 
 /* The scale among @scale * LSPF_SCALE_STEP^k, |k| <= LSPF_SCALE_COUNT / 2,
- * whose sample around (@cx, @cy) the filter answers most strongly to;
- * @scale when the filter has not learnt a target. */
+ * whose sample around (@cx, @cy) the filter answers most strongly to,
+ * moved towards the stronger of its neighbours by the vertex of a
+ * parabola through the three answers (at most half a step); @scale
+ * when the filter has not learnt a target. */
 double lspf_scale_detect (LspfScaleFilter * s, const LspfDspOps * ops,
     const LspfFrame * frame,
     double cx, double cy, double scale);

@@ -96,6 +96,8 @@ struct _LspfTracker
   const struct _LspfTemplate *tj_src;   /* which of the two holds that
                                          * sampling */
   double tf_cap;                /* its cap on this frame's confidence */
+  double tj_conf;               /* its own confidence this frame, or -1
+                                 * where it did not answer */
   int tf_armed;                 /* it has answered as on a tracked target */
 };
 

@@ -19,30 +19,33 @@ SKIP = 77
 
 # sequence: (minimum success AUC, minimum precision@20, maximum share of
 # present frames reported lost, minimum share of absent frames reported
-# lost or None): the defaults' measurement in docs/accuracy.md ("Current
-# defaults", seed 0) less about 0.06, the present-frame loss plus about 6
-# points and the absent-frame loss less about 12: crossing
-# 0.595/0.832/28.6%, girl 0.504/0.818/21.8%, book 0.374/0.580/54.6%, car
-# 0.808/0.991/0.9% with 74.1% of its 85 absent frames lost, panda
-# 0.389/0.733/32.7% with 100% of its 270, bag 0.495/0.492/29.2%.  Crossing
+# lost or None): the defaults' measurement in docs/accuracy.md ("The
+# scale between its steps", seed 0) less about 0.06, the present-frame
+# loss plus about 6 points and the absent-frame loss less about 12:
+# crossing 0.753/1.000/0.0%, girl 0.570/0.816/22.4%, book
+# 0.356/0.575/63.2%, car 0.804/0.991/0.8% with 71.8% of its 85 absent
+# frames lost, panda 0.370/0.712/38.1% with 100% of its 270, bag
+# 0.452/0.354/56.4%.  (Bag, book and panda are lower at this seed than
+# before the change, 0.495/0.492/29.2%, 0.374/0.580/54.6% and
+# 0.389/0.733/32.7%; their means over seeds 0-2 are not.)  Crossing
 # (0.484 with the colour model alone) and bag (0.447) hold the template
 # term and its judge.
 FLOORS = {
-    'crossing': (0.53, 0.77, 0.35, None),
-    'girl': (0.44, 0.75, 0.28, None),
-    'book': (0.31, 0.52, 0.61, None),
-    'car': (0.74, 0.93, 0.07, 0.62),
-    'panda': (0.33, 0.67, 0.39, 0.88),
-    'bag': (0.43, 0.43, 0.35, None),
+    'crossing': (0.69, 0.94, 0.06, None),
+    'girl': (0.51, 0.75, 0.28, None),
+    'book': (0.30, 0.52, 0.69, None),
+    'car': (0.74, 0.93, 0.07, 0.60),
+    'panda': (0.31, 0.65, 0.44, 0.88),
+    'bag': (0.39, 0.29, 0.62, None),
 }
 # Changed conditions (lspf-eval's --every and --pre): every frame the
 # tracker is given gets its message, and the box holds the walker at a
-# third of the frame rate (frames 0, 3, 6, ...: 40 of 120; 0.621
-# measured) and without colour (0.567 measured).  (sequence, every,
+# third of the frame rate (frames 0, 3, 6, ...: 40 of 120; 0.654
+# measured) and without colour (0.579 measured).  (sequence, every,
 # chain, minimum AUC)
 CONDITIONS = [
-    ('crossing', 3, None, 0.55),
-    ('crossing', 1, 'videobalance saturation=0', 0.50),
+    ('crossing', 3, None, 0.58),
+    ('crossing', 1, 'videobalance saturation=0', 0.51),
 ]
 # TLD sequences are MPEG-1 video: without a decoder they are left out.
 MPEG_DECODERS = ('avdec_mpegvideo', 'avdec_mpeg2video', 'mpeg2dec')

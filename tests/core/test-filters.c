@@ -361,6 +361,24 @@ test_scale_filter (void)
   }
   CHECK (fabs (scale / (r / 30) - 1.0) < 0.2, "shrunk to %.3f, not %.3f",
       scale, r / 30);
+  /* A slow change, 1.5x over 300 frames (0.14 % a frame), adds up to
+   * one of the filter's 3 % steps only after 22 frames and is learnt
+   * into the model on the way: read at the strongest scale alone, the
+   * estimate stays at 1.00.  Read between its neighbours, it follows
+   * (1.32; the rest is still learnt in). */
+  draw_target (rgb, W, H, 100, 80, 30, 0);
+  CHECK (lspf_scale_init (s, NULL, &f, 100, 80, 60, 60, 1.0)
+      == LSPF_OK, "init again");
+  scale = 1.0;
+  for (i = 1; i <= 300; i++) {
+    r = 30 * (1.0 + 0.5 * i / 300);
+    draw_target (rgb, W, H, 100, 80, r, 0);
+    scale = lspf_scale_detect (s, NULL, &f, 100, 80, scale);
+    lspf_scale_update (s, NULL, &f, 100, 80, scale, 0.025);
+    if (getenv ("TEST_VERBOSE") && i % 20 == 0)
+      printf ("%d truth %.3f scale %.3f\n", i, r / 30, scale);
+  }
+  CHECK (scale > 1.25, "slow growth to 1.5: %.3f, not half of it", scale);
   /* Hostile: a huge box far outside the frame reads only edge pixels,
    * with bounded cost, and answers without crashing. */
   CHECK (lspf_scale_init (s, NULL, &f, -1e7, 1e7, 100000, 100000,
