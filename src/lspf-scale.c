@@ -164,8 +164,11 @@ peak_offset (const LspfScaleFilter * s, const double *ans, int arg)
   curv = a - 2.0 * b + c;
   if (!(curv < 0.0))
     return 1.0;
-  /* b is the largest, so |d| <= 1/2. */
+  /* b is the largest, so |d| <= 1/2; not so only where an answer is
+   * not finite. */
   d = 0.5 * (a - c) / curv;
+  if (!(d >= -0.5 && d <= 0.5))
+    return 1.0;
   return d < 0.0 ? lspf_exp_neg (-d * s->ln_step)
       : 1.0 / lspf_exp_neg (d * s->ln_step);
 }
