@@ -361,10 +361,10 @@ test_scale_filter (void)
   }
   CHECK (fabs (scale / (r / 30) - 1.0) < 0.2, "shrunk to %.3f, not %.3f",
       scale, r / 30);
-  /* A slow change, 1.5x over 300 frames (0.14 % a frame), adds up to
-   * one of the filter's 3 % steps only after 22 frames and is learnt
-   * into the model on the way: read at the strongest scale alone, the
-   * estimate stays at 1.00.  Read between its neighbours, it follows
+  /* A slow change, 1.5x over 300 frames (0.11-0.17 % a frame), adds up
+   * to one of the filter's 3 % steps only after 18-27 frames and is
+   * learnt into the model on the way: read at the strongest scale alone,
+   * the estimate stays at 1.00.  Read between its neighbours, it follows
    * (1.32; the rest is still learnt in). */
   draw_target (rgb, W, H, 100, 80, 30, 0);
   CHECK (lspf_scale_init (s, NULL, &f, 100, 80, 60, 60, 1.0)
