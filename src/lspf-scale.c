@@ -126,24 +126,18 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
 
 /* ---- the filter ---- */
 
-/* ln x for x > 0: x = m 2^e, m in [sqrt 1/2, sqrt 2), ln m = 2 atanh
- * (z), z = (m - 1) / (m + 1), |z| < 0.18, by its series: + - * / only,
- * so the same bits on every machine, as everything after it. */
+/* ln x for x near 1 (the step): 2 atanh (z), z = (x - 1) / (x + 1), by
+ * its series, + - * / only, so the same bits on every machine, as
+ * everything after it. */
 static double
-ln_pos (double x)
+ln_near_one (double x)
 {
-  static const double ln2 = 0.693147180559945309417;
-  int e, i;
-  double m = frexp (x, &e), z, t, sum = 0.0;
+  double z = (x - 1.0) / (x + 1.0), t = z, sum = 0.0;
+  int i;
 
-  if (m < 0.70710678118654752440) {
-    m *= 2.0;
-    e--;
-  }
-  z = (m - 1.0) / (m + 1.0);
-  for (i = 1, t = z; i < 40; i += 2, t *= z * z)
+  for (i = 1; i < 40; i += 2, t *= z * z)
     sum += t / i;
-  return 2.0 * sum + e * ln2;
+  return 2.0 * sum;
 }
 
 /* STEP^d, d the peak's offset from scale @arg between its neighbours:
@@ -183,7 +177,7 @@ lspf_scale_new (void)
 
   if (!s)
     return NULL;
-  s->ln_step = ln_pos (LSPF_SCALE_STEP);
+  s->ln_step = ln_near_one (LSPF_SCALE_STEP);
   for (k = 0; k < n; k++) {
     int i;
     for (i = 0; i < n; i++)
