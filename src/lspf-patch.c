@@ -298,8 +298,9 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     double y0, double x1, double y1, int step)
 {
   size_t need;
-  int i, j, bpp = 1, ro = 0, go = 0, bo = 0, rgb, off = 0;
+  int i, bpp = 1, ro = 0, go = 0, bo = 0, rgb, off = 0;
 
+  s->frame = NULL;
   if (step < 1)
     step = 1;
   if (!(x1 - x0 < 1e9) || !(y1 - y0 < 1e9))
@@ -326,7 +327,6 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     s->cols = c;
     s->cols_cap = (size_t) s->w;
   }
-  memset (s->sat, 0, sizeof (uint32_t) * (s->w + 1));
   /* The pixel layout and the clamped columns, once per region rather
    * than per pixel. */
   rgb = lspf_format_rgb_layout (f->format, &bpp, &ro, &go, &bo);
@@ -340,18 +340,43 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     int x = (int) (xx < 0 ? 0 : (xx >= f->width ? f->width - 1 : xx));
     s->cols[i] = x * bpp + off;
   }
+  s->frame = f;
+  s->rgb = rgb;
+  s->ro = ro;
+  s->go = go;
+  s->bo = bo;
+  s->built = 0;
+  return LSPF_OK;
+}
+
+/* The frame row of region row @j. */
+static const uint8_t *
+region_row (const LspfLumaSampler * s, int j)
+{
+  const LspfFrame *f = s->frame;
+  int64_t yy = (int64_t) s->y0 + (int64_t) j * s->step;
+  int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
+
+  return f->planes[0] + (size_t) y * f->strides[0];
+}
+
+/* The summed-area table of the region (a leading row and column of 0). */
+static void
+build_table (LspfLumaSampler * s)
+{
+  int i, j;
+
+  memset (s->sat, 0, sizeof (uint32_t) * (s->w + 1));
   for (j = 0; j < s->h; j++) {
     uint32_t run = 0;
-    int64_t yy = (int64_t) s->y0 + (int64_t) j * step;
-    int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
     uint32_t *up = s->sat + (size_t) j * (s->w + 1);
     uint32_t *row = up + (s->w + 1);
-    const uint8_t *src = f->planes[0] + (size_t) y * f->strides[0];
+    const uint8_t *src = region_row (s, j);
 
     row[0] = 0;
-    if (rgb) {
+    if (s->rgb) {
       for (i = 0; i < s->w; i++) {
-        run += (uint32_t) rgb_luma (src + s->cols[i], ro, go, bo);
+        run += (uint32_t) rgb_luma (src + s->cols[i], s->ro, s->go, s->bo);
         row[i + 1] = up[i + 1] + run;
       }
     } else {
@@ -361,7 +386,7 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
       }
     }
   }
-  return LSPF_OK;
+  s->built = 1;
 }
 
 /* Region cell of frame coordinate @v (x when @axis is 0). */
@@ -384,46 +409,42 @@ cell_mean (int64_t sum, int64_t n)
       : (int) ((double) ((sum << LSPF_LUMA_FRAC) + n / 2) / (double) n);
 }
 
-/* @d[i] = @s1[i] - @s0[i] for @n columns or, with @pixel, the cells
- * themselves: @d[i] = (@s1[i + 1] - @s0[i + 1]) - (@s1[i] - @s0[i]) for
- * the @n - 1 between them. */
+/* @d[i] = @s1[i] - @s0[i] for @n columns. */
 static void
 diff_cols (uint32_t * LSPF_RESTRICT d, const uint32_t * LSPF_RESTRICT s0,
-    const uint32_t * LSPF_RESTRICT s1, int n, int pixel)
+    const uint32_t * LSPF_RESTRICT s1, int n)
 {
   int i = 0;
 
-  if (pixel)
-    n--;
 #if LSPF_HAVE_V2D
   {
     typedef uint32_t v4u __attribute__ ((vector_size (16)));
     for (; i + 4 <= n; i += 4) {
-      v4u a0, a1, b0, b1;
+      v4u a0, a1;
       memcpy (&a0, s0 + i, sizeof (a0));
       memcpy (&a1, s1 + i, sizeof (a1));
       a1 -= a0;
-      if (pixel) {
-        memcpy (&b0, s0 + i + 1, sizeof (b0));
-        memcpy (&b1, s1 + i + 1, sizeof (b1));
-        a1 = (b1 - b0) - a1;
-      }
       memcpy (d + i, &a1, sizeof (a1));
     }
   }
 #endif
   for (; i < n; i++)
-    d[i] = pixel ? (s1[i + 1] - s0[i + 1]) - (s1[i] - s0[i]) : s1[i] - s0[i];
+    d[i] = s1[i] - s0[i];
 }
 
 void
-lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
+lspf_sampler_patch (LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
 {
   int xa[PATCH_COLS], xb[PATCH_COLS];
   uint32_t d[PATCH_COLS + 1];
   size_t st = (size_t) s->w + 1;
   int i0, i, j;
+
+  if (!s->frame) {              /* not prepared */
+    memset (out, 0, sizeof (int) * mw * mh);
+    return;
+  }
 
   /* The columns' cells depend on the column only: found once (a block of
    * columns at a time), clamped to the region. */
@@ -451,11 +472,28 @@ lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
       int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
       int y1 = clampi (cell_of (s, top + ph * (j + 1) / mh, 1), y0 + 1,
           s->h);
-      const uint32_t *s0 = s->sat + (size_t) y0 * st;
-      const uint32_t *s1 = s->sat + (size_t) y1 * st;
+      const uint32_t *s0, *s1;
       int64_t rows = y1 - y0;
       int *o = out + (size_t) j * mw + i0;
 
+      if (unit && rows == 1 && hi - lo <= PATCH_COLS) {
+        /* A patch finer than the region: each pixel is one cell's, read
+         * from the frame (what the table's differences give back). */
+        const uint8_t *src = region_row (s, y0);
+        const int *cols = s->cols + lo;
+        if (s->rgb)
+          for (i = 0; i < nc; i++)
+            o[i] = rgb_luma (src + cols[xa[i]], s->ro, s->go, s->bo)
+                << LSPF_LUMA_FRAC;
+        else
+          for (i = 0; i < nc; i++)
+            o[i] = (int) src[cols[xa[i]]] << LSPF_LUMA_FRAC;
+        continue;
+      }
+      if (!s->built)
+        build_table (s);
+      s0 = s->sat + (size_t) y0 * st;
+      s1 = s->sat + (size_t) y1 * st;
       /* A block spanning more region columns than the buffer holds (a
        * patch much coarser than the region): the four corners each
        * time. */
@@ -470,14 +508,7 @@ lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
       /* The band's column sums once (differences of sums below 2^32: a
        * region holds at most MAX_REGION_CELLS cells of at most 255, so
        * exact modulo 2^32), then fewer reads a patch pixel. */
-      if (unit && rows == 1) {
-        /* A patch finer than the region: each pixel is one cell's. */
-        diff_cols (d, s0 + lo, s1 + lo, hi - lo + 1, 1);
-        for (i = 0; i < nc; i++)
-          o[i] = (int) d[xa[i]] << LSPF_LUMA_FRAC;
-        continue;
-      }
-      diff_cols (d, s0 + lo, s1 + lo, hi - lo + 1, 0);
+      diff_cols (d, s0 + lo, s1 + lo, hi - lo + 1);
       for (i = 0; i < nc; i++)
         o[i] = cell_mean (d[xb[i]] - d[xa[i]], (xb[i] - xa[i]) * rows);
     }

@@ -42,7 +42,9 @@ lspf_v2d_store (double *p, lspf_v2d v)
 
 /* Reads rectangles of a frame's luma through a summed-area table of a
  * region, decimated: the cost follows the patch's size, not the frame's
- * or the target's. */
+ * or the target's.  A patch row finer than the region reads its pixels
+ * from the frame itself; the table is built only for the first row that
+ * is not. */
 typedef struct
 {
   int x0, y0, w, h, step;
@@ -50,17 +52,21 @@ typedef struct
   size_t cap;
   int *cols;                    /* byte offset in a row of each column */
   size_t cols_cap;
+  const LspfFrame *frame;       /* the frame prepared, and its layout */
+  int rgb, ro, go, bo;
+  int built;                    /* sat holds the region's table */
 } LspfLumaSampler;
 
 /* Covers the frame rectangle [@x0, @x1) x [@y0, @y1) (may stick out of
- * the frame: edge pixels repeat) read every @step pixels.  LSPF_OK or
+ * the frame: edge pixels repeat) read every @step pixels.  @frame is read
+ * by the patches that follow and must outlive them.  LSPF_OK or
  * LSPF_ERROR_NO_MEMORY. */
 int lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * frame,
     double x0, double y0, double x1, double y1, int step);
 
 /* The @pw x @ph frame rectangle at (@left, @top) resampled to @mw x @mh
  * area means in @out (fixed point, LSPF_LUMA_FRAC bits). */
-void lspf_sampler_patch (const LspfLumaSampler * s, double left, double top,
+void lspf_sampler_patch (LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out);
 
 void lspf_sampler_clear (LspfLumaSampler * s);

@@ -214,7 +214,9 @@ cell_index (double v, int origin, int step, int lo, int hi)
 
 /* A patch pixel is the rounded mean of the region cells it covers (each
  * cell the luma every step-th pixel, edge pixels repeated), as written
- * out here: patches finer and coarser than the region, regions out of
+ * out here: patches finer and coarser than the region (the first read
+ * from the frame, the second through the region's table), and finer
+ * across than down, or on some rows only, regions out of
  * the frame, steps 1 to 3, columns of more cells than the sampler holds
  * at once, and more columns than it handles at once. */
 static void
@@ -230,6 +232,9 @@ test_sampler (void)
   } cases[] = {
     {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 64, 32},
     {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 8, 5},
+    /* finer across only; finer on some rows and not others */
+    {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 64, 5},
+    {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 64, 10},
     {-7.5, -4, 30, 30, 2, -7.5, -4, 37.5, 34, 16, 16},
     {100, 0, 400, 23, 3, 101, 1, 290, 20, 33, 7},
     {0, 0, 1400, 23, 1, 0, 0, 1400, 23, 7, 3},
@@ -285,6 +290,20 @@ test_sampler (void)
     }
     if (wrong)
       MISMATCH (bad, "case %d: %d patch pixels wrong", c, wrong);
+    /* Read again after a coarse patch of the whole region (its table
+     * built by then, if it was not): the same pixels. */
+    {
+      size_t np = (size_t) cases[c].mw * cases[c].mh;
+      int *again = malloc (sizeof (int) * np), coarse[9];
+      CHECK (again != NULL, "case %d: memory", c);
+      lspf_sampler_patch (&s, cases[c].x0, cases[c].y0,
+          cases[c].x1 - cases[c].x0, cases[c].y1 - cases[c].y0, 3, 3, coarse);
+      lspf_sampler_patch (&s, cases[c].left, cases[c].top, cases[c].pw,
+          cases[c].ph, cases[c].mw, cases[c].mh, again);
+      if (memcmp (again, out, sizeof (int) * np) != 0)
+        MISMATCH (bad, "case %d: read again, not the same", c);
+      free (again);
+    }
     free (out);
     lspf_sampler_clear (&s);
   }
