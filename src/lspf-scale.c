@@ -91,10 +91,11 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
   }
 
   /* DFT over the scales (17 points: direct), all features at once; each
-   * feature's sums are taken over the samples in order. */
-  memset (s->xf_re, 0, sizeof (double) * s->dim * n);
-  memset (s->xf_im, 0, sizeof (double) * s->dim * n);
-  for (k = 0; k < n; k++) {
+   * feature's sums are taken over the samples in order.  The samples are
+   * real and the twiddles mirror exactly: X(n - k) = conj X(k). */
+  memset (s->xf_re, 0, sizeof (double) * s->dim * (n / 2 + 1));
+  memset (s->xf_im, 0, sizeof (double) * s->dim * (n / 2 + 1));
+  for (k = 0; k <= n / 2; k++) {
     double *LSPF_RESTRICT fr = s->xf_re + (size_t) k * s->dim;
     double *LSPF_RESTRICT fi = s->xf_im + (size_t) k * s->dim;
     for (i = 0; i < n; i++) {
@@ -116,6 +117,12 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
         fi[l] -= xr[l] * sn;
       }
     }
+  }
+  for (k = n / 2 + 1; k < n; k++) {
+    const size_t o = (size_t) k * s->dim, m = (size_t) (n - k) * s->dim;
+    memcpy (s->xf_re + o, s->xf_re + m, sizeof (double) * s->dim);
+    for (l = 0; l < s->dim; l++)
+      s->xf_im[o + l] = -s->xf_im[m + l];
   }
   s->fresh = 1;
   s->at_cx = cx;
@@ -189,7 +196,16 @@ lspf_scale_new (void)
     for (i = 0; i < (d < 0 ? -d : d); i++)
       f = d < 0 ? f / LSPF_SCALE_STEP : f * LSPF_SCALE_STEP;
     s->factor[k] = f;
-    lspf_sincos_turn (k, n, &s->tw_im[k], &s->tw_re[k]);
+    /* The second half mirrors the first exactly (the reduction to an
+     * octant rounds the two sides differently), so the transform of real
+     * samples is conjugate-symmetric to the last bit: half of it is
+     * computed (samples()). */
+    if (k <= n / 2) {
+      lspf_sincos_turn (k, n, &s->tw_im[k], &s->tw_re[k]);
+    } else {
+      s->tw_re[k] = s->tw_re[n - k];
+      s->tw_im[k] = -s->tw_im[n - k];
+    }
     /* Hann window (MATLAB's hann (n): zero-free, n + 1 points). */
     {
       double sn, cs;
