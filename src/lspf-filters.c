@@ -16,6 +16,52 @@
 #define PSR_TRACKING 20.0
 #define PSR_FAILURE 7.0
 
+/* Two pieces of a frame's work on different filters, at once where the
+ * tracker has threads (lspf-workers.h: part 0 in the calling thread),
+ * one after the other otherwise.  Neither reads what the other writes,
+ * and each filter gives the same bits on any thread's kernel table, so
+ * the results do not depend on the threads. */
+typedef void (*FilterWork) (LspfTracker * t, const LspfDspOps * ops,
+    void *arg);
+
+typedef struct
+{
+  LspfTracker *t;
+  FilterWork fn[2];
+  void *arg[2];
+} PairJob;
+
+static void
+pair_part (void *job, int part, int n_parts, const LspfDspOps * ops)
+{
+  PairJob *j = job;
+
+  if (n_parts == 1) {
+    j->fn[0] (j->t, ops, j->arg[0]);
+    j->fn[1] (j->t, ops, j->arg[1]);
+  } else if (part < 2) {
+    j->fn[part] (j->t, ops, j->arg[part]);
+  }
+}
+
+static int
+have_threads (const LspfTracker * t)
+{
+  return t->workers && lspf_workers_parts (t->workers) >= 2;
+}
+
+static void
+run_pair (LspfTracker * t, FilterWork a, void *a_arg, FilterWork b,
+    void *b_arg)
+{
+  PairJob j = { t, {a, b}, {a_arg, b_arg} };
+
+  if (have_threads (t))
+    lspf_workers_run (t->workers, t->ops, pair_part, &j);
+  else
+    pair_part (&j, 0, 1, t->ops);
+}
+
 /* Makes *@f if needed and learns the estimate's box on @frame. */
 static int
 start_template (const LspfTracker * t, const LspfFrame * frame,
@@ -35,6 +81,7 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
   t->use_tf = 0;
   t->tf_cap = 1.0;
   t->tf_armed = 0;
+  t->sf_next = 0.0;
   if (t->cfg.template_weight > 0.0) {
     /* The template and its judge start from the same box. */
     if ((ret = start_template (t, frame, &t->tf)) != LSPF_OK ||
@@ -101,6 +148,39 @@ lspf_place_score (const LspfTracker * t, const LspfRect * box, double s)
       box->width * 0.5, box->y + box->height * 0.5);
 }
 
+/* The scale filter's answer at the estimate, within the scale limits. */
+static double
+next_scale (LspfTracker * t, const LspfDspOps * ops, const LspfFrame * frame)
+{
+  const LspfConfig *c = &t->cfg;
+
+  return clampd (lspf_scale_detect (t->sf, ops, frame, t->ex, t->ey, t->es),
+      c->scale_min, c->scale_max);
+}
+
+typedef struct
+{
+  const LspfFrame *frame;
+  int ret;
+} JudgeSampling;
+
+static void
+judge_sample (LspfTracker * t, const LspfDspOps * ops, void *arg)
+{
+  JudgeSampling *a = arg;
+
+  a->ret = lspf_template_detect (t->tj, ops, a->frame, t->ex, t->ey,
+      t->tw * t->es, t->th * t->es);
+}
+
+/* Where it will be wanted (lspf_filters_learn() on a track): found
+ * beside the judge's window, which it does not touch. */
+static void
+scale_ahead (LspfTracker * t, const LspfDspOps * ops, void *arg)
+{
+  t->sf_next = next_scale (t, ops, arg);
+}
+
 /* The template's word on the estimate (t->ex, t->ey, t->es) and its
  * confidence @conf.  The judge, a copy of the template that learns only
  * frames confident enough to be taken back after a loss (LCT's long-term
@@ -128,6 +208,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   t->tj_conf = -1.0;
   t->tj_scale = 0.0;
   t->tj_src = NULL;
+  t->sf_next = 0.0;
   if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
   if (!global && !t->use_tf)
@@ -146,8 +227,16 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     lspf_template_detect_from (t->tj, t->tf);
     t->tj_src = t->tf;
   } else {
-    if (lspf_template_detect (t->tj, t->ops, frame, t->ex, t->ey,
-            t->tw * t->es, t->th * t->es) != LSPF_OK)
+    JudgeSampling js = { frame, LSPF_OK };
+    /* With threads, the scale filter's detection of a tracked frame
+     * runs beside it: the same answer the learning step would find (it
+     * is discarded if the frame is not learnt). */
+    if (have_threads (t) && !global && t->state == LSPF_STATE_TRACKING
+        && t->cfg.scale_rate > 0.0 && t->sf)
+      run_pair (t, judge_sample, &js, scale_ahead, (void *) frame);
+    else
+      judge_sample (t, t->ops, &js);
+    if (js.ret != LSPF_OK)
       return conf;
     t->tj_src = t->tj;
   }
@@ -168,45 +257,72 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   return conf;
 }
 
+typedef struct
+{
+  const LspfFrame *frame;
+  double conf, was;
+} LearnArgs;
+
+static void
+learn_scale (LspfTracker * t, const LspfDspOps * ops, void *arg)
+{
+  const LearnArgs *a = arg;
+
+  /* Where the scale moved (between the steps too, so on most frames),
+   * the update samples afresh there, as DSST does: learning the
+   * detection's samples would teach the model the old scale as the new
+   * one.  Where it did not, they are the very samples. */
+  lspf_scale_update (t->sf, ops, t->es == a->was ? NULL : a->frame, t->ex,
+      t->ey, t->es, t->cfg.scale_rate);
+}
+
+static void
+learn_template (LspfTracker * t, const LspfDspOps * ops, void *arg)
+{
+  const LearnArgs *a = arg;
+  const LspfConfig *c = &t->cfg;
+  /* The estimate's window was sampled for the judge unless the scale
+   * moved since: then both learn it from that one sampling. */
+  const LspfTemplate *src = t->tf;
+
+  if (t->tj_src && t->tj_scale > 0.0 && t->tj_scale == t->es) {
+    src = t->tj_src;
+    lspf_template_update_from (t->tf, src, LSPF_TEMPLATE_RATE);
+  } else {
+    lspf_template_update (t->tf, ops, a->frame, t->ex, t->ey, t->tw * t->es,
+        t->th * t->es, LSPF_TEMPLATE_RATE);
+  }
+  /* The judge learns only what would be found again after a loss, and
+   * where it answered, only what it is itself that sure of (LCT's
+   * long-term filter learns on its own confident answers): colours that
+   * match an occluder of the target's colour do not teach it the
+   * occluder. */
+  if (t->tj && a->conf >= c->reacquire_threshold
+      && (t->tj_conf < 0.0 || t->tj_conf >= c->reacquire_threshold))
+    lspf_template_update_from (t->tj, src, LSPF_TEMPLATE_RATE);
+}
+
 void
 lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
 {
   const LspfConfig *c = &t->cfg;
+  LearnArgs a = { frame, conf, t->es };
+  int scale = c->scale_rate > 0.0 && t->sf;
+  double ahead = t->sf_next;
 
+  t->sf_next = 0.0;
   /* Conservative update (Bolme; Ma et al. 2015, LCT): a frame the
    * template calls a failure is not learnt. */
   if (t->tf_cap < 1.0)
     return;
 
-  if (c->scale_rate > 0.0 && t->sf) {
-    double was = t->es;
-    double s = lspf_scale_detect (t->sf, t->ops, frame, t->ex, t->ey, t->es);
-    t->es = clampd (s, c->scale_min, c->scale_max);
-    /* Where the scale moved (between the steps too, so on most
-     * frames), the update samples afresh there, as DSST does: learning
-     * the detection's samples would teach the model the old scale as
-     * the new one.  Where it did not, they are the very samples. */
-    lspf_scale_update (t->sf, t->ops, t->es == was ? NULL : frame, t->ex, t->ey,
-        t->es, c->scale_rate);
-  }
-  if (t->use_tf) {
-    /* The estimate's window was sampled for the judge unless the scale
-     * moved since: then both learn it from that one sampling. */
-    const LspfTemplate *src = t->tf;
-    if (t->tj_src && t->tj_scale > 0.0 && t->tj_scale == t->es) {
-      src = t->tj_src;
-      lspf_template_update_from (t->tf, src, LSPF_TEMPLATE_RATE);
-    } else {
-      lspf_template_update (t->tf, t->ops, frame, t->ex, t->ey, t->tw * t->es,
-          t->th * t->es, LSPF_TEMPLATE_RATE);
-    }
-    /* The judge learns only what would be found again after a loss, and
-     * where it answered, only what it is itself that sure of (LCT's
-     * long-term filter learns on its own confident answers): colours
-     * that match an occluder of the target's colour do not teach it the
-     * occluder. */
-    if (t->tj && conf >= c->reacquire_threshold
-        && (t->tj_conf < 0.0 || t->tj_conf >= c->reacquire_threshold))
-      lspf_template_update_from (t->tj, src, LSPF_TEMPLATE_RATE);
-  }
+  if (scale)
+    t->es = ahead > 0.0 ? ahead : next_scale (t, t->ops, frame);
+  /* The two filters' updates, at the new scale. */
+  if (scale && t->use_tf)
+    run_pair (t, learn_template, &a, learn_scale, &a);
+  else if (scale)
+    learn_scale (t, t->ops, &a);
+  else if (t->use_tf)
+    learn_template (t, t->ops, &a);
 }

@@ -379,16 +379,20 @@ static const LspfParam params[] = {
   {
     INT_ROW ("threads", threads, 1, 64, 1),
     .nick = "Threads",
-    .blurb = "Threads counting the particles' histograms and scores (1: "
-        "the streaming thread alone)",
-    .doc = "Threads counting the particles' histograms and scoring them: "
-        "the batch of every frame is cut into one part a thread, the "
-        "streaming thread doing one, each with its own kernel table (none "
-        "and simd paths; with opencl the device works alone).  The boxes "
-        "are the same for any value: each box's counts and score do not "
-        "depend on who computes them.  Worth it with many particles "
-        "(docs/benchmarks.md, \"Threads\"); batches under 1024 cell boxes "
-        "stay on the streaming thread.",
+    .blurb = "Threads sharing each frame's work: the particles' histograms "
+        "and scores, and the two filters' (1: the streaming thread alone)",
+    .doc = "Threads sharing each frame's work: the batch of the particles' "
+        "histograms and scores is cut into one part a thread, the "
+        "streaming thread doing one; on a tracked frame the scale filter "
+        "works on a second thread beside the template (its detection "
+        "beside the judge's window, its update beside the template's).  "
+        "Each thread has its own kernel table (none and simd paths; with "
+        "opencl the device works alone).  The boxes are the same for any "
+        "value: each box's counts and score, and each filter's answers, "
+        "do not depend on who computes them.  2 saves time at the "
+        "defaults, more with many particles (docs/benchmarks.md, "
+        "\"Threads\"); particle batches under 1024 cell boxes stay on the "
+        "streaming thread.",
     .invalid = "threads out of range",
     .since = "0.2",
   },

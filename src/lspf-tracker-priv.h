@@ -99,6 +99,9 @@ struct _LspfTracker
   double tj_conf;               /* its own confidence this frame, or -1
                                  * where it did not answer */
   int tf_armed;                 /* it has answered as on a tracked target */
+  double sf_next;               /* the scale filter's answer at the
+                                 * estimate, found beside the judge's
+                                 * sampling by a worker (0: not found) */
 };
 
 /* Least span between the background score and the target's own score
