@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Whether two builds track alike: every frame's state, box, confidence,
 # score, spread and contrast from the core (lspf-core-eval dump=1) on the
-# 8 shipped sequences, dsp none and simd, seeds 1 and 2; and lspftracker's
+# 8 shipped sequences, dsp none and simd, seeds 1 and 2 (and the after
+# build's seed 1 with threads=2 against its threads=1); and lspftracker's
 # element messages through gst-launch-1.0 on girl (I420), crossing (BGRx)
 # and david (YUY2, decoded), dsp none and simd, seeds 1 and 2.
 #   tools/same-results.sh BEFORE_BUILD AFTER_BUILD [OUT_DIR]
@@ -24,6 +25,17 @@ for dsp in none simd; do for seed in 1 2; do
     echo "core dsp=$dsp seed=$seed: DIFFERENT"; status=1
   fi
 done; done
+
+# The after build with threads (the particles' batches and the filters'
+# second thread) against its own single thread: the same frames.
+for dsp in none simd; do
+  "$B/tools/lspf-core-eval" dump=1 dsp=$dsp seed=1 threads=2 $ALL > "$OUT/core-after-$dsp-1-t2.txt"
+  if cmp -s "$OUT/core-after-$dsp-1.txt" "$OUT/core-after-$dsp-1-t2.txt"; then
+    echo "core dsp=$dsp seed=1 threads=2: same as threads=1"
+  else
+    echo "core dsp=$dsp seed=1 threads=2: DIFFERENT from threads=1"; status=1
+  fi
+done
 
 # The lspftracker messages' fields, without the bus's message numbers.
 messages () { # BUILD DSP SEED SOURCE FORMAT BOX
