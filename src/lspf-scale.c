@@ -60,10 +60,54 @@ struct _LspfScaleFilter
   double at_cx, at_cy, at_scale;
 };
 
+/* The DFT over the scales (17 points: direct) of @dim real signals, @x
+ * sample by sample, into @re / @im frequency by frequency: each
+ * feature's sums are taken over the samples in order, over neighbouring
+ * memory.  The twiddles mirror exactly, so X(n - k) = conj X(k) to the
+ * last bit: the first half is summed, the rest copied. */
+static void
+dft_real (const LspfScaleFilter * s, const double *x, int dim, double *re,
+    double *im)
+{
+  const int n = LSPF_SCALE_COUNT;
+  int k, i, l;
+
+  memset (re, 0, sizeof (double) * dim * (n / 2 + 1));
+  memset (im, 0, sizeof (double) * dim * (n / 2 + 1));
+  for (k = 0; k <= n / 2; k++) {
+    double *LSPF_RESTRICT fr = re + (size_t) k * dim;
+    double *LSPF_RESTRICT fi = im + (size_t) k * dim;
+    for (i = 0; i < n; i++) {
+      const double *LSPF_RESTRICT xr = x + (size_t) i * dim;
+      const double c = s->tw_re[s->tidx[k][i]], sn = s->tw_im[s->tidx[k][i]];
+      l = 0;
+#if LSPF_HAVE_V2D
+      {
+        const lspf_v2d vc = { c, c }, vs = { sn, sn };
+        for (; l + 1 < dim; l += 2) {
+          lspf_v2d v = lspf_v2d_load (xr + l);
+          lspf_v2d_store (fr + l, lspf_v2d_load (fr + l) + v * vc);
+          lspf_v2d_store (fi + l, lspf_v2d_load (fi + l) - v * vs);
+        }
+      }
+#endif
+      for (; l < dim; l++) {
+        fr[l] += xr[l] * c;
+        fi[l] -= xr[l] * sn;
+      }
+    }
+  }
+  for (k = n / 2 + 1; k < n; k++) {
+    const size_t o = (size_t) k * dim, m = (size_t) (n - k) * dim;
+    memcpy (re + o, re + m, sizeof (double) * dim);
+    for (l = 0; l < dim; l++)
+      im[o + l] = -im[m + l];
+  }
+}
+
 /* The features of the samples at scale @scale * factor[k] around
  * (@cx, @cy), Hann-windowed over k, into s->x (sample by sample), and
- * their DFT over k into s->xf_re/im (frequency by frequency): every loop
- * over the features runs over neighbouring memory. */
+ * their DFT over k into s->xf_re/im (frequency by frequency). */
 static int
 samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
     double cx, double cy, double scale)
@@ -71,7 +115,7 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
   const int n = LSPF_SCALE_COUNT;
   double big = scale * s->factor[n - 1], small = scale * s->factor[0];
   double fx = s->tw * small / s->mw, fy = s->th * small / s->mh;
-  int k, i, l;
+  int k, l;
 
   s->fresh = 0;
   /* Read every step-th pixel, a step no larger than a model pixel of the
@@ -90,40 +134,7 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
       s->x[(size_t) k * s->dim + l] = s->col[l] * s->window[k];
   }
 
-  /* DFT over the scales (17 points: direct), all features at once; each
-   * feature's sums are taken over the samples in order.  The samples are
-   * real and the twiddles mirror exactly: X(n - k) = conj X(k). */
-  memset (s->xf_re, 0, sizeof (double) * s->dim * (n / 2 + 1));
-  memset (s->xf_im, 0, sizeof (double) * s->dim * (n / 2 + 1));
-  for (k = 0; k <= n / 2; k++) {
-    double *LSPF_RESTRICT fr = s->xf_re + (size_t) k * s->dim;
-    double *LSPF_RESTRICT fi = s->xf_im + (size_t) k * s->dim;
-    for (i = 0; i < n; i++) {
-      const double *LSPF_RESTRICT xr = s->x + (size_t) i * s->dim;
-      const double c = s->tw_re[s->tidx[k][i]], sn = s->tw_im[s->tidx[k][i]];
-      l = 0;
-#if LSPF_HAVE_V2D
-      {
-        const lspf_v2d vc = { c, c }, vs = { sn, sn };
-        for (; l + 1 < s->dim; l += 2) {
-          lspf_v2d x = lspf_v2d_load (xr + l);
-          lspf_v2d_store (fr + l, lspf_v2d_load (fr + l) + x * vc);
-          lspf_v2d_store (fi + l, lspf_v2d_load (fi + l) - x * vs);
-        }
-      }
-#endif
-      for (; l < s->dim; l++) {
-        fr[l] += xr[l] * c;
-        fi[l] -= xr[l] * sn;
-      }
-    }
-  }
-  for (k = n / 2 + 1; k < n; k++) {
-    const size_t o = (size_t) k * s->dim, m = (size_t) (n - k) * s->dim;
-    memcpy (s->xf_re + o, s->xf_re + m, sizeof (double) * s->dim);
-    for (l = 0; l < s->dim; l++)
-      s->xf_im[o + l] = -s->xf_im[m + l];
-  }
+  dft_real (s, s->x, s->dim, s->xf_re, s->xf_im);
   s->fresh = 1;
   s->at_cx = cx;
   s->at_cy = cy;
@@ -218,17 +229,7 @@ lspf_scale_new (void)
   {
     double gr[LSPF_SCALE_COUNT];
     memcpy (gr, s->g_re, sizeof (gr));
-    for (k = 0; k < n; k++) {
-      double re = 0.0, im = 0.0;
-      int i;
-      for (i = 0; i < n; i++) {
-        int t = (k * i) % n;
-        re += gr[i] * s->tw_re[t];
-        im -= gr[i] * s->tw_im[t];
-      }
-      s->g_re[k] = re;
-      s->g_im[k] = im;
-    }
+    dft_real (s, gr, 1, s->g_re, s->g_im);
   }
   return s;
 }
