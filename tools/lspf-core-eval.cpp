@@ -17,6 +17,9 @@
  * their ground truth likewise: K times the motion between frames, as at a
  * K times lower frame rate; frames=N counts the frames read), grey=1
  * (frames without colour: each pixel its luma in all three channels),
+ * dim=F (a darker scene: every channel of every pixel times F, 0 < F <= 1;
+ * the colours of a dim scene, as in david's first frames, tell a target
+ * less well from its surroundings),
  * zoom=F (a camera zooming in steadily about the frame's centre, by F
  * over the sequence, frame and ground truth alike: the target's size
  * changes F times; F < 1 zooms out, the borders repeated),
@@ -174,11 +177,11 @@ find_param (const std::string & key)
   return lspf_config_find_param (key.c_str ());
 }
 
-/* The sequence under changed conditions (the keys every, grey, zoom and
- * upscale of the header), frames and ground truth alike. */
+/* The sequence under changed conditions (the keys every, grey, dim, zoom
+ * and upscale of the header), frames and ground truth alike. */
 static void
 change_conditions (std::vector < cv::Mat > &frames, std::vector < Box > &gt,
-    int every, int grey, double zoom, double upscale)
+    int every, int grey, double dim, double zoom, double upscale)
 {
   size_t n;
 
@@ -201,6 +204,9 @@ change_conditions (std::vector < cv::Mat > &frames, std::vector < Box > &gt,
       cv::cvtColor (g, m, cv::COLOR_GRAY2BGR);
     }
   }
+  if (dim != 1.0)
+    for (cv::Mat & m:frames)
+      m.convertTo (m, -1, dim, 0.0);    /* rounded, saturated */
   n = std::min (frames.size (), gt.size ());
   if (zoom != 1.0 && n > 1) {
     /* Frame i magnified by zoom^(i / (n - 1)) about the centre. */
@@ -234,7 +240,7 @@ print_help (void)
   const LspfParam *p = lspf_config_params (&n);
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
-      "  frames=N  verbose=1  upscale=F  every=K  grey=1  zoom=F\n"
+      "  frames=N  verbose=1  upscale=F  every=K  grey=1  dim=F  zoom=F\n"
       "  dsp=none|simd|opencl|auto  dump=1\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
@@ -284,7 +290,7 @@ main (int argc, char **argv)
   LspfConfig cfg;
   int max_frames = 1 << 30, verbose = 0, dump = 0, every = 1, grey = 0;
   LspfDspPath dsp_path = LSPF_DSP_PATH_NONE;
-  double upscale = 1.0, zoom = 1.0;
+  double upscale = 1.0, zoom = 1.0, dim = 1.0;
   std::vector < std::string > dirs;
   double sum_auc = 0, sum_p20 = 0;
   long absent = 0, absent_lost = 0, present = 0, present_lost = 0;
@@ -314,6 +320,13 @@ main (int argc, char **argv)
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
     else if (k == "grey") grey = (int) v;
+    else if (k == "dim") {
+      dim = v;
+      if (!(dim > 0.0 && dim <= 1.0)) {
+        fprintf (stderr, "bad value %s for dim (0 < F <= 1)\n", eq + 1);
+        return 2;
+      }
+    }
     else if (k == "zoom") {
       zoom = v;
       if (!(zoom >= 0.05 && zoom <= 20.0)) {
@@ -361,7 +374,7 @@ main (int argc, char **argv)
       fprintf (stderr, "%s: cannot read\n", d.c_str ());
       continue;
     }
-    change_conditions (frames, gt, every, grey, zoom, upscale);
+    change_conditions (frames, gt, every, grey, dim, zoom, upscale);
     size_t n = std::min (frames.size (), gt.size ());
     LspfDspPath got;
     LspfDspOps *ops = lspf_dsp_new (dsp_path, &got, NULL);
