@@ -314,9 +314,10 @@ check_contrast (GstLspfTargets * t, const LspfResult * res)
         ("The selected target can hardly be told from its surroundings"),
         ("target %d,%d %dx%d: its 8 neighbouring boxes match its model "
             "within %.3f of itself (a uniform or dark region; %.2f at "
-            "least is good); tracking and the lost state will be "
-            "unreliable", res->box.x, res->box.y, res->box.width,
-            res->box.height, res->contrast, LSPF_LOW_CONTRAST));
+            "least is good); its colours can hardly place or judge it, "
+            "and with template-weight 0 nothing else does", res->box.x,
+            res->box.y, res->box.width, res->box.height, res->contrast,
+            LSPF_LOW_CONTRAST));
 }
 
 /* (Re)initialises @target on @box.  On refusal @target is as it was. */

@@ -190,7 +190,8 @@ scale_ahead (LspfTracker * t, const LspfDspOps * ops, void *arg)
  * by Bolme et al.'s (2010) two levels, 7 (a failure) at lost_threshold
  * and 20 (a good track) at 1, linear between and in proportion under 7;
  * the confidence is the colour and edge match's and this one blended by
- * template_weight, as the score that placed the box blends them.  Under
+ * template_weight, as the score that placed the box blends them, or this
+ * one alone for a target of low contrast (below).  Under
  * 7 it also caps the confidence (t->tf_cap): the state says lost, nothing
  * learns the box, and a global search's candidate, answered in its own
  * window, must pass the same test to be taken back.  Only once the
@@ -251,7 +252,17 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
       tc = 1.0;
   }
   t->tj_conf = tc;
-  conf = (1.0 - w) * conf + w * tc;
+  /* A target its surroundings matched almost as well as itself at
+   * selection (LspfResult.contrast under LSPF_LOW_CONTRAST): its colour
+   * confidence, the match placed between the background's level and its
+   * own over that narrow span, swings across the whole range on a small
+   * change of light (david's face, 0.99 to 0.08 in ten frames under a
+   * moving lamp, while the judge's PSR stays near 18).  The judge alone
+   * says whether it is there. */
+  if (t->top_score - t->bg_score < LSPF_LOW_CONTRAST)
+    conf = tc;
+  else
+    conf = (1.0 - w) * conf + w * tc;
   if (conf > t->tf_cap)
     conf = t->tf_cap;
   return conf;

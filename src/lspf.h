@@ -212,8 +212,9 @@ int lspf_config_apply (LspfConfig * cfg, const char *settings,
  *   frames searched globally)
  * @contrast: how much better the target matched its own model at
  *   selection than the 8 boxes around it did (0..1); below
- *   LSPF_LOW_CONTRAST it can hardly be told from its surroundings, and
- *   neither the box nor the confidence can be relied on
+ *   LSPF_LOW_CONTRAST it can hardly be told from its surroundings by
+ *   colour: the box is placed roughly, and the confidence is the
+ *   template's judge's alone once it has answered (lspf-filters.c)
  * @iterations: local search moves made this frame
  * @evaluations: box histograms compared this frame
  * @global: the particles were spread over the whole frame this frame

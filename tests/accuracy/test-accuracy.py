@@ -29,7 +29,10 @@ SKIP = 77
 # before the change, 0.495/0.492/29.2%, 0.374/0.580/54.6% and
 # 0.389/0.733/32.7%; their means over seeds 0-2 are not.)  Crossing
 # (0.484 with the colour model alone) and bag (0.447) hold the template
-# term and its judge.
+# term and its judge.  David, a target of low contrast (0.089), measured
+# 0.307/0.362/63.8% with its confidence from the judge alone
+# (docs/accuracy.md, "A target of low contrast judged by the template",
+# seed 0; 0.159/0.180/75.3% before): its floors hold that step.
 FLOORS = {
     'crossing': (0.69, 0.94, 0.06, None),
     'girl': (0.51, 0.75, 0.28, None),
@@ -37,6 +40,7 @@ FLOORS = {
     'car': (0.74, 0.93, 0.07, 0.60),
     'panda': (0.31, 0.65, 0.44, 0.88),
     'bag': (0.39, 0.29, 0.62, None),
+    'david': (0.25, 0.30, 0.70, None),
 }
 # Changed conditions (lspf-eval's --every and --pre): every frame the
 # tracker is given gets its message, and the box holds the walker at a
