@@ -3,7 +3,8 @@
  * A textured red-orange-yellow target moves over a blue-green mosaic:
  * the tracker must stay on it, report it lost when it leaves the frame,
  * find it again when it returns, tell it from a wall of its colour, and
- * repeat itself exactly for a seed.
+ * repeat itself exactly for a seed.  A grey target in a mosaic of its own
+ * greys, lit by a lamp, must stay tracked, and confidently.
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -455,6 +456,69 @@ test_wall_template (void)
   lspf_tracker_free (t);
 }
 
+/* Grey blocks of two levels, 4 pixels square, each block's level from
+ * its position: the same two levels the target is made of, so that its
+ * colours are its surroundings'. */
+static void
+grey_scene (uint8_t * rgb, int tx, int ty, int lamp)
+{
+  int x, y;
+
+  for (y = 0; y < H; y++)
+    for (x = 0; x < W; x++) {
+      int in = x >= tx && x < tx + TW && y >= ty && y < ty + TH;
+      /* the target: diagonal stripes; around it: a hashed mosaic */
+      int hi = in ? ((x - tx + y - ty) / 6) & 1
+          : (int) (((unsigned) (x / 4) * 2654435761u
+              ^ (unsigned) (y / 4) * 40503u) >> 7) & 1;
+      int v = (hi ? 70 : 30) + (in ? lamp : 0);
+      uint8_t *p = rgb + ((size_t) y * W + x) * 3;
+      p[0] = p[1] = p[2] = (uint8_t) v;
+    }
+}
+
+/* A target of low contrast (its colours those of its surroundings) lit
+ * by a lamp that its surroundings do not get: its colour match falls
+ * below the background's while its stripes stay, and the template's
+ * judge alone says it is there (lspf_filters_judge()). */
+static void
+test_low_contrast (void)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  LspfRect init = { 140, 100, TW, TH };
+  LspfConfig c;
+  LspfTracker *t;
+  LspfResult r;
+  int i, lost = 0, off = 0, doubt = 0;
+
+  lspf_config_init (&c);
+  t = lspf_tracker_new (&c, NULL);
+  grey_scene (rgb, init.x, init.y, 0);
+  CHECK (lspf_tracker_set_target (t, &f, &init, &r) == LSPF_OK
+      && r.contrast < LSPF_LOW_CONTRAST, "low contrast: %.3f", r.contrast);
+  for (i = 1; i < 80; i++) {
+    int lamp = i < 30 ? 0 : (i < 40 ? (i - 30) * 4 : 40);
+    grey_scene (rgb, init.x, init.y, lamp);
+    lspf_tracker_update (t, &f, &r);
+    if (i >= 30) {
+      lost += r.state != LSPF_STATE_TRACKING;
+      off += abs (r.box.x - init.x) > 4 || abs (r.box.y - init.y) > 4;
+      doubt += r.confidence < c.reacquire_threshold;
+    }
+    if (getenv ("TEST_VERBOSE"))
+      printf ("low contrast %d: state %d box %d,%d c %.3f s %.3f\n", i,
+          r.state, r.box.x, r.box.y, r.confidence, r.score);
+  }
+  CHECK (lost <= 2, "lit: lost on %d of 50 frames", lost);
+  CHECK (off <= 2, "lit: box off the target on %d of 50 frames", off);
+  /* Blended with the colours, the confidence would fall to about
+   * lost_threshold: a confidence the judge would no longer learn from. */
+  CHECK (doubt <= 2, "lit: confidence under reacquire_threshold on %d of 50 "
+      "frames", doubt);
+  lspf_tracker_free (t);
+}
+
 /* Background weighting: a small orange target in a box that is mostly
  * the green around it.  When the target goes, the green left in the box
  * still matches three quarters of a plain model; with the green bins
@@ -857,6 +921,7 @@ main (void)
   test_lost_and_found ();
   test_look_alike ();
   test_wall_template ();
+  test_low_contrast ();
   test_background_weight ();
   test_distractors ();
   test_model_update ();
