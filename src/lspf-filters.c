@@ -256,9 +256,9 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
    * selection (LspfResult.contrast under LSPF_LOW_CONTRAST): its colour
    * confidence, the match placed between the background's level and its
    * own over that narrow span, swings across the whole range on a small
-   * change of light (david's face, 0.99 to 0.08 in ten frames under a
-   * moving lamp, while the judge's PSR stays near 18).  The judge alone
-   * says whether it is there. */
+   * change of light (david's face, 0.99 to 0.08 in ten frames as the
+   * light on it changes, while the judge's PSR stays near 18).  The judge
+   * alone says whether it is there. */
   if (t->top_score - t->bg_score < LSPF_LOW_CONTRAST)
     conf = tc;
   else

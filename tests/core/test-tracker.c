@@ -479,8 +479,8 @@ grey_scene (uint8_t * rgb, int tx, int ty, int lamp)
 
 /* A target of low contrast (its colours those of its surroundings) lit
  * by a lamp that its surroundings do not get: its colour match falls
- * below the background's while its stripes stay, and the template's
- * judge alone says it is there (lspf_filters_judge()). */
+ * while its stripes stay, and the template's judge alone says it is
+ * there (lspf_filters_judge()). */
 static void
 test_low_contrast (void)
 {
