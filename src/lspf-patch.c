@@ -298,7 +298,7 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     double y0, double x1, double y1, int step)
 {
   size_t need;
-  int i, bpp = 1, ro = 0, go = 0, bo = 0, rgb, off = 0;
+  int i, bpp = 1, off = 0;
 
   s->frame = NULL;
   if (step < 1)
@@ -329,8 +329,8 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
   }
   /* The pixel layout and the clamped columns, once per region rather
    * than per pixel. */
-  rgb = lspf_format_rgb_layout (f->format, &bpp, &ro, &go, &bo);
-  if (!rgb) {
+  s->rgb = lspf_format_rgb_layout (f->format, &bpp, &s->ro, &s->go, &s->bo);
+  if (!s->rgb) {
     bpp = f->format == LSPF_FORMAT_YUY2
         || f->format == LSPF_FORMAT_UYVY ? 2 : 1;
     off = f->format == LSPF_FORMAT_UYVY ? 1 : 0;
@@ -341,10 +341,6 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     s->cols[i] = x * bpp + off;
   }
   s->frame = f;
-  s->rgb = rgb;
-  s->ro = ro;
-  s->go = go;
-  s->bo = bo;
   s->built = 0;
   return LSPF_OK;
 }
