@@ -259,7 +259,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
    * change of light (david's face, 0.99 to 0.08 in ten frames as the
    * light on it changes, while the judge's PSR stays near 18).  The judge
    * alone says whether it is there. */
-  if (t->top_score - t->bg_score < LSPF_LOW_CONTRAST)
+  if (lspf_contrast (t) < LSPF_LOW_CONTRAST)
     conf = tc;
   else
     conf = (1.0 - w) * conf + w * tc;

@@ -152,6 +152,14 @@ clampd (double v, double lo, double hi)
   return v < lo ? lo : (v > hi ? hi : v);
 }
 
+/* LspfResult.contrast: how much better the target matched its model at
+ * selection than its 8 neighbouring boxes did. */
+static inline double
+lspf_contrast (const LspfTracker * t)
+{
+  return clampd (t->top_score - t->bg_score, 0.0, 1.0);
+}
+
 /* Intersection of @r with the w x h frame; FALSE when empty. */
 static inline int
 rect_clip (const LspfRect * r, int w, int h, LspfRect * out)

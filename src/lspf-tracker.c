@@ -151,7 +151,7 @@ fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
   res->score = score;
   res->confidence = clampd (conf, 0.0, 1.0);
   res->spread = spread;
-  res->contrast = clampd (t->top_score - t->bg_score, 0.0, 1.0);
+  res->contrast = lspf_contrast (t);
   res->iterations = iters;
   res->evaluations = t->evals;
   res->global = global;
