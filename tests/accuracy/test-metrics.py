@@ -75,6 +75,13 @@ def main():
     check('2 boxes off the target, 1 of them tracking',
           s['off_target'] == 2 and close(s['tracking_off_target'], 0.5))
     check('box off target (or none) on 3/5', close(s['box_off'], 0.6))
+    # On target: frame 1 (IoU 1) and frame 2, 5 px to the right (0.6);
+    # at the true centre both would be 1, at the true size they are.
+    check('IoU on target (1 + 0.6) / 2', close(s['iou_on'], 0.8))
+    check('IoU on target at the true centre 1',
+          close(s['iou_on_centred'], 1.0))
+    check('IoU on target at the true size (1 + 0.6) / 2',
+          close(s['iou_on_sized'], 0.8))
     # Success: IoU 1 is above all 21 thresholds but 1.0, IoU 0.6 above
     # 0, 0.05, ..., 0.55 (12 of them), IoU 0 above none.
     check('success AUC (20 + 12) / 21 / 5',

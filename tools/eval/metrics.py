@@ -249,6 +249,9 @@ def evaluate(gt, result):
     confs = result.get('confidence') or [None] * n
     ious, cles, lost_present, lost_absent = [], [], [], []
     lost_on, tracking_off, box_off = [], [], []
+    # On target: the overlap, and what it would be with the true centre
+    # (our size) and with the true size (our centre).
+    on_iou, on_centred, on_sized = [], [], []
     lt_iou, lt_pred, lt_conf = [], [], []
     pccs, pds = [], []
     for i in range(1, n):
@@ -279,6 +282,12 @@ def evaluate(gt, result):
             cx, cy = b[0] + b[2] / 2.0, b[1] + b[3] / 2.0
             if g[0] <= cx <= g[0] + g[2] and g[1] <= cy <= g[1] + g[3]:
                 lost_on.append(lost)
+                gcx, gcy = g[0] + g[2] / 2.0, g[1] + g[3] / 2.0
+                on_iou.append(overlap)
+                on_centred.append(iou(g, (gcx - b[2] / 2.0,
+                                          gcy - b[3] / 2.0, b[2], b[3])))
+                on_sized.append(iou(g, (cx - g[2] / 2.0, cy - g[3] / 2.0,
+                                        g[2], g[3])))
             if overlap <= 0.0:
                 tracking_off.append(not lost)
         if result['pcc'][i] is not None:
@@ -317,6 +326,9 @@ def evaluate(gt, result):
         'off_target': len(tracking_off),
         'tracking_off_target': mean(tracking_off),  # tracking, box off it
         'box_off': mean(box_off),              # no overlap or no box
+        'iou_on': mean(on_iou),                # IoU, box on the target
+        'iou_on_centred': mean(on_centred),    # the same, true centre
+        'iou_on_sized': mean(on_sized),        # the same, true size
         'predictions': int(sum(lt_pred)),
         'lt_pr': pr,                           # long-term precision
         'lt_re': re,                           # long-term recall

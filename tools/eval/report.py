@@ -62,6 +62,8 @@ def aggregate(rows):
     return {
         'sequences': len(rows),
         'auc': mean('auc'), 'p20': mean('p20'),
+        'iou_on': mean('iou_on'), 'iou_on_centred': mean('iou_on_centred'),
+        'iou_on_sized': mean('iou_on_sized'),
         'pcc': mean('pcc'), 'pd': mean('pd'), 'ms': mean('ms'),
         'lt_pr': pr, 'lt_re': re, 'lt_f': metrics.f_score(pr, re),
         'fmax': fm['f'] if fm else None,
@@ -283,6 +285,12 @@ PER_SEQUENCE = (
      'tracking (%)', 'tracking_off_target', True, 1),
     ('Present frames with no overlap or no box (%): the least '
      'present→lost of a truthful lost state', 'box_off', True, 1),
+    ('Mean IoU with the box on the target (centre inside), any state',
+     'iou_on', False, 3),
+    ('The same with the box moved to the true centre: what the centre '
+     'costs', 'iou_on_centred', False, 3),
+    ('The same with the box at the true size about its own centre: what '
+     'the size costs', 'iou_on_sized', False, 3),
     ('Pixel cross-correlation (%)', 'pcc', False, 1),
     ('Pixel difference accuracy (%)', 'pd', False, 1),
     ('ms per frame (in the element)', 'ms', False, 2))
