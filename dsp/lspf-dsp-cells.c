@@ -2,8 +2,9 @@
  *
  * What the correlation filters (the template term and the scale filter,
  * src/) read of a resampled luma patch: per cell, the gradient magnitudes
- * summed by orientation.  Integers in, then only +, -, *, / and sqrt, so
- * every implementation can equal it to the last bit.
+ * summed by orientation, over 180 degrees or (LSPF_CELL_SIGNED) 360.
+ * Integers in, then only +, -, *, / and sqrt, so every implementation can
+ * equal it to the last bit.
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
@@ -14,9 +15,11 @@
 
 /* lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1), in three bisection
  * steps instead of five: with 8 sectors of the 32 its table holds, the
- * last two steps cannot move lo / 4 (tests/core check both agree). */
+ * last two steps cannot move lo / 4 (tests/core check both agree); with
+ * @sgn, LSPF_CELL_ORIENT more where the gradient was turned round, and
+ * the spare bin after the 16 (lspf_cell_bin_signed). */
 static inline int
-cell_bin (int dx, int dy)
+cell_bin (int dx, int dy, int sgn)
 {
   /* sin and cos of 0, 22.5, .. 157.5 degrees and 180, times 2^14, as
    * lspf_grad_to_bin's sin14[4 k] and cos14[4 k]. */
@@ -26,13 +29,14 @@ cell_bin (int dx, int dy)
   static const int cos14[9] = { 16384, 15137, 11585, 6270, 0, -6270,
     -11585, -15137, -16384
   };
-  int lo = 0, mid;
+  int lo = 0, mid, turned = 0;
 
   if (dx == 0 && dy == 0)
-    return LSPF_CELL_ORIENT;
+    return sgn ? LSPF_CELL_SIGNED_ORIENT : LSPF_CELL_ORIENT;
   if (dy < 0 || (dy == 0 && dx < 0)) {
     dx = -dx;
     dy = -dy;
+    turned = LSPF_CELL_ORIENT;
   }
   mid = 4;
   if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
@@ -43,21 +47,27 @@ cell_bin (int dx, int dy)
   mid = lo + 1;
   if ((int64_t) cos14[mid] * dy - (int64_t) sin14[mid] * dx >= 0)
     lo = mid;
-  return lo;
+  return sgn ? lo + turned : lo;
 }
 
 int
 lspf_cell_bin (int dx, int dy)
 {
-  return cell_bin (dx, dy);
+  return cell_bin (dx, dy, 0);
+}
+
+int
+lspf_cell_bin_signed (int dx, int dy)
+{
+  return cell_bin (dx, dy, 1);
 }
 
 void
-lspf_cell_features_ref (const int *p, int mw, int mh, int cell, int grey,
+lspf_cell_features_ref (const int *p, int mw, int mh, int cell, int flags,
     double *out)
 {
-  int cw, ch, nc, cx, cy, i, j;
-  double v[LSPF_CELL_ORIENT + 1];
+  int cw, ch, nc, cx, cy, i, j, sgn = (flags & LSPF_CELL_SIGNED) != 0;
+  double v[LSPF_CELL_MAX_CHANNELS];
 
   if (cell < 1 || mw < cell || mh < cell)
     return;
@@ -77,31 +87,33 @@ lspf_cell_features_ref (const int *p, int mw, int mh, int cell, int grey,
           int il = i > 0 ? i - 1 : i, ir = i + 1 < mw ? i + 1 : i;
           int dx = row[ir] - row[il];
           int dy = rdn[i] - rup[i];
-          int b = cell_bin (dx, dy);
+          int b = cell_bin (dx, dy, sgn);
           /* A flat pixel adds its zero magnitude to the spare bin. */
           v[b] += sqrt ((double) dx * dx + (double) dy * dy);
           lsum += row[i];
         }
       }
-      lspf_cell_finish (v, lsum, cell, grey, out + idx, nc);
+      lspf_cell_finish (v, lsum, cell, flags, out + idx, nc);
     }
   }
 }
 
 void
-lspf_cell_finish (const double *v, int64_t lsum, int cell, int grey,
+lspf_cell_finish (const double *v, int64_t lsum, int cell, int flags,
     double *out, int nc)
 {
+  const int no = (flags & LSPF_CELL_SIGNED) ? LSPF_CELL_SIGNED_ORIENT :
+      LSPF_CELL_ORIENT;
   double norm = 0.0;
   int k;
 
-  for (k = 0; k < LSPF_CELL_ORIENT; k++)
+  for (k = 0; k < no; k++)
     norm += v[k] * v[k];
   /* The floor keeps flat cells (noise only) near zero. */
   norm = sqrt (norm) + (double) (cell * cell << LSPF_LUMA_FRAC);
-  for (k = 0; k < LSPF_CELL_ORIENT; k++)
+  for (k = 0; k < no; k++)
     out[(size_t) k * nc] = v[k] / norm;
-  if (grey)
-    out[(size_t) LSPF_CELL_ORIENT * nc] = (double) lsum /
+  if (flags & LSPF_CELL_GREY)
+    out[(size_t) no * nc] = (double) lsum /
         ((double) (cell * cell) * (255 << LSPF_LUMA_FRAC)) - 0.5;
 }

@@ -30,10 +30,10 @@ typedef double (*LspfMeasureFunc) (const LspfRefHist * ref,
 /* The formula of each measure, by LspfMeasure (lspf-dsp-measure.c). */
 extern const LspfMeasureFunc lspf_measure_funcs[LSPF_MEASURE_COUNT];
 
-/* One cell's features from its orientation sums @v (LSPF_CELL_ORIENT of
- * them) and luma sum @lsum: channel c at @out[c * @nc]
+/* One cell's features from its orientation sums @v (the sectors of
+ * @flags, LspfCellFlags) and luma sum @lsum: channel c at @out[c * @nc]
  * (lspf_cell_features_ref's normalisation). */
-void lspf_cell_finish (const double *v, int64_t lsum, int cell, int grey,
+void lspf_cell_finish (const double *v, int64_t lsum, int cell, int flags,
     double *out, int nc);
 
 /* Fills @ops with the simd kernels; 0, or -1 with a static reason. */

@@ -135,9 +135,9 @@ ref_grad_map (const LspfDspOps * ops, const LspfFrame * f,
 
 static void
 ref_cell_features (const LspfDspOps * ops, const int *patch, int mw, int mh,
-    int cell, int grey, double *out)
+    int cell, int flags, double *out)
 {
-  lspf_cell_features_ref (patch, mw, mh, cell, grey, out);
+  lspf_cell_features_ref (patch, mw, mh, cell, flags, out);
 }
 
 static const LspfDspOps ref_ops = {

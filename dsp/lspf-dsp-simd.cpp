@@ -689,20 +689,23 @@ const int CELL_CHUNK = 256;
  * bits) they are exact in 16-bit lanes: k = 2, 4, 6 compare dy - dx, dx
  * and dx + dy with 0 (their sin14 and cos14 are 0 or +-11585), the others
  * are 16 x 16 -> 32-bit dot products of (dy, dx) with (cos14, -sin14).
- * A zero gradient goes to the spare bin.  The magnitude is sqrt of the
+ * With @sgn, a gradient turned round for that adds LSPF_CELL_ORIENT
+ * (lspf_cell_bin_signed).  A zero gradient goes to the spare bin.  The
+ * magnitude is sqrt of the
  * same exact double dx^2 + dy^2, and sqrt is correctly rounded in vector
  * form as in scalar form.  Rows with larger differences take the
  * reference's scalar steps from there on. */
 void
 cell_row (const int *up, const int *row, const int *down, int mw, int i0,
-    int i1, int16_t * bins, double *mags)
+    int i1, bool sgn, int16_t * bins, double *mags)
 {
   int i = i0;
 
   auto one = [&](int k) {
     int il = k > 0 ? k - 1 : k, ir = k + 1 < mw ? k + 1 : k;
     int dx = row[ir] - row[il], dy = down[k] - up[k];
-    bins[k - i0] = (int16_t) lspf_cell_bin (dx, dy);
+    bins[k - i0] = (int16_t) (sgn ? lspf_cell_bin_signed (dx, dy) :
+        lspf_cell_bin (dx, dy));
     mags[k - i0] = std::sqrt ((double) dx * dx + (double) dy * dy);
   };
   for (; i < i1 && (i == 0 || i + 1 >= mw); i++)
@@ -716,7 +719,10 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
     const cv::v_int16x8 k1 = pair (15137, -6270), k3 = pair (6270, -15137);
     const cv::v_int16x8 k5 = pair (-6270, -15137), k7 = pair (-15137, -6270);
     const cv::v_int16x8 z16 = cv::v_setzero_s16 ();
-    const cv::v_int16x8 spare = cv::v_setall_s16 (LSPF_CELL_ORIENT);
+    const cv::v_int16x8 spare = cv::v_setall_s16 (sgn ?
+        LSPF_CELL_SIGNED_ORIENT : LSPF_CELL_ORIENT);
+    /* added to the sector of a gradient turned round */
+    const cv::v_int16x8 half = cv::v_setall_s16 (sgn ? LSPF_CELL_ORIENT : 0);
     const cv::v_uint16x8 lim = cv::v_setall_u16 (1 << 14);
     const cv::v_int32x4 four = cv::v_setall_s32 (4);
     /* pixels k .. k+7; false where a difference is past the bound */
@@ -742,7 +748,7 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
           + (cv::v_dotprod (p1, k3) >> 31) + (cv::v_dotprod (p1, k5) >> 31)
           + (cv::v_dotprod (p1, k7) >> 31);
       cv::v_int16x8 n = cv::v_pack (c0, c1) - ((ay >= ax) + (ax <= z16)
-          + (ax + ay <= z16));
+          + (ax + ay <= z16)) + (flip & half);
       cv::v_store (bins + (k - i0), cv::v_select ((dx == z16) & (dy == z16),
               spare, n));
       /* dx^2 + dy^2 in double from the 14-bit differences: OpenCV's
@@ -781,12 +787,15 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
 
 void
 simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
-    int cell, int grey, double *out)
+    int cell, int flags, double *out)
 {
+  const bool grey = (flags & LSPF_CELL_GREY) != 0;
+  const bool sgn = (flags & LSPF_CELL_SIGNED) != 0;
+
   if (cell < 1 || mw < cell || mh < cell)
     return;
   if (cell > CELL_CHUNK) {
-    lspf_cell_features_ref (p, mw, mh, cell, grey, out);
+    lspf_cell_features_ref (p, mw, mh, cell, flags, out);
     return;
   }
   const int cw = mw / cell, ch = mh / cell, nc = cw * ch;
@@ -795,7 +804,7 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
   double mags[CELL_CHUNK];
   /* the chunk's cells' sums: each gets its pixels in the reference's
    * order (rows down, then columns), row after row of the band */
-  double v[CELL_CHUNK][LSPF_CELL_ORIENT + 1];
+  double v[CELL_CHUNK][LSPF_CELL_MAX_CHANNELS];
   int64_t lsum[CELL_CHUNK];
 
   for (int cy = 0; cy < ch; cy++) {
@@ -807,7 +816,7 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
         int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
         const int *row = p + (size_t) j * mw;
         cell_row (p + (size_t) ju * mw, row, p + (size_t) jd * mw, mw, i0,
-            i1, bins, mags);
+            i1, sgn, bins, mags);
         for (int c = 0; c < ncell; c++) {
           double *vc = v[c];
           if (grey) {           /* the mean is read only with grey */
@@ -824,7 +833,7 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
         }
       }
       for (int c = 0; c < ncell; c++)
-        lspf_cell_finish (v[c], lsum[c], cell, grey,
+        lspf_cell_finish (v[c], lsum[c], cell, flags,
             out + (size_t) cy * cw + i0 / cell + c, nc);
     }
   }

@@ -331,8 +331,8 @@ double lspf_measure_score (LspfMeasure m, const LspfRefHist * ref,
  *   an implementation that needs no more); NULL: callers use
  *   lspf_grad_map_ref()
  * @cell_features: (optional) the correlation filters' cell features, bit
- *   for bit as lspf_cell_features_ref() with the same arguments; NULL:
- *   callers use lspf_cell_features_ref()
+ *   for bit as lspf_cell_features_ref() with the same arguments (@flags:
+ *   LspfCellFlags); NULL: callers use lspf_cell_features_ref()
  *
  * One table of kernels.  An implementation may keep state in @priv.
  * Members added later (@grad_map, @cell_features) come after @priv, so
@@ -358,7 +358,7 @@ struct _LspfDspOps
       const LspfRect * region, int n_orient, int g_min, uint8_t * map,
       int map_stride, uint8_t * scratch);
   void (*cell_features) (const LspfDspOps * ops, const int *patch, int mw,
-      int mh, int cell, int grey, double *out);
+      int mh, int cell, int flags, double *out);
 };
 
 /* The reference kernels: portable C, the "none" DSP path. */
@@ -401,32 +401,66 @@ void lspf_grad_map_ref (const LspfFrame * frame, const LspfRect * region,
 
 /* Fixed-point fraction bits of a resampled luma value (a patch's). */
 #define LSPF_LUMA_FRAC 4
-/* Gradient orientation bins of a cell feature; one more channel holds
- * the cell's mean luma where asked for. */
+/* Gradient orientation bins of a cell feature: unsigned sectors of 180
+ * degrees, or with LSPF_CELL_SIGNED twice as many of 360 degrees; one
+ * more channel holds the cell's mean luma where asked for. */
 #define LSPF_CELL_ORIENT 8
+#define LSPF_CELL_SIGNED_ORIENT (2 * LSPF_CELL_ORIENT)
+/* The most channels a cell has. */
+#define LSPF_CELL_MAX_CHANNELS (LSPF_CELL_SIGNED_ORIENT + 1)
+
+/**
+ * LspfCellFlags:
+ * @LSPF_CELL_GREY: add the cells' mean luma as one more channel
+ * @LSPF_CELL_SIGNED: orientations over 360 degrees (the gradient's
+ *   direction, dark to bright, counts), LSPF_CELL_SIGNED_ORIENT sectors:
+ *   sector k of the unsigned LSPF_CELL_ORIENT where the gradient points
+ *   into dy > 0 (or dy = 0, dx > 0), k + LSPF_CELL_ORIENT where it points
+ *   the other way
+ */
+typedef enum
+{
+  LSPF_CELL_GREY = 1 << 0,
+  LSPF_CELL_SIGNED = 1 << 1
+} LspfCellFlags;
+
+/* The channels a cell has with @flags (LspfCellFlags). */
+static inline int
+lspf_cell_channels (int flags)
+{
+  return ((flags & LSPF_CELL_SIGNED) ? LSPF_CELL_SIGNED_ORIENT :
+      LSPF_CELL_ORIENT) + ((flags & LSPF_CELL_GREY) ? 1 : 0);
+}
 
 /**
  * lspf_cell_features_ref:
  * @patch: @mw x @mh luma values, rows @mw apart (LSPF_LUMA_FRAC fraction
  *   bits; any values whose differences fit an int are read exactly)
  * @cell: cell side in pixels; @mw and @mh are cut down to multiples of it
- * @grey: add the cells' mean luma as one more channel
- * @out: (LSPF_CELL_ORIENT + @grey) * (@mw / @cell) * (@mh / @cell) doubles
+ * @flags: LspfCellFlags
+ * @out: lspf_cell_channels (@flags) * (@mw / @cell) * (@mh / @cell)
+ *   doubles
  *
  * Per cell, the magnitudes of the luma gradients (central differences,
  * the patch's edge values repeated) summed by orientation (LSPF_CELL_ORIENT
- * unsigned sectors, lspf_grad_to_bin's), in row order, normalised to unit
- * length with a floor; then, with @grey, the cell's mean luma in [-0.5,
+ * unsigned sectors, lspf_grad_to_bin's, or with LSPF_CELL_SIGNED
+ * lspf_cell_bin_signed's), in row order, normalised to unit length with
+ * a floor; then, with LSPF_CELL_GREY, the cell's mean luma in [-0.5,
  * 0.5].  Channel-major: channel c of cell i at @out[c * n_cells + i],
  * cells in rows.  Nothing is written when @cell, @mw or @mh is below 1 or
  * the patch is smaller than a cell.
  */
 void lspf_cell_features_ref (const int *patch, int mw, int mh, int cell,
-    int grey, double *out);
+    int flags, double *out);
 
 /* The orientation sector lspf_cell_features_ref() gives the gradient
  * (@dx, @dy): lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1). */
 int lspf_cell_bin (int dx, int dy);
+
+/* The sector of LSPF_CELL_SIGNED: lspf_cell_bin (@dx, @dy), plus
+ * LSPF_CELL_ORIENT where (@dx, @dy) points into dy < 0 (or dy = 0,
+ * dx < 0); LSPF_CELL_SIGNED_ORIENT for a zero gradient. */
+int lspf_cell_bin_signed (int dx, int dy);
 
 
 /* ---- choosing an implementation ---- */

@@ -75,12 +75,12 @@ void lspf_sampler_clear (LspfLumaSampler * s);
  * the reference's where it has none: the same bits either way. */
 static inline void
 lspf_cell_features (const LspfDspOps * ops, const int *patch, int mw, int mh,
-    int cell, int grey, double *out)
+    int cell, int flags, double *out)
 {
   if (ops && ops->cell_features)
-    ops->cell_features (ops, patch, mw, mh, cell, grey, out);
+    ops->cell_features (ops, patch, mw, mh, cell, flags, out);
   else
-    lspf_cell_features_ref (patch, mw, mh, cell, grey, out);
+    lspf_cell_features_ref (patch, mw, mh, cell, flags, out);
 }
 
 /* sin and cos of 2 pi @k / @n with +, * and / only: equal on every

@@ -28,10 +28,21 @@ test_cell_bin (void)
   const int m = 255 << LSPF_LUMA_FRAC;
 
   for (dy = -m; dy <= m; dy += (dy > -64 && dy < 64) ? 1 : 7)
-    for (dx = -m; dx <= m; dx += (dx > -64 && dx < 64) ? 1 : 7)
-      bad += lspf_cell_bin (dx, dy) != lspf_grad_to_bin (dx, dy,
-          LSPF_CELL_ORIENT, 1);
+    for (dx = -m; dx <= m; dx += (dx > -64 && dx < 64) ? 1 : 7) {
+      int u = lspf_cell_bin (dx, dy), s = lspf_cell_bin_signed (dx, dy);
+      int turned = dy < 0 || (dy == 0 && dx < 0);
+      bad += u != lspf_grad_to_bin (dx, dy, LSPF_CELL_ORIENT, 1);
+      /* signed: the unsigned sector, the other half for a gradient
+       * pointing the other way; a zero gradient in the spare bin */
+      if (dx == 0 && dy == 0)
+        bad += s != LSPF_CELL_SIGNED_ORIENT;
+      else
+        bad += s != u + (turned ? LSPF_CELL_ORIENT : 0);
+    }
   CHECK (bad == 0, "%d gradients in another sector", bad);
+  CHECK (lspf_cell_bin_signed (5, 1) == 0 && lspf_cell_bin_signed (-5, -1)
+      == LSPF_CELL_ORIENT && lspf_cell_bin_signed (0, 3) == 4
+      && lspf_cell_bin_signed (0, -3) == 12, "signed sectors");
 }
 
 static void

@@ -653,27 +653,27 @@ test_scores (void)
  * has no kernel) and by the reference, compared bit for bit; the output
  * is filled with a marker first, so that writing less or more shows. */
 static int
-compare_cells (const int *p, int mw, int mh, int cell, int grey,
+compare_cells (const int *p, int mw, int mh, int cell, int flags,
     const char *what)
 {
   int cells = cell > 0 ? mw / cell * (mh / cell) : 0;
-  int n = cells * (LSPF_CELL_ORIENT + 1);
+  int n = cells * LSPF_CELL_MAX_CHANNELS;
   size_t sz = sizeof (double) * (n > 0 ? n : 1) + 64;
   double *a = malloc (sz), *b = malloc (sz);
   int bad = 0;
 
   memset (a, 0x5a, sz);
   memset (b, 0x5a, sz);
-  lspf_cell_features_ref (p, mw, mh, cell, grey, a);
+  lspf_cell_features_ref (p, mw, mh, cell, flags, a);
   if (ops->cell_features)
-    ops->cell_features (ops, p, mw, mh, cell, grey, b);
+    ops->cell_features (ops, p, mw, mh, cell, flags, b);
   else
-    lspf_cell_features_ref (p, mw, mh, cell, grey, b);
+    lspf_cell_features_ref (p, mw, mh, cell, flags, b);
   if (memcmp (a, b, sz) != 0) {
     for (int i = 0; i < n; i++)
       if (memcmp (&a[i], &b[i], sizeof (double)) != 0)
-        MISMATCH (bad, "%s: cells %s %dx%d cell %d grey %d value %d: "
-            "%.17g vs %.17g", ops->name, what, mw, mh, cell, grey, i, a[i],
+        MISMATCH (bad, "%s: cells %s %dx%d cell %d flags %d value %d: "
+            "%.17g vs %.17g", ops->name, what, mw, mh, cell, flags, i, a[i],
             b[i]);
     if (!bad)
       MISMATCH (bad, "%s: cells %s %dx%d: past the output", ops->name, what,
@@ -749,8 +749,9 @@ test_cells (void)
           }
           p[(size_t) j * mw + i] = v;
         }
-      for (int grey = 0; grey < 2; grey++) {
-        bad += compare_cells (p, mw, mh, cell, grey, "patch");
+      /* grey or not, unsigned or signed orientations */
+      for (int flags = 0; flags < 4; flags++) {
+        bad += compare_cells (p, mw, mh, cell, flags, "patch");
         tried++;
       }
     }

@@ -394,10 +394,11 @@ fuzz_kernels (const LspfFrame * f, FuzzReader * r)
      * (the resampler's 12-bit values, or raw 16-bit ones), any size and
      * cell: every table bit for bit as the reference. */
     int mw = fuzz_u8 (r) % 140, mh = fuzz_u8 (r) % 140;
-    int cell = fuzz_u8 (r) % 10, grey = fuzz_u8 (r) & 1, wide = fuzz_u8 (r);
+    int cell = fuzz_u8 (r) % 10, flags = fuzz_u8 (r) & 3, wide = fuzz_u8 (r);
+    int orient = lspf_cell_channels (flags & LSPF_CELL_SIGNED);
     size_t np = (size_t) (mw ? mw : 1) * (mh ? mh : 1);
     size_t nf = (size_t) (cell ? (mw / cell) * (mh / cell) : 0) *
-        (LSPF_CELL_ORIENT + 1) + 1;
+        lspf_cell_channels (flags) + 1;
     int *patch = malloc (np * sizeof (int));
     double *fa = malloc (nf * sizeof (double));
     double *fb = malloc (nf * sizeof (double));
@@ -407,10 +408,10 @@ fuzz_kernels (const LspfFrame * f, FuzzReader * r)
     for (k = 0; k < np; k++)
       patch[k] = wide & 1 ? fuzz_u16 (r) : fuzz_u16 (r) % 4081;
     memset (fa, 0, nf * sizeof (double));
-    lspf_cell_features_ref (patch, mw, mh, cell, grey, fa);
+    lspf_cell_features_ref (patch, mw, mh, cell, flags, fa);
     /* unit-length orientation sums, a finite mean */
     for (k = 0; k + 1 < nf; k++)
-      CHECK (k < (nf - 1) / (LSPF_CELL_ORIENT + 1) * LSPF_CELL_ORIENT
+      CHECK (k < (nf - 1) / lspf_cell_channels (flags) * orient
           ? fa[k] >= 0.0 && fa[k] <= 1.0 : isfinite (fa[k]));
     for (p = 0; p < LSPF_DSP_PATH_COUNT; p++) {
       const LspfDspOps *o = other_ops[p];
@@ -418,7 +419,7 @@ fuzz_kernels (const LspfFrame * f, FuzzReader * r)
       if (!o || !o->cell_features)
         continue;
       memset (fb, 0, nf * sizeof (double));
-      o->cell_features (o, patch, mw, mh, cell, grey, fb);
+      o->cell_features (o, patch, mw, mh, cell, flags, fb);
       CHECK (memcmp (fa, fb, nf * sizeof (double)) == 0);
     }
     free (patch);
