@@ -70,7 +70,7 @@ start_template (const LspfTracker * t, const LspfFrame * frame,
   if (!*f && !(*f = lspf_template_new ()))
     return LSPF_ERROR_NO_MEMORY;
   return lspf_template_init (*f, t->ops, frame, t->ex, t->ey, t->tw * t->es,
-      t->th * t->es);
+      t->th * t->es, t->cfg.template_signed);
 }
 
 int

@@ -363,6 +363,21 @@ static const LspfParam params[] = {
     .since = "0.2",
   },
   {
+    BOOLEAN_ROW ("template-signed", template_signed, 1),
+    .nick = "Signed template",
+    .blurb = "The template's gradient orientations over 360 degrees "
+        "(false: over 180)",
+    .doc = "Whether the template term's cells sort gradients by their "
+        "direction over 360 degrees, 16 sectors, so that a bright target on "
+        "dark differs from a dark one on bright and the two sides of an edge "
+        "differ (the contrast-sensitive orientations of HOG, Felzenszwalb "
+        "et al. 2010, which DSST, Staple and CSRT read), or over 180 degrees, "
+        "8 sectors, the template of earlier versions (docs/accuracy.md, "
+        "\"Signed orientations in the template\").  Read when a target is "
+        "set.",
+    .since = "0.2",
+  },
+  {
     DOUBLE_ROW ("scale-rate", scale_rate, 0.0, 1.0, 0.025),
     .nick = "Scale rate",
     .blurb = "Learning rate of the scale filter (0: the box keeps its size)",

@@ -10,6 +10,11 @@
  * Staple (Bertinetto et al., CVPR 2016) blends its filter and colour
  * scores.
  *
+ * The cells' orientations are signed by default (template_signed), over
+ * 360 degrees: the contrast-sensitive half of Felzenszwalb et al.'s HOG
+ * (TPAMI 2010), which DSST, Staple and CSRT read.  A bright target on
+ * dark and a dark one on bright then differ, as do an edge's two sides.
+ *
  * The window is a square of side sqrt((w + p) (h + p)), p = (w + h) / 2
  * (Staple's), resampled to GRID x GRID cells of CELL x CELL pixels; the
  * desired answer is a Gaussian of sqrt(w h) / 16 (KCF's
@@ -27,7 +32,8 @@
 #define GRID 32
 #define CELL 4
 #define SIDE (GRID * CELL)
-#define CHANNELS (LSPF_CELL_ORIENT + 1)
+/* The most feature channels: signed orientations and grey. */
+#define CHANNELS (LSPF_CELL_SIGNED_ORIENT + 1)
 #define NC (GRID * GRID)
 #define LAMBDA 0.01
 #define SIGMA_FACTOR (1.0 / 16.0)
@@ -37,6 +43,8 @@
 
 struct _LspfTemplate
 {
+  int features;                 /* LspfCellFlags of the cells */
+  int channels;                 /* their channel count */
   int trained;
   double cs;                    /* frame pixels per cell of the window */
   double wcx, wcy;              /* window centre of the last detection */
@@ -139,8 +147,8 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
     return ret;
   lspf_sampler_patch (&f->sampler, left, top, side, side, SIDE, SIDE,
       f->patch);
-  lspf_cell_features (ops, f->patch, SIDE, SIDE, CELL, 1, f->x);
-  for (c = 0; c < CHANNELS; c++) {
+  lspf_cell_features (ops, f->patch, SIDE, SIDE, CELL, f->features, f->x);
+  for (c = 0; c < f->channels; c++) {
     double *LSPF_RESTRICT re = f->x + c * NC;
     const double *LSPF_RESTRICT w2 = f->win2;
     for (k = 0; k < NC; k++)
@@ -148,8 +156,8 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
   }
   /* Two real channels a, b in one complex transform Z of a + i b, then
    * split by symmetry: A(k) = (Z(k) + conj Z(-k)) / 2,
-   * B(k) = (Z(k) - conj Z(-k)) / 2i.  Five transforms for nine. */
-  for (c = 0; c + 1 < CHANNELS; c += 2) {
+   * B(k) = (Z(k) - conj Z(-k)) / 2i.  One transform for two channels. */
+  for (c = 0; c + 1 < f->channels; c += 2) {
     double *ar = f->x + c * NC, *ai = f->xi + c * NC;
     double *br = f->x + (c + 1) * NC, *bi = f->xi + (c + 1) * NC;
     double zr[NC], zi[NC];
@@ -179,7 +187,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
         bi[k] = d_r;
       }
   }
-  if (c < CHANNELS) {
+  if (c < f->channels) {
     double *re = f->x + c * NC, *im = f->xi + c * NC;
     memset (im, 0, sizeof (double) * NC);
     fft2 (f, re, im, 0, 1);
@@ -217,11 +225,14 @@ make_label (LspfTemplate * f, double w, double h)
 
 int
 lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
-    const LspfFrame * frame, double cx, double cy, double w, double h)
+    const LspfFrame * frame, double cx, double cy, double w, double h,
+    int signed_orient)
 {
   int ret;
 
   f->trained = 0;
+  f->features = LSPF_CELL_GREY | (signed_orient ? LSPF_CELL_SIGNED : 0);
+  f->channels = lspf_cell_channels (f->features);
   ret = features (f, ops, frame, cx, cy, w, h);
   if (ret != LSPF_OK)
     return ret;
@@ -242,7 +253,7 @@ learn (LspfTemplate * f, const double *x, const double *xi, double rate)
   if (!f->trained)
     rate = 1.0;
   memset (den, 0, sizeof (den));
-  for (c = 0; c < CHANNELS; c++) {
+  for (c = 0; c < f->channels; c++) {
     const double *LSPF_RESTRICT xr = x + c * NC;
     const double *LSPF_RESTRICT xc = xi + c * NC;
     const double *LSPF_RESTRICT yr = f->y_re, *LSPF_RESTRICT yi = f->y_im;
@@ -292,7 +303,8 @@ void
 lspf_template_update_from (LspfTemplate * f, const LspfTemplate * src,
     double rate)
 {
-  learn (f, src->x, src->xi, rate);
+  if (src->features == f->features)
+    learn (f, src->x, src->xi, rate);
 }
 
 
@@ -343,7 +355,7 @@ answer (LspfTemplate * f, const double *x, const double *xi, double cx,
    * neighbouring memory, each frequency's sum in channel order. */
   memset (re, 0, sizeof (re));
   memset (im, 0, sizeof (im));
-  for (c = 0; c < CHANNELS; c++) {
+  for (c = 0; c < f->channels; c++) {
     const double *nre = f->num_re[c], *nim = f->num_im[c];
     const double *xr = x + c * NC, *xc = xi + c * NC;
     for (k = 0; k < NC; k++) {
@@ -392,7 +404,7 @@ void
 lspf_template_detect_from (LspfTemplate * f, const LspfTemplate * src)
 {
   clear_answer (f, src->scx, src->scy);
-  if (!f->trained || !src->sampled)
+  if (!f->trained || !src->sampled || src->features != f->features)
     return;
   answer (f, src->x, src->xi, src->scx, src->scy, src->cs);
 }

@@ -16,12 +16,13 @@ typedef struct _LspfTemplate LspfTemplate;
 LspfTemplate *lspf_template_new (void);
 void lspf_template_free (LspfTemplate * f);
 
-/* Learns the @w x @h box centred on (@cx, @cy) from scratch.  @ops: the
- * kernels that compute the features (any table: the same answers).  LSPF_OK or
- * LSPF_ERROR_NO_MEMORY. */
+/* Learns the @w x @h box centred on (@cx, @cy) from scratch, on cells of
+ * signed orientations (@signed_orient, LSPF_CELL_SIGNED) or unsigned ones,
+ * and grey.  @ops: the kernels that compute the features (any table: the
+ * same answers).  LSPF_OK or LSPF_ERROR_NO_MEMORY. */
 int lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
     const LspfFrame * frame,
-    double cx, double cy, double w, double h);
+    double cx, double cy, double w, double h, int signed_orient);
 
 /* Answers the frame in a window around (@cx, @cy) for a box of @w x @h:
  * afterwards lspf_template_at() scores places in it.  LSPF_OK, or an

@@ -99,6 +99,7 @@ typedef struct
   int distractors;
   double scale_rate;
   double template_weight;
+  int template_signed;
   int threads;
   uint64_t seed;
 } LspfConfig;

@@ -19,37 +19,38 @@ SKIP = 77
 
 # sequence: (minimum success AUC, minimum precision@20, maximum share of
 # present frames reported lost, minimum share of absent frames reported
-# lost or None): the defaults' measurement in docs/accuracy.md ("The
-# scale between its steps", seed 0) less about 0.06, the present-frame
-# loss plus about 6 points and the absent-frame loss less about 12:
-# crossing 0.753/1.000/0.0%, girl 0.570/0.816/22.4%, book
-# 0.356/0.575/63.2%, car 0.804/0.991/0.8% with 71.8% of its 85 absent
-# frames lost, panda 0.370/0.712/38.1% with 100% of its 270, bag
-# 0.452/0.354/56.4%.  (Bag, book and panda are lower at this seed than
-# before the change, 0.495/0.492/29.2%, 0.374/0.580/54.6% and
-# 0.389/0.733/32.7%; their means over seeds 0-2 are not.)  Crossing
-# (0.484 with the colour model alone) and bag (0.447) hold the template
-# term and its judge.  David, a target of low contrast (0.089), measured
-# 0.307/0.362/63.8% with its confidence from the judge alone
-# (docs/accuracy.md, "A target of low contrast judged by the template",
-# seed 0; 0.159/0.180/75.3% before): its floors hold that step.
+# lost or None): the defaults' measurement in docs/accuracy.md ("Signed
+# orientations in the template", seed 0) less about 0.06, the
+# present-frame loss plus about 6 points and the absent-frame loss less
+# about 12: crossing 0.781/1.000/0.0%, girl 0.585/0.820/21.2%, book
+# 0.385/0.592/51.1%, car 0.842/0.990/0.5% with 40.0% of its 85 absent
+# frames lost, panda 0.440/0.814/23.3% with 85.6% of its 270, bag
+# 0.523/0.585/33.8%, david 0.320/0.391/60.9%.  Car's and panda's absent
+# frames were 71.8% and 100% lost with the unsigned template: the signed
+# one follows the car through the tree that hides most of it and the
+# panda's first steps back into the frame, both labelled absent (the
+# docs' section).  Crossing (0.484 with the colour model alone) and bag
+# (0.447) hold the template term and its judge; david, a target of low
+# contrast (0.089), its confidence from the judge alone (docs/accuracy.md,
+# "A target of low contrast judged by the template"; 0.159/0.180/75.3%
+# before).
 FLOORS = {
-    'crossing': (0.69, 0.94, 0.06, None),
-    'girl': (0.51, 0.75, 0.28, None),
-    'book': (0.30, 0.52, 0.69, None),
-    'car': (0.74, 0.93, 0.07, 0.60),
-    'panda': (0.31, 0.65, 0.44, 0.88),
-    'bag': (0.39, 0.29, 0.62, None),
-    'david': (0.25, 0.30, 0.70, None),
+    'crossing': (0.72, 0.94, 0.06, None),
+    'girl': (0.52, 0.76, 0.27, None),
+    'book': (0.32, 0.53, 0.57, None),
+    'car': (0.78, 0.93, 0.07, 0.28),
+    'panda': (0.38, 0.75, 0.29, 0.73),
+    'bag': (0.46, 0.52, 0.40, None),
+    'david': (0.26, 0.33, 0.67, None),
 }
 # Changed conditions (lspf-eval's --every and --pre): every frame the
 # tracker is given gets its message, and the box holds the walker at a
-# third of the frame rate (frames 0, 3, 6, ...: 40 of 120; 0.654
-# measured) and without colour (0.579 measured).  (sequence, every,
+# third of the frame rate (frames 0, 3, 6, ...: 40 of 120; 0.773
+# measured) and without colour (0.782 measured).  (sequence, every,
 # chain, minimum AUC)
 CONDITIONS = [
-    ('crossing', 3, None, 0.58),
-    ('crossing', 1, 'videobalance saturation=0', 0.51),
+    ('crossing', 3, None, 0.70),
+    ('crossing', 1, 'videobalance saturation=0', 0.71),
 ]
 # TLD sequences are MPEG-1 video: without a decoder they are left out.
 MPEG_DECODERS = ('avdec_mpegvideo', 'avdec_mpeg2video', 'mpeg2dec')

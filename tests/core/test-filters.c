@@ -419,8 +419,9 @@ test_scale_filter (void)
   free (rgb);
 }
 
+/* The template on cells of signed (@sgn) or unsigned orientations. */
 static void
-test_template (void)
+template_case (int sgn)
 {
   enum { W = 240, H = 160 };
   uint8_t *rgb = malloc (W * H * 3);
@@ -429,7 +430,8 @@ test_template (void)
   double px, py, a, b;
 
   draw_target (rgb, W, H, 100, 80, 20, 0);
-  CHECK (lspf_template_init (t, NULL, &f, 100, 80, 40, 40) == LSPF_OK, "init");
+  CHECK (lspf_template_init (t, NULL, &f, 100, 80, 40, 40, sgn) == LSPF_OK,
+      "init");
   /* Moved 9 px right and 6 down: the peak follows. */
   draw_target (rgb, W, H, 109, 86, 20, 0);
   CHECK (lspf_template_detect (t, NULL, &f, 100, 80, 40, 40) == LSPF_OK,
@@ -472,7 +474,7 @@ test_template (void)
     LspfTemplate *j = lspf_template_new ();
     double r1, r2, p1, p2, x1, y1, x2, y2;
     draw_target (rgb, W, H, 104, 83, 20, 0);
-    CHECK (lspf_template_init (j, NULL, &f, 100, 80, 40, 40) == LSPF_OK,
+    CHECK (lspf_template_init (j, NULL, &f, 100, 80, 40, 40, sgn) == LSPF_OK,
         "second init");
     draw_target (rgb, W, H, 107, 85, 20, 0);
     CHECK (lspf_template_sampled (j, 100, 80, 40, 40)
@@ -492,12 +494,53 @@ test_template (void)
     lspf_template_free (j);
   }
   /* Hostile sizes. */
-  lspf_template_init (t, NULL, &f, 1e9, -1e9, 1e9, 1e9);
+  lspf_template_init (t, NULL, &f, 1e9, -1e9, 1e9, 1e9, sgn);
   lspf_template_detect (t, NULL, &f, 0, 0, 1, 1);
   a = lspf_template_at (t, 0, 0);
   CHECK (a >= 0.0 && a <= 1.0, "tiny box answer %g", a);
   lspf_template_free (t);
   free (rgb);
+}
+
+/* Signed orientations tell a target from its negative (bright on dark
+ * against dark on bright), which unsigned ones cannot: they see the same
+ * edges there. */
+static void
+template_negative (int sgn, double *pos, double *neg)
+{
+  enum { W = 240, H = 160 };
+  uint8_t *rgb = malloc (W * H * 3);
+  LspfTemplate *t = lspf_template_new ();
+  LspfFrame f = rgb_frame (rgb, W, H);
+  int i;
+
+  draw_target (rgb, W, H, 100, 80, 20, 0);
+  CHECK (lspf_template_init (t, NULL, &f, 100, 80, 40, 40, sgn) == LSPF_OK,
+      "init");
+  lspf_template_detect (t, NULL, &f, 100, 80, 40, 40);
+  *pos = lspf_template_at (t, 100, 80);
+  for (i = 0; i < W * H * 3; i++)
+    rgb[i] = (uint8_t) (255 - rgb[i]);
+  lspf_template_detect (t, NULL, &f, 100, 80, 40, 40);
+  *neg = lspf_template_at (t, 100, 80);
+  lspf_template_free (t);
+  free (rgb);
+}
+
+static void
+test_template (void)
+{
+  double sp, sn, up, un;
+
+  template_case (1);
+  template_case (0);
+  template_negative (1, &sp, &sn);
+  template_negative (0, &up, &un);
+  printf ("target / its negative: signed %.3f / %.3f, unsigned %.3f / "
+      "%.3f\n", sp, sn, up, un);
+  CHECK (sp > 0.8 && up > 0.8, "the target itself: %.3f, %.3f", sp, up);
+  CHECK (sn < un - 0.2 && sn < sp - 0.4, "its negative: signed %.3f, "
+      "unsigned %.3f", sn, un);
 }
 
 /* The tracker with both filters on: it follows the synthetic target as

@@ -219,6 +219,8 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
       cfg->template_weight = fuzz_double (r, 0.0, 1.0);
     if (more & 32)
       cfg->scale_rate = fuzz_double (r, 0.0, 1.0);
+    if (more & 64)
+      cfg->template_signed = !cfg->template_signed;
   }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)

@@ -833,6 +833,7 @@ property_thread (gpointer data)
         g_object_set (e, "grid-cols", 1 + (gint) (rnd (&seed) % 8),
             "model-update", (rnd (&seed) % 100) / 100.0,
             "template-weight", (rnd (&seed) % 3) / 2.0,
+            "template-signed", (gboolean) (rnd (&seed) & 1),
             "scale-rate", (rnd (&seed) % 3) / 40.0, NULL);
         break;
       case 8:
