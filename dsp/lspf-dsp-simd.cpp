@@ -691,10 +691,9 @@ const int CELL_CHUNK = 256;
  * are 16 x 16 -> 32-bit dot products of (dy, dx) with (cos14, -sin14).
  * With @sgn, a gradient turned round for that adds LSPF_CELL_ORIENT
  * (lspf_cell_bin_signed).  A zero gradient goes to the spare bin.  The
- * magnitude is sqrt of the
- * same exact double dx^2 + dy^2, and sqrt is correctly rounded in vector
- * form as in scalar form.  Rows with larger differences take the
- * reference's scalar steps from there on. */
+ * magnitude is sqrt of the same exact double dx^2 + dy^2, and sqrt is
+ * correctly rounded in vector form as in scalar form.  Rows with larger
+ * differences take the reference's scalar steps from there on. */
 void
 cell_row (const int *up, const int *row, const int *down, int mw, int i0,
     int i1, bool sgn, int16_t * bins, double *mags)
