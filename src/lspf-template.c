@@ -32,8 +32,8 @@
 #define GRID 32
 #define CELL 4
 #define SIDE (GRID * CELL)
-/* The most feature channels: signed orientations and grey. */
-#define CHANNELS (LSPF_CELL_SIGNED_ORIENT + 1)
+/* Room for the most feature channels: signed orientations and grey. */
+#define CHANNELS LSPF_CELL_MAX_CHANNELS
 #define NC (GRID * GRID)
 #define LAMBDA 0.01
 #define SIGMA_FACTOR (1.0 / 16.0)
@@ -44,7 +44,6 @@
 struct _LspfTemplate
 {
   int features;                 /* LspfCellFlags of the cells */
-  int channels;                 /* their channel count */
   int trained;
   double cs;                    /* frame pixels per cell of the window */
   double wcx, wcy;              /* window centre of the last detection */
@@ -137,6 +136,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
 {
   double side = window_side (w, h), left = cx - side * 0.5,
       top = cy - side * 0.5;
+  const int nch = lspf_cell_channels (f->features);
   int c, i, j, k, ret;
 
   f->cs = side / GRID;
@@ -148,7 +148,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
   lspf_sampler_patch (&f->sampler, left, top, side, side, SIDE, SIDE,
       f->patch);
   lspf_cell_features (ops, f->patch, SIDE, SIDE, CELL, f->features, f->x);
-  for (c = 0; c < f->channels; c++) {
+  for (c = 0; c < nch; c++) {
     double *LSPF_RESTRICT re = f->x + c * NC;
     const double *LSPF_RESTRICT w2 = f->win2;
     for (k = 0; k < NC; k++)
@@ -157,7 +157,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
   /* Two real channels a, b in one complex transform Z of a + i b, then
    * split by symmetry: A(k) = (Z(k) + conj Z(-k)) / 2,
    * B(k) = (Z(k) - conj Z(-k)) / 2i.  One transform for two channels. */
-  for (c = 0; c + 1 < f->channels; c += 2) {
+  for (c = 0; c + 1 < nch; c += 2) {
     double *ar = f->x + c * NC, *ai = f->xi + c * NC;
     double *br = f->x + (c + 1) * NC, *bi = f->xi + (c + 1) * NC;
     double zr[NC], zi[NC];
@@ -187,7 +187,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
         bi[k] = d_r;
       }
   }
-  if (c < f->channels) {
+  if (c < nch) {
     double *re = f->x + c * NC, *im = f->xi + c * NC;
     memset (im, 0, sizeof (double) * NC);
     fft2 (f, re, im, 0, 1);
@@ -232,7 +232,6 @@ lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
 
   f->trained = 0;
   f->features = LSPF_CELL_GREY | (signed_orient ? LSPF_CELL_SIGNED : 0);
-  f->channels = lspf_cell_channels (f->features);
   ret = features (f, ops, frame, cx, cy, w, h);
   if (ret != LSPF_OK)
     return ret;
@@ -247,13 +246,14 @@ lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
 static void
 learn (LspfTemplate * f, const double *x, const double *xi, double rate)
 {
+  const int nch = lspf_cell_channels (f->features);
   double den[NC];
   int c, k;
 
   if (!f->trained)
     rate = 1.0;
   memset (den, 0, sizeof (den));
-  for (c = 0; c < f->channels; c++) {
+  for (c = 0; c < nch; c++) {
     const double *LSPF_RESTRICT xr = x + c * NC;
     const double *LSPF_RESTRICT xc = xi + c * NC;
     const double *LSPF_RESTRICT yr = f->y_re, *LSPF_RESTRICT yi = f->y_im;
@@ -345,6 +345,7 @@ static void
 answer (LspfTemplate * f, const double *x, const double *xi, double cx,
     double cy, double cs)
 {
+  const int nch = lspf_cell_channels (f->features);
   double re[NC], im[NC];
   int c, k;
 
@@ -355,7 +356,7 @@ answer (LspfTemplate * f, const double *x, const double *xi, double cx,
    * neighbouring memory, each frequency's sum in channel order. */
   memset (re, 0, sizeof (re));
   memset (im, 0, sizeof (im));
-  for (c = 0; c < f->channels; c++) {
+  for (c = 0; c < nch; c++) {
     const double *nre = f->num_re[c], *nim = f->num_im[c];
     const double *xr = x + c * NC, *xc = xi + c * NC;
     for (k = 0; k < NC; k++) {
