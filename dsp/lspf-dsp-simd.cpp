@@ -784,6 +784,41 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
     one (i);
 }
 
+/* lspf_cell_finish for @ncell neighbouring cells of a band, two at a
+ * time: each lane sums its cell's squares in the reference's order and
+ * divides as it does (IEEE division and sqrt are correctly rounded in
+ * vector form too), the quotients stored side by side.  The divisions
+ * are most of the time the cells take; two a step halve it. */
+void
+finish_cells (const double (*v)[LSPF_CELL_MAX_CHANNELS], const int64_t * lsum,
+    int ncell, int cell, int flags, double *out, int nc)
+{
+  int c = 0;
+
+#if CV_SIMD128 && CV_SIMD128_64F
+  const int no = (flags & LSPF_CELL_SIGNED) ? LSPF_CELL_SIGNED_ORIENT :
+      LSPF_CELL_ORIENT;
+  const cv::v_float64x2 floor2 = cv::v_setall_f64 ((double) (cell * cell <<
+          LSPF_LUMA_FRAC));
+  for (; c + 2 <= ncell; c += 2) {
+    cv::v_float64x2 x[LSPF_CELL_MAX_CHANNELS], norm = cv::v_setzero_f64 ();
+    for (int k = 0; k < no; k++) {
+      x[k] = cv::v_float64x2 (v[c][k], v[c + 1][k]);
+      norm = norm + x[k] * x[k];
+    }
+    norm = cv::v_sqrt (norm) + floor2;
+    for (int k = 0; k < no; k++)
+      cv::v_store (out + (size_t) k * nc + c, x[k] / norm);
+    if (flags & LSPF_CELL_GREY)
+      for (int e = 0; e < 2; e++)
+        out[(size_t) no * nc + c + e] = (double) lsum[c + e] /
+            ((double) (cell * cell) * (255 << LSPF_LUMA_FRAC)) - 0.5;
+  }
+#endif
+  for (; c < ncell; c++)
+    lspf_cell_finish (v[c], lsum[c], cell, flags, out + c, nc);
+}
+
 void
 simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
     int cell, int flags, double *out)
@@ -831,9 +866,8 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
           }
         }
       }
-      for (int c = 0; c < ncell; c++)
-        lspf_cell_finish (v[c], lsum[c], cell, flags,
-            out + (size_t) cy * cw + i0 / cell + c, nc);
+      finish_cells (v, lsum, ncell, cell, flags,
+          out + (size_t) cy * cw + i0 / cell, nc);
     }
   }
 }
