@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""Scores the core (build/tools/lspf-core-eval) on tracking sequences at
+several seeds, without pipelines: the quick check of a change against the
+two halves that docs/accuracy.md keeps a change by.
+
+Each run's per-frame dump (dump=1) is scored with tools/eval's metrics
+(success AUC, the long-term F at the core's own state, and the state's
+shares), then, per seed, averaged over each half (A: bag, book, car,
+crossing; B: david, girl, panda, pedestrian1) as lspf-eval.py does: the
+AUC is the mean of the sequences', F the F of their mean Pr and Re.  The
+state's shares pool the frames of every run.
+
+    /usr/bin/python3 tools/core-halves.py --seeds 0 1 2
+    /usr/bin/python3 tools/core-halves.py --build OTHER/build \\
+        --seeds 0 1 2 --per model-update=0.04
+    /usr/bin/python3 tools/core-halves.py -d HELD -s ball1 car1
+
+KEY=VALUE arguments go to lspf-core-eval (its --help lists them).
+Sequences outside the two halves are scored as one group, "all".
+"""
+
+import argparse
+import concurrent.futures
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+from eval import metrics, sequences  # noqa: E402
+
+HALVES = {'A': ['bag', 'book', 'car', 'crossing'],
+          'B': ['david', 'girl', 'panda', 'pedestrian1']}
+
+
+def parse_dump(text):
+    """Boxes, lost flags and confidences of one lspf-core-eval dump."""
+    boxes, lost, conf = [], [], []
+    for line in text.splitlines():
+        f = line.split()
+        if len(f) < 6 or not f[5].startswith('c='):
+            continue
+        x, y = map(int, f[3].split(','))
+        w, h = map(int, f[4].split('x'))
+        boxes.append((x, y, w, h))
+        lost.append(int(f[2]) != 1)
+        conf.append(float(f[5][2:]))
+    return boxes, lost, conf
+
+
+def run_one(binary, keys, path, seed):
+    out = subprocess.run([binary, 'dump=1', 'seed=%d' % seed] + keys
+                         + [path], capture_output=True, text=True,
+                         check=True).stdout
+    boxes, lost, conf = parse_dump(out)
+    n = len(boxes)
+    seq = sequences.Sequence(path)
+    return metrics.evaluate(seq.boxes, {
+        'boxes': boxes, 'lost': lost, 'confidence': conf,
+        'pcc': [None] * n, 'pd': [None] * n, 'ms': [None] * n})
+
+
+def mean(values):
+    return sum(values) / len(values)
+
+
+def pooled(runs, count, share):
+    """The share @share of all runs' frames counted by @count, in %
+    ('n/a' without such frames)."""
+    total = sum(r[count] for r in runs)
+    hits = sum(r[count] * r[share] for r in runs if r[count])
+    return '%.1f %%' % (100.0 * hits / total) if total else 'n/a'
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--build', default=os.path.join(ROOT, 'build'))
+    ap.add_argument('-d', '--data', default=os.path.join(
+        ROOT, '..', 'shared', 'data', 'sequences'))
+    ap.add_argument('-s', '--sequences', nargs='+',
+                    default=HALVES['A'] + HALVES['B'])
+    ap.add_argument('--seeds', nargs='+', type=int, default=[0, 1, 2])
+    ap.add_argument('--dsp', default='simd')
+    ap.add_argument('-j', '--jobs', type=int, default=os.cpu_count() or 1)
+    ap.add_argument('--per', action='store_true',
+                    help='also print each sequence: AUC / F per seed')
+    ap.add_argument('keys', nargs='*', metavar='KEY=VALUE')
+    a = ap.parse_args()
+
+    binary = os.path.join(a.build, 'tools', 'lspf-core-eval')
+    if not os.access(binary, os.X_OK):
+        sys.exit('no %s: build the project first' % binary)
+    if not os.path.isdir(a.data):
+        print('no sequences in %s: nothing to score' % a.data)
+        return 0
+    keys = ['dsp=' + a.dsp] + a.keys
+    jobs = [(name, seed) for seed in a.seeds for name in a.sequences]
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+        futs = {job: ex.submit(run_one, binary, keys,
+                               os.path.join(a.data, job[0]), job[1])
+                for job in jobs}
+        res = {job: f.result() for job, f in futs.items()}
+
+    groups = [(h, [n for n in names if n in a.sequences])
+              for h, names in HALVES.items()]
+    groups = [(h, names) for h, names in groups if names]
+    rest = [n for n in a.sequences
+            if not any(n in names for _, names in groups)]
+    if rest:
+        groups.append(('all', rest))
+    sums = {h: ([], []) for h, _ in groups}
+    for seed in a.seeds:
+        cols = []
+        for h, names in groups:
+            auc = mean([res[n, seed]['auc'] for n in names])
+            f = metrics.f_score(mean([res[n, seed]['lt_pr'] for n in names]),
+                                mean([res[n, seed]['lt_re'] for n in names]))
+            sums[h][0].append(auc)
+            sums[h][1].append(f)
+            cols.append('%s %.3f / %.3f' % (h, auc, f))
+        print('seed %d   %s' % (seed, '   '.join(cols)))
+    print('mean     %s   (AUC / F)' % '   '.join(
+        '%s %.3f / %.3f' % (h, mean(sums[h][0]), mean(sums[h][1]))
+        for h, _ in groups))
+    runs = list(res.values())
+    print('absent->lost %s   on target->lost %s   '
+          'off target->tracking %s' % (
+              pooled(runs, 'absent', 'lost_absent'),
+              pooled(runs, 'on_target', 'lost_on_target'),
+              pooled(runs, 'off_target', 'tracking_off_target')))
+    if a.per:
+        for n in a.sequences:
+            print('%-12s %s' % (n, '  '.join(
+                '%.3f / %.3f' % (res[n, s]['auc'], res[n, s]['lt_f'])
+                for s in a.seeds)))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
