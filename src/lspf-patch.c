@@ -15,6 +15,24 @@
 
 /* ---- trigonometry and the FFT ---- */
 
+static int avx_off;             /* set by tests only, before any use */
+
+int
+lspf_have_avx (void)
+{
+#if LSPF_HAVE_V4D
+  return !avx_off && __builtin_cpu_supports ("avx");
+#else
+  return 0;
+#endif
+}
+
+void
+lspf_use_avx (int on)
+{
+  avx_off = !on;
+}
+
 void
 lspf_sincos_turn (int k, int n, double *s, double *c)
 {
@@ -108,31 +126,10 @@ typedef struct
   double r, i;
 } Twiddle;
 
-#if LSPF_HAVE_V2D && (defined(__x86_64__) || defined(__i386__))
-/* Four transforms at a time where the CPU has AVX (checked at run time:
- * the build targets the baseline x86).  Element by element the same
- * IEEE operations as the forms below (AVX has no fused multiply-add and
- * the build contracts none), so the same bits on every x86. */
-#define LSPF_HAVE_V4D 1
-typedef double lspf_v4d __attribute__ ((vector_size (32)));
-
-static int
-have_avx (void)
-{
-  static int avx = -1;          /* the same answer in every thread */
-
-  if (avx < 0)
-    avx = __builtin_cpu_supports ("avx") ? 1 : 0;
-  return avx;
-}
-
-#define V4_LOAD(v, p) memcpy (&(v), (p), sizeof (lspf_v4d))
-#define V4_STORE(p, v) memcpy ((p), &(v), sizeof (lspf_v4d))
-
+#if LSPF_HAVE_V4D
 /* fused_stages' and one_stage's loops over neighbouring transforms, four
  * at a time: how many they did (a multiple of 4). */
-__attribute__ ((target ("avx")))
-static int
+LSPF_AVX static int
 fused_stages4 (double *LSPF_RESTRICT r0, double *LSPF_RESTRICT i0,
     double *LSPF_RESTRICT r1, double *LSPF_RESTRICT i1,
     double *LSPF_RESTRICT r2, double *LSPF_RESTRICT i2,
@@ -149,32 +146,31 @@ fused_stages4 (double *LSPF_RESTRICT r0, double *LSPF_RESTRICT i0,
 
   for (m = 0; m + 3 < count; m += 4) {
     lspf_v4d x0, y0, x1, y1, x2, y2, x3, y3;
-    V4_LOAD (x0, r0 + m);
-    V4_LOAD (y0, i0 + m);
-    V4_LOAD (x1, r1 + m);
-    V4_LOAD (y1, i1 + m);
-    V4_LOAD (x2, r2 + m);
-    V4_LOAD (y2, i2 + m);
-    V4_LOAD (x3, r3 + m);
-    V4_LOAD (y3, i3 + m);
+    LSPF_V4_LOAD (x0, r0 + m);
+    LSPF_V4_LOAD (y0, i0 + m);
+    LSPF_V4_LOAD (x1, r1 + m);
+    LSPF_V4_LOAD (y1, i1 + m);
+    LSPF_V4_LOAD (x2, r2 + m);
+    LSPF_V4_LOAD (y2, i2 + m);
+    LSPF_V4_LOAD (x3, r3 + m);
+    LSPF_V4_LOAD (y3, i3 + m);
     BUTTERFLY (lspf_v4d, x0, y0, x1, y1, a_r, a_i);
     BUTTERFLY (lspf_v4d, x2, y2, x3, y3, a_r, a_i);
     BUTTERFLY (lspf_v4d, x0, y0, x2, y2, b_r, b_i);
     BUTTERFLY (lspf_v4d, x1, y1, x3, y3, c_r, c_i);
-    V4_STORE (r0 + m, x0);
-    V4_STORE (i0 + m, y0);
-    V4_STORE (r1 + m, x1);
-    V4_STORE (i1 + m, y1);
-    V4_STORE (r2 + m, x2);
-    V4_STORE (i2 + m, y2);
-    V4_STORE (r3 + m, x3);
-    V4_STORE (i3 + m, y3);
+    LSPF_V4_STORE (r0 + m, x0);
+    LSPF_V4_STORE (i0 + m, y0);
+    LSPF_V4_STORE (r1 + m, x1);
+    LSPF_V4_STORE (i1 + m, y1);
+    LSPF_V4_STORE (r2 + m, x2);
+    LSPF_V4_STORE (i2 + m, y2);
+    LSPF_V4_STORE (r3 + m, x3);
+    LSPF_V4_STORE (i3 + m, y3);
   }
   return m;
 }
 
-__attribute__ ((target ("avx")))
-static int
+LSPF_AVX static int
 one_stage4 (double *LSPF_RESTRICT ra, double *LSPF_RESTRICT ia,
     double *LSPF_RESTRICT rb, double *LSPF_RESTRICT ib, int count,
     Twiddle w)
@@ -185,20 +181,18 @@ one_stage4 (double *LSPF_RESTRICT ra, double *LSPF_RESTRICT ia,
 
   for (m = 0; m + 3 < count; m += 4) {
     lspf_v4d xa, ya, xb, yb;
-    V4_LOAD (xa, ra + m);
-    V4_LOAD (ya, ia + m);
-    V4_LOAD (xb, rb + m);
-    V4_LOAD (yb, ib + m);
+    LSPF_V4_LOAD (xa, ra + m);
+    LSPF_V4_LOAD (ya, ia + m);
+    LSPF_V4_LOAD (xb, rb + m);
+    LSPF_V4_LOAD (yb, ib + m);
     BUTTERFLY (lspf_v4d, xa, ya, xb, yb, vwr, vwi);
-    V4_STORE (rb + m, xb);
-    V4_STORE (ib + m, yb);
-    V4_STORE (ra + m, xa);
-    V4_STORE (ia + m, ya);
+    LSPF_V4_STORE (rb + m, xb);
+    LSPF_V4_STORE (ib + m, yb);
+    LSPF_V4_STORE (ra + m, xa);
+    LSPF_V4_STORE (ia + m, ya);
   }
   return m;
 }
-#else
-#define LSPF_HAVE_V4D 0
 #endif
 
 /* The butterflies of two stages, of halves h and 2 h, at once (a
@@ -219,7 +213,7 @@ fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
   int m = 0;
 
 #if LSPF_HAVE_V4D
-  if (dist == 1 && count >= 4 && have_avx ())
+  if (dist == 1 && count >= 4 && lspf_have_avx ())
     m = fused_stages4 (r0, i0, r1, i1, r2, i2, r3, i3, count, w0, w1, w2);
 #endif
 #if LSPF_HAVE_V2D
@@ -279,7 +273,7 @@ one_stage (double *re, double *im, size_t pa, size_t pb, int count,
   int m = 0;
 
 #if LSPF_HAVE_V4D
-  if (dist == 1 && count >= 4 && have_avx ())
+  if (dist == 1 && count >= 4 && lspf_have_avx ())
     m = one_stage4 (ra, ia, rb, ib, count, w);
 #endif
 #if LSPF_HAVE_V2D

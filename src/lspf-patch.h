@@ -40,6 +40,25 @@ lspf_v2d_store (double *p, lspf_v2d v)
 }
 #endif
 
+#if LSPF_HAVE_V2D && (defined(__x86_64__) || defined(__i386__))
+/* Four doubles, for the loops that take an AVX form where the CPU has it
+ * (lspf_have_avx(): the build targets the baseline x86).  Element by
+ * element the same IEEE operations as their other forms (AVX has no
+ * fused multiply-add and the build contracts none): the same bits. */
+#define LSPF_HAVE_V4D 1
+typedef double lspf_v4d __attribute__ ((vector_size (32)));
+#define LSPF_AVX __attribute__ ((target ("avx")))
+#define LSPF_V4_LOAD(v, p) memcpy (&(v), (p), sizeof (lspf_v4d))
+#define LSPF_V4_STORE(p, v) memcpy ((p), &(v), sizeof (lspf_v4d))
+#else
+#define LSPF_HAVE_V4D 0
+#endif
+
+/* Whether those loops take their AVX forms: on x86 with AVX, unless
+ * lspf_use_avx (0) said not to (the tests that compare both forms). */
+int lspf_have_avx (void);
+void lspf_use_avx (int on);
+
 /* Reads rectangles of a frame's luma through a summed-area table of a
  * region, decimated: the cost follows the patch's size, not the frame's
  * or the target's.  A patch row finer than the region reads its pixels

@@ -65,11 +65,34 @@ struct _LspfScaleFilter
  * feature's sums are taken over the samples in order, over neighbouring
  * memory.  The twiddles mirror exactly, so X(n - k) = conj X(k) to the
  * last bit: the first half is summed, the rest copied. */
+#if LSPF_HAVE_V4D
+/* dft_real's step over the features, four at a time: how many it did. */
+LSPF_AVX static int
+dft_step4 (const double *LSPF_RESTRICT xr, double c, double sn, int dim,
+    double *LSPF_RESTRICT fr, double *LSPF_RESTRICT fi)
+{
+  const lspf_v4d vc = { c, c, c, c }, vs = { sn, sn, sn, sn };
+  int l;
+
+  for (l = 0; l + 3 < dim; l += 4) {
+    lspf_v4d v, o;
+    LSPF_V4_LOAD (v, xr + l);
+    LSPF_V4_LOAD (o, fr + l);
+    o = o + v * vc;
+    LSPF_V4_STORE (fr + l, o);
+    LSPF_V4_LOAD (o, fi + l);
+    o = o - v * vs;
+    LSPF_V4_STORE (fi + l, o);
+  }
+  return l;
+}
+#endif
+
 static void
 dft_real (const LspfScaleFilter * s, const double *x, int dim, double *re,
     double *im)
 {
-  const int n = LSPF_SCALE_COUNT;
+  const int n = LSPF_SCALE_COUNT, avx = lspf_have_avx ();
   int k, i, l;
 
   memset (re, 0, sizeof (double) * dim * (n / 2 + 1));
@@ -81,6 +104,10 @@ dft_real (const LspfScaleFilter * s, const double *x, int dim, double *re,
       const double *LSPF_RESTRICT xr = x + (size_t) i * dim;
       const double c = s->tw_re[s->tidx[k][i]], sn = s->tw_im[s->tidx[k][i]];
       l = 0;
+#if LSPF_HAVE_V4D
+      if (avx)
+        l = dft_step4 (xr, c, sn, dim, fr, fi);
+#endif
 #if LSPF_HAVE_V2D
       {
         const lspf_v2d vc = { c, c }, vs = { sn, sn };

@@ -243,6 +243,41 @@ lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
 /* Learns the FFT'd features @x, @xi at @rate.  Channel by channel, so
  * that each loop runs over neighbouring memory; each frequency's sum over
  * the channels is still taken in channel order. */
+#if LSPF_HAVE_V4D
+/* learn's loop over the frequencies of one channel, four at a time:
+ * how many it did. */
+LSPF_AVX static int
+learn4 (const double *LSPF_RESTRICT xr, const double *LSPF_RESTRICT xc,
+    const double *LSPF_RESTRICT yr, const double *LSPF_RESTRICT yi,
+    double *LSPF_RESTRICT nre, double *LSPF_RESTRICT nim,
+    double *LSPF_RESTRICT dn, double rate)
+{
+  const lspf_v4d keep = { 1.0 - rate, 1.0 - rate, 1.0 - rate, 1.0 - rate };
+  const lspf_v4d r = { rate, rate, rate, rate };
+  int k;
+
+  for (k = 0; k + 3 < NC; k += 4) {
+    lspf_v4d a, b, gr, gi, nr, ni, o;
+    LSPF_V4_LOAD (a, xr + k);
+    LSPF_V4_LOAD (b, xc + k);
+    LSPF_V4_LOAD (gr, yr + k);
+    LSPF_V4_LOAD (gi, yi + k);
+    nr = gr * a + gi * b;
+    ni = gi * a - gr * b;
+    LSPF_V4_LOAD (o, nre + k);
+    o = keep * o + r * nr;
+    LSPF_V4_STORE (nre + k, o);
+    LSPF_V4_LOAD (o, nim + k);
+    o = keep * o + r * ni;
+    LSPF_V4_STORE (nim + k, o);
+    LSPF_V4_LOAD (o, dn + k);
+    o = o + (a * a + b * b);
+    LSPF_V4_STORE (dn + k, o);
+  }
+  return k;
+}
+#endif
+
 static void
 learn (LspfTemplate * f, const double *x, const double *xi, double rate)
 {
@@ -261,6 +296,10 @@ learn (LspfTemplate * f, const double *x, const double *xi, double rate)
         f->num_im[c];
     double *LSPF_RESTRICT dn = den;
     k = 0;
+#if LSPF_HAVE_V4D
+    if (lspf_have_avx ())
+      k = learn4 (xr, xc, yr, yi, nre, nim, dn, rate);
+#endif
 #if LSPF_HAVE_V2D
     {
       const lspf_v2d keep = { 1.0 - rate, 1.0 - rate }, r = { rate, rate };
@@ -339,6 +378,31 @@ psr (const double *r)
   return (r[best] - mean) / sqrt (var);
 }
 
+#if LSPF_HAVE_V4D
+/* answer's sum over one channel, four frequencies at a time. */
+LSPF_AVX static void
+answer4 (const double *LSPF_RESTRICT nre, const double *LSPF_RESTRICT nim,
+    const double *LSPF_RESTRICT xr, const double *LSPF_RESTRICT xc,
+    double *LSPF_RESTRICT re, double *LSPF_RESTRICT im)
+{
+  int k;
+
+  for (k = 0; k + 3 < NC; k += 4) {
+    lspf_v4d a, b, p, q, o;
+    LSPF_V4_LOAD (a, nre + k);
+    LSPF_V4_LOAD (b, nim + k);
+    LSPF_V4_LOAD (p, xr + k);
+    LSPF_V4_LOAD (q, xc + k);
+    LSPF_V4_LOAD (o, re + k);
+    o += a * p - b * q;
+    LSPF_V4_STORE (re + k, o);
+    LSPF_V4_LOAD (o, im + k);
+    o += a * q + b * p;
+    LSPF_V4_STORE (im + k, o);
+  }
+}
+#endif
+
 /* The answer of @f's filter to the FFT'd features @x, @xi of a window
  * centred on (@cx, @cy), @cs frame pixels a cell. */
 static void
@@ -359,6 +423,12 @@ answer (LspfTemplate * f, const double *x, const double *xi, double cx,
   for (c = 0; c < nch; c++) {
     const double *nre = f->num_re[c], *nim = f->num_im[c];
     const double *xr = x + c * NC, *xc = xi + c * NC;
+#if LSPF_HAVE_V4D
+    if (lspf_have_avx ()) {
+      answer4 (nre, nim, xr, xc, re, im);
+      continue;
+    }
+#endif
     for (k = 0; k < NC; k++) {
       re[k] += nre[k] * xr[k] - nim[k] * xc[k];
       im[k] += nre[k] * xc[k] + nim[k] * xr[k];

@@ -543,6 +543,62 @@ test_template (void)
       "unsigned %.3f", sn, un);
 }
 
+/* A tracker with both filters over a moving synthetic target, every
+ * frame's result into @out (@n frames). */
+static void
+track_synth (LspfResult * out, int n)
+{
+  enum { W = 160, H = 120, TW = 24, TH = 30 };
+  uint8_t *rgb = malloc (W * H * 3);
+  LspfConfig cfg;
+  LspfTracker *t;
+  LspfRect box = { 40, 40, TW, TH };
+  LspfFrame f = rgb_frame (rgb, W, H);
+  int i;
+
+  lspf_config_init (&cfg);
+  t = lspf_tracker_new (&cfg, NULL);
+  synth_background (rgb, W, H, 3 * W, 5);
+  synth_target (rgb, W, H, 3 * W, box.x, box.y, TW, TH);
+  lspf_tracker_set_target (t, &f, &box, &out[0]);
+  for (i = 1; i < n; i++) {
+    synth_background (rgb, W, H, 3 * W, 5 + i % 3);
+    synth_target (rgb, W, H, 3 * W, 40 + i, 40 + i / 2, TW + i / 8, TH);
+    lspf_tracker_update (t, &f, &out[i]);
+  }
+  lspf_tracker_free (t);
+  free (rgb);
+}
+
+/* The AVX forms of the filters' loops (the FFT, the template's learning
+ * and answer, the scale filter's transform) give the bits of the others:
+ * the same results, frame by frame, with them and without. */
+static void
+test_avx_same (void)
+{
+  enum { N = 40 };
+  static LspfResult a[N], b[N];
+  int i, bad = 0;
+
+  if (!lspf_have_avx ()) {
+    printf ("no AVX on this machine: its forms are not compared\n");
+    return;
+  }
+  track_synth (a, N);
+  lspf_use_avx (0);
+  CHECK (!lspf_have_avx (), "AVX kept off");
+  track_synth (b, N);
+  lspf_use_avx (1);
+  for (i = 0; i < N; i++)
+    if (a[i].state != b[i].state || memcmp (&a[i].box, &b[i].box,
+            sizeof (LspfRect)) || a[i].cx != b[i].cx || a[i].cy != b[i].cy
+        || a[i].scale != b[i].scale || a[i].score != b[i].score
+        || a[i].confidence != b[i].confidence || a[i].spread != b[i].spread)
+      MISMATCH (bad, "frame %d", i);
+  CHECK (bad == 0, "%d frames differ with AVX and without", bad);
+  CHECK (a[N - 1].state == LSPF_STATE_TRACKING, "a target followed");
+}
+
 /* The tracker with both filters on: it follows the synthetic target as
  * well as without them, and frames of any size, boxes half outside and
  * changes of size stay safe. */
@@ -612,5 +668,6 @@ main (void)
   test_scale_filter ();
   test_template ();
   test_tracker_with_filters ();
+  test_avx_same ();
   return test_summary ("filters");
 }
