@@ -51,6 +51,10 @@ struct _LspfTemplate
   double den[NC];
   double y_re[NC], y_im[NC];    /* FFT of the desired answer */
   double win2[NC];              /* Hann window over the plane */
+  /* the frequencies k with their mirrors m = -k, k <= m, in k's order:
+   * the 4 that are their own and half the others */
+  unsigned short pair_k[NC / 2 + 2], pair_m[NC / 2 + 2];
+  int n_pairs;
   double x[CHANNELS * NC];      /* features, then their FFT in place */
   double xi[CHANNELS * NC];
   double resp[NC];              /* the last answer, circular */
@@ -79,8 +83,14 @@ lspf_template_new (void)
     win[i] = 0.5 * (1.0 - cs);
   }
   for (j = 0; j < GRID; j++)
-    for (i = 0; i < GRID; i++)
-      f->win2[j * GRID + i] = win[i] * win[j];
+    for (i = 0; i < GRID; i++) {
+      int k = j * GRID + i, m = ((GRID - j) % GRID) * GRID + (GRID - i) % GRID;
+      f->win2[k] = win[i] * win[j];
+      if (m >= k) {
+        f->pair_k[f->n_pairs] = (unsigned short) k;
+        f->pair_m[f->n_pairs++] = (unsigned short) m;
+      }
+    }
   return f;
 }
 
@@ -137,7 +147,7 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
   double side = window_side (w, h), left = cx - side * 0.5,
       top = cy - side * 0.5;
   const int nch = lspf_cell_channels (f->features);
-  int c, i, j, k, ret;
+  int c, i, k, ret;
 
   f->cs = side / GRID;
   f->sampled = 0;
@@ -167,25 +177,22 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
     /* Each frequency k with its mirror m = -k at once: the sums are the
      * same both ways round and the differences the same but for their
      * signs (IEEE addition commutes and rounds symmetrically). */
-    for (j = 0; j < GRID; j++)
-      for (i = 0; i < GRID; i++) {
-        int m = ((GRID - j) % GRID) * GRID + (GRID - i) % GRID;
-        double s_r, s_i, d_r, d_i;
-        k = j * GRID + i;
-        if (m < k)
-          continue;
-        s_r = (zr[k] + zr[m]) * 0.5;
-        s_i = (zi[k] + zi[m]) * 0.5;
-        d_r = (zr[m] - zr[k]) * 0.5;
-        d_i = (zi[k] - zi[m]) * 0.5;
-        /* the mirror first: k = m (four points) keeps the +0 of k */
-        ar[m] = ar[k] = s_r;
-        ai[m] = -d_i;
-        ai[k] = d_i;
-        br[m] = br[k] = s_i;
-        bi[m] = -d_r;
-        bi[k] = d_r;
-      }
+    for (i = 0; i < f->n_pairs; i++) {
+      int m = f->pair_m[i];
+      double s_r, s_i, d_r, d_i;
+      k = f->pair_k[i];
+      s_r = (zr[k] + zr[m]) * 0.5;
+      s_i = (zi[k] + zi[m]) * 0.5;
+      d_r = (zr[m] - zr[k]) * 0.5;
+      d_i = (zi[k] - zi[m]) * 0.5;
+      /* the mirror first: k = m (four points) keeps the +0 of k */
+      ar[m] = ar[k] = s_r;
+      ai[m] = -d_i;
+      ai[k] = d_i;
+      br[m] = br[k] = s_i;
+      bi[m] = -d_r;
+      bi[k] = d_r;
+    }
   }
   if (c < nch) {
     double *re = f->x + c * NC, *im = f->xi + c * NC;
