@@ -64,13 +64,21 @@ run_pair (LspfTracker * t, FilterWork a, void *a_arg, FilterWork b,
 
 /* Makes *@f if needed and learns the estimate's box on @frame. */
 static int
-start_template (const LspfTracker * t, const LspfFrame * frame,
+start_template (LspfTracker * t, const LspfFrame * frame,
     LspfTemplate ** f)
 {
   if (!*f && !(*f = lspf_template_new ()))
     return LSPF_ERROR_NO_MEMORY;
+  lspf_template_share_luma (*f, &t->luma_tf);
   return lspf_template_init (*f, t->ops, frame, t->ex, t->ey, t->tw * t->es,
       t->th * t->es, t->cfg.template_signed);
+}
+
+void
+lspf_filters_frame (LspfTracker * t)
+{
+  lspf_luma_cache_forget (&t->luma_tf);
+  lspf_luma_cache_forget (&t->luma_sf);
 }
 
 int
@@ -78,6 +86,7 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
 {
   int ret;
 
+  lspf_filters_frame (t);
   t->use_tf = 0;
   t->tf_cap = 1.0;
   t->tf_armed = 0;
@@ -91,6 +100,7 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
   if (t->cfg.scale_rate > 0.0) {
     if (!t->sf && !(t->sf = lspf_scale_new ()))
       return LSPF_ERROR_NO_MEMORY;
+    lspf_scale_share_luma (t->sf, &t->luma_sf);
     ret = lspf_scale_init (t->sf, t->ops, frame, t->ex, t->ey, t->tw, t->th,
         t->es);
     if (ret != LSPF_OK)
@@ -105,6 +115,8 @@ lspf_filters_free (LspfTracker * t)
   lspf_template_free (t->tf);
   lspf_template_free (t->tj);
   lspf_scale_free (t->sf);
+  lspf_luma_cache_clear (&t->luma_tf);
+  lspf_luma_cache_clear (&t->luma_sf);
   t->tf = NULL;
   t->tj = NULL;
   t->sf = NULL;

@@ -375,6 +375,92 @@ rgb_luma (const uint8_t * p, int ro, int go, int bo)
   return ((66 * p[ro] + 129 * p[go] + 25 * p[bo] + 128) >> 8) + 16;
 }
 
+void
+lspf_luma_cache_forget (LspfLumaCache * c)
+{
+  c->frame = NULL;
+}
+
+void
+lspf_luma_cache_clear (LspfLumaCache * c)
+{
+  free (c->plane);
+  free (c->span);
+  memset (c, 0, sizeof (*c));
+}
+
+/* Makes @c hold @f's rows (none found yet) unless it does: 0, or -1 where
+ * memory is short (then the sampler reads the frame itself). */
+static int
+luma_cache_take (LspfLumaCache * c, const LspfFrame * f, int bpp, int ro,
+    int go, int bo)
+{
+  size_t need = (size_t) f->width * f->height, rows = 2 * (size_t) f->height;
+
+  if (c->frame == f && c->w == f->width && c->h == f->height)
+    return 0;
+  if (need > c->cap) {
+    uint8_t *p = realloc (c->plane, need);
+    if (!p)
+      return -1;
+    c->plane = p;
+    c->cap = need;
+  }
+  if (rows > c->span_cap) {
+    int *sp = realloc (c->span, rows * sizeof (int));
+    if (!sp)
+      return -1;
+    c->span = sp;
+    c->span_cap = rows;
+  }
+  memset (c->span, 0, rows * sizeof (int));
+  c->frame = f;
+  c->w = f->width;
+  c->h = f->height;
+  c->bpp = bpp;
+  c->ro = ro;
+  c->go = go;
+  c->bo = bo;
+  return 0;
+}
+
+static void
+luma_cache_fill (LspfLumaCache * c, const uint8_t * src, uint8_t * row,
+    int x0, int x1)
+{
+  const int bpp = c->bpp, ro = c->ro, go = c->go, bo = c->bo;
+  int x;
+
+  for (x = x0; x < x1; x++)
+    row[x] = (uint8_t) rgb_luma (src + (size_t) x * bpp, ro, go, bo);
+}
+
+/* Row @y of the luma with at least columns [@x0, @x1) found. */
+static const uint8_t *
+luma_cache_row (LspfLumaCache * c, int y, int x0, int x1)
+{
+  const uint8_t *src = c->frame->planes[0] + (size_t) y * c->frame->strides[0];
+  uint8_t *row = c->plane + (size_t) y * c->w;
+  int *sp = c->span + 2 * (size_t) y;
+
+  if (sp[0] >= sp[1]) {
+    luma_cache_fill (c, src, row, x0, x1);
+    sp[0] = x0;
+    sp[1] = x1;
+    return row;
+  }
+  /* One span a row: what lies between is found too. */
+  if (x0 < sp[0]) {
+    luma_cache_fill (c, src, row, x0, sp[0]);
+    sp[0] = x0;
+  }
+  if (x1 > sp[1]) {
+    luma_cache_fill (c, src, row, sp[1], x1);
+    sp[1] = x1;
+  }
+  return row;
+}
+
 /* Columns of a patch whose cells are found at once, on the stack. */
 #define PATCH_COLS 1024
 
@@ -425,10 +511,17 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
   /* The pixel layout and the clamped columns, once per region rather
    * than per pixel. */
   s->rgb = lspf_format_rgb_layout (f->format, &bpp, &s->ro, &s->go, &s->bo);
+  s->cached = 0;
   if (!s->rgb) {
     bpp = f->format == LSPF_FORMAT_YUY2
         || f->format == LSPF_FORMAT_UYVY ? 2 : 1;
     off = f->format == LSPF_FORMAT_UYVY ? 1 : 0;
+  } else if (s->cache && luma_cache_take (s->cache, f, bpp, s->ro, s->go,
+          s->bo) == 0) {
+    /* The rows' luma from the cache, a byte a pixel. */
+    s->cached = 1;
+    s->rgb = 0;
+    bpp = 1;
   }
   for (i = 0; i < s->w; i++) {
     int64_t xx = (int64_t) s->x0 + (int64_t) i * step;
@@ -440,7 +533,7 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
   return LSPF_OK;
 }
 
-/* The frame row of region row @j. */
+/* The frame row of region row @j (its luma row, from the cache). */
 static const uint8_t *
 region_row (const LspfLumaSampler * s, int j)
 {
@@ -448,6 +541,8 @@ region_row (const LspfLumaSampler * s, int j)
   int64_t yy = (int64_t) s->y0 + (int64_t) j * s->step;
   int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
 
+  if (s->cached)
+    return luma_cache_row (s->cache, y, s->cols[0], s->cols[s->w - 1] + 1);
   return f->planes[0] + (size_t) y * f->strides[0];
 }
 

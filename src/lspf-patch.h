@@ -59,6 +59,26 @@ typedef double lspf_v4d __attribute__ ((vector_size (32)));
 int lspf_have_avx (void);
 void lspf_use_avx (int on);
 
+/* The luma of a packed RGB frame, each pixel found once a frame however
+ * many patches read it (the filters sample overlapping windows several
+ * times a frame).  Row by row, one span of columns converted a row.  Its
+ * owner says when the frame's pixels are new (lspf_luma_cache_forget);
+ * one thread at a time uses it. */
+typedef struct
+{
+  uint8_t *plane;               /* the frame's size, rows w apart */
+  size_t cap;
+  int *span;                    /* per row: columns [lo, hi) found */
+  size_t span_cap;
+  const LspfFrame *frame;       /* what it holds rows of; NULL: none */
+  int w, h, bpp, ro, go, bo;
+} LspfLumaCache;
+
+/* The next frame read through @c is new, even at the same address. */
+void lspf_luma_cache_forget (LspfLumaCache * c);
+
+void lspf_luma_cache_clear (LspfLumaCache * c);
+
 /* Reads rectangles of a frame's luma through a summed-area table of a
  * region, decimated: the cost follows the patch's size, not the frame's
  * or the target's.  A patch row finer than the region reads its pixels
@@ -74,6 +94,9 @@ typedef struct
   const LspfFrame *frame;       /* the frame prepared, and its layout */
   int rgb, ro, go, bo;
   int built;                    /* sat holds the region's table */
+  LspfLumaCache *cache;         /* where RGB frames' luma is kept, or NULL
+                                 * (its owner's, set once) */
+  int cached;                   /* this region's rows come from it */
 } LspfLumaSampler;
 
 /* Covers the frame rectangle [@x0, @x1) x [@y0, @y1) (may stick out of

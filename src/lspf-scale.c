@@ -262,6 +262,12 @@ lspf_scale_new (void)
 }
 
 void
+lspf_scale_share_luma (LspfScaleFilter * s, LspfLumaCache * cache)
+{
+  s->sampler.cache = cache;
+}
+
+void
 lspf_scale_free (LspfScaleFilter * s)
 {
   if (!s)

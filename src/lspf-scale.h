@@ -6,6 +6,7 @@
 #define LSPF_SCALE_H
 
 #include "lspf.h"
+#include "lspf-patch.h"
 
 /* Scales the filter compares per frame (odd: the middle one is the
  * current scale) and the ratio between neighbouring ones. */
@@ -16,6 +17,10 @@ typedef struct _LspfScaleFilter LspfScaleFilter;
 
 LspfScaleFilter *lspf_scale_new (void);
 void lspf_scale_free (LspfScaleFilter * s);
+
+/* Where @s's samples keep an RGB frame's luma (its owner forgets it for
+ * each new frame); NULL: each reads the frame itself. */
+void lspf_scale_share_luma (LspfScaleFilter * s, LspfLumaCache * cache);
 
 /* Learns the target of @tw x @th pixels at scale 1, shown at @scale and
  * centred on (@cx, @cy) in @frame, from scratch (features by @ops' kernel:

@@ -103,6 +103,12 @@ lspf_template_free (LspfTemplate * f)
   free (f);
 }
 
+void
+lspf_template_share_luma (LspfTemplate * f, LspfLumaCache * cache)
+{
+  f->sampler.cache = cache;
+}
+
 /* 2-D FFT of a GRID x GRID plane. */
 static void
 transpose (double *a)

@@ -6,6 +6,7 @@
 #define LSPF_TEMPLATE_H
 
 #include "lspf.h"
+#include "lspf-patch.h"
 
 /* How fast the template learns the tracked box (Staple's 0.01 and
  * DSST's 0.025 bracket it). */
@@ -15,6 +16,10 @@ typedef struct _LspfTemplate LspfTemplate;
 
 LspfTemplate *lspf_template_new (void);
 void lspf_template_free (LspfTemplate * f);
+
+/* Where @f's samplings keep an RGB frame's luma (its owner forgets it
+ * for each new frame); NULL: each reads the frame itself. */
+void lspf_template_share_luma (LspfTemplate * f, LspfLumaCache * cache);
 
 /* Learns the @w x @h box centred on (@cx, @cy) from scratch, on cells of
  * signed orientations (@signed_orient, LSPF_CELL_SIGNED) or unsigned ones,

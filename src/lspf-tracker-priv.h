@@ -15,6 +15,7 @@
 #include <string.h>
 #include "lspf.h"
 #include "lspf-workers.h"
+#include "lspf-patch.h"
 
 /* A place where the target was lost: background that matched it. */
 typedef struct
@@ -102,6 +103,10 @@ struct _LspfTracker
   double sf_next;               /* the scale filter's answer at the
                                  * estimate, found beside the judge's
                                  * sampling by a worker (0: not found) */
+  /* An RGB frame's luma as the filters read it: one for the two
+   * templates, one for the scale filter, which a worker may run beside
+   * the judge (lspf_filters_frame() forgets both for each frame). */
+  LspfLumaCache luma_tf, luma_sf;
 };
 
 /* Least span between the background score and the target's own score
@@ -241,6 +246,8 @@ LspfRefHist *lspf_dis_ref (LspfTracker * t, int d, int g);
 
 /* lspf-filters.c: the template term and the scale filter. */
 int lspf_filters_init (LspfTracker * t, const LspfFrame * frame);
+/* The frame the filters read next is new (its pixels, at any address). */
+void lspf_filters_frame (LspfTracker * t);
 void lspf_filters_free (LspfTracker * t);
 void lspf_filters_detect (LspfTracker * t, const LspfFrame * frame,
     int global);

@@ -474,6 +474,7 @@ begin_update (LspfTracker * t, const LspfFrame * frame, LspfStep * u)
   memset (u, 0, sizeof (*u));
   u->frame = frame;
   t->evals = 0;
+  lspf_filters_frame (t);
 
   t->ex = clampd (t->ex, 0.0, frame->width - 1.0);
   t->ey = clampd (t->ey, 0.0, frame->height - 1.0);

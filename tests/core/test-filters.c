@@ -360,6 +360,68 @@ rgb_frame (uint8_t * rgb, int w, int h)
   return f;
 }
 
+/* The sampler reading an RGB frame's luma through a cache gives the
+ * patches it gives reading the frame itself: for regions in and out of
+ * the frame, read in turn (the rows' spans growing either way), in RGB
+ * and BGRx, and after the frame's pixels change at the same address and
+ * the cache is told. */
+static void
+test_luma_cache (void)
+{
+  enum { W = 97, H = 61, MW = 40, MH = 24 };
+  static const double regions[][5] = {
+    {30, 20, 60, 50, 1}, {-10, -6, 20, 14, 1}, {70, 40, 110, 70, 1},
+    {5, 5, 90, 55, 2}, {0, 0, 97, 61, 1}, {40, 30, 45, 33, 1},
+  };
+  static uint8_t px[W * H * 4];
+  static int a[MW * MH], b[MW * MH];
+  LspfLumaCache cache;
+  uint64_t st = 17;
+  int fmt, round, r, i, bad = 0;
+
+  memset (&cache, 0, sizeof (cache));
+  for (fmt = 0; fmt < 2; fmt++) {
+    LspfFrame f = rgb_frame (px, W, H);
+    if (fmt) {
+      f.format = LSPF_FORMAT_BGRX;
+      f.strides[0] = 4 * W;
+    }
+    for (round = 0; round < 2; round++) {
+      /* new pixels where the last ones were */
+      for (i = 0; i < W * H * 4; i++)
+        px[i] = (uint8_t) (test_rand (&st) >> 24);
+      lspf_luma_cache_forget (&cache);
+      for (r = 0; r < (int) (sizeof (regions) / sizeof (regions[0])); r++) {
+        const double *g = regions[r];
+        LspfLumaSampler plain, kept;
+        int k;
+        memset (&plain, 0, sizeof (plain));
+        memset (&kept, 0, sizeof (kept));
+        kept.cache = &cache;
+        CHECK (lspf_sampler_prepare (&plain, &f, g[0], g[1], g[2], g[3],
+                (int) g[4]) == LSPF_OK
+            && lspf_sampler_prepare (&kept, &f, g[0], g[1], g[2], g[3],
+                (int) g[4]) == LSPF_OK, "region %d prepared", r);
+        CHECK (kept.cached, "region %d read through the cache", r);
+        /* finer than the region (pixels read), then coarser (the table) */
+        for (k = 0; k < 2; k++) {
+          int mw = k ? 7 : MW, mh = k ? 5 : MH;
+          double w = g[2] - g[0], h = g[3] - g[1];
+          lspf_sampler_patch (&plain, g[0], g[1], w, h, mw, mh, a);
+          lspf_sampler_patch (&kept, g[0], g[1], w, h, mw, mh, b);
+          if (memcmp (a, b, sizeof (int) * mw * mh))
+            MISMATCH (bad, "format %d, round %d, region %d, patch %d", fmt,
+                round, r, k);
+        }
+        lspf_sampler_clear (&plain);
+        lspf_sampler_clear (&kept);
+      }
+    }
+  }
+  lspf_luma_cache_clear (&cache);
+  CHECK (bad == 0, "%d patches differ through the cache", bad);
+}
+
 static void
 test_scale_filter (void)
 {
@@ -665,6 +727,7 @@ main (void)
   test_fft ();
   test_fft_stages ();
   test_sampler ();
+  test_luma_cache ();
   test_scale_filter ();
   test_template ();
   test_tracker_with_filters ();
