@@ -126,6 +126,38 @@ typedef struct
   double r, i;
 } Twiddle;
 
+/* fused_stages' step on the transforms m.. of the vector type T (loads
+ * and stores LD (v, p) and ST (p, v); twiddles a_*, b_*, c_*): the two
+ * stages' butterflies on each of the four points. */
+#define FUSED_STEP(T, LD, ST) do {                                      \
+    T x0, y0, x1, y1, x2, y2, x3, y3;                                   \
+    LD (x0, r0 + m);                                                    \
+    LD (y0, i0 + m);                                                    \
+    LD (x1, r1 + m);                                                    \
+    LD (y1, i1 + m);                                                    \
+    LD (x2, r2 + m);                                                    \
+    LD (y2, i2 + m);                                                    \
+    LD (x3, r3 + m);                                                    \
+    LD (y3, i3 + m);                                                    \
+    BUTTERFLY (T, x0, y0, x1, y1, a_r, a_i);                            \
+    BUTTERFLY (T, x2, y2, x3, y3, a_r, a_i);                            \
+    BUTTERFLY (T, x0, y0, x2, y2, b_r, b_i);                            \
+    BUTTERFLY (T, x1, y1, x3, y3, c_r, c_i);                            \
+    ST (r0 + m, x0);                                                    \
+    ST (i0 + m, y0);                                                    \
+    ST (r1 + m, x1);                                                    \
+    ST (i1 + m, y1);                                                    \
+    ST (r2 + m, x2);                                                    \
+    ST (i2 + m, y2);                                                    \
+    ST (r3 + m, x3);                                                    \
+    ST (i3 + m, y3);                                                    \
+  } while (0)
+
+#if LSPF_HAVE_V2D
+#define V2_LOAD(v, p) ((v) = lspf_v2d_load (p))
+#define V2_STORE(p, v) lspf_v2d_store ((p), (v))
+#endif
+
 #if LSPF_HAVE_V4D
 /* fused_stages' and one_stage's loops over neighbouring transforms, four
  * at a time: how many they did (a multiple of 4). */
@@ -144,29 +176,8 @@ fused_stages4 (double *LSPF_RESTRICT r0, double *LSPF_RESTRICT i0,
   const lspf_v4d c_i = { w2.i, w2.i, w2.i, w2.i };
   int m;
 
-  for (m = 0; m + 3 < count; m += 4) {
-    lspf_v4d x0, y0, x1, y1, x2, y2, x3, y3;
-    LSPF_V4_LOAD (x0, r0 + m);
-    LSPF_V4_LOAD (y0, i0 + m);
-    LSPF_V4_LOAD (x1, r1 + m);
-    LSPF_V4_LOAD (y1, i1 + m);
-    LSPF_V4_LOAD (x2, r2 + m);
-    LSPF_V4_LOAD (y2, i2 + m);
-    LSPF_V4_LOAD (x3, r3 + m);
-    LSPF_V4_LOAD (y3, i3 + m);
-    BUTTERFLY (lspf_v4d, x0, y0, x1, y1, a_r, a_i);
-    BUTTERFLY (lspf_v4d, x2, y2, x3, y3, a_r, a_i);
-    BUTTERFLY (lspf_v4d, x0, y0, x2, y2, b_r, b_i);
-    BUTTERFLY (lspf_v4d, x1, y1, x3, y3, c_r, c_i);
-    LSPF_V4_STORE (r0 + m, x0);
-    LSPF_V4_STORE (i0 + m, y0);
-    LSPF_V4_STORE (r1 + m, x1);
-    LSPF_V4_STORE (i1 + m, y1);
-    LSPF_V4_STORE (r2 + m, x2);
-    LSPF_V4_STORE (i2 + m, y2);
-    LSPF_V4_STORE (r3 + m, x3);
-    LSPF_V4_STORE (i3 + m, y3);
-  }
+  for (m = 0; m + 3 < count; m += 4)
+    FUSED_STEP (lspf_v4d, LSPF_V4_LOAD, LSPF_V4_STORE);
   return m;
 }
 
@@ -223,24 +234,8 @@ fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
     const lspf_v2d a_r = { w0.r, w0.r }, a_i = { w0.i, w0.i };
     const lspf_v2d b_r = { w1.r, w1.r }, b_i = { w1.i, w1.i };
     const lspf_v2d c_r = { w2.r, w2.r }, c_i = { w2.i, w2.i };
-    for (; m + 1 < count; m += 2) {
-      lspf_v2d x0 = lspf_v2d_load (r0 + m), y0 = lspf_v2d_load (i0 + m);
-      lspf_v2d x1 = lspf_v2d_load (r1 + m), y1 = lspf_v2d_load (i1 + m);
-      lspf_v2d x2 = lspf_v2d_load (r2 + m), y2 = lspf_v2d_load (i2 + m);
-      lspf_v2d x3 = lspf_v2d_load (r3 + m), y3 = lspf_v2d_load (i3 + m);
-      BUTTERFLY (lspf_v2d, x0, y0, x1, y1, a_r, a_i);
-      BUTTERFLY (lspf_v2d, x2, y2, x3, y3, a_r, a_i);
-      BUTTERFLY (lspf_v2d, x0, y0, x2, y2, b_r, b_i);
-      BUTTERFLY (lspf_v2d, x1, y1, x3, y3, c_r, c_i);
-      lspf_v2d_store (r0 + m, x0);
-      lspf_v2d_store (i0 + m, y0);
-      lspf_v2d_store (r1 + m, x1);
-      lspf_v2d_store (i1 + m, y1);
-      lspf_v2d_store (r2 + m, x2);
-      lspf_v2d_store (i2 + m, y2);
-      lspf_v2d_store (r3 + m, x3);
-      lspf_v2d_store (i3 + m, y3);
-    }
+    for (; m + 1 < count; m += 2)
+      FUSED_STEP (lspf_v2d, V2_LOAD, V2_STORE);
   }
 #endif
   for (; m < count; m++) {
