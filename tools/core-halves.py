@@ -87,7 +87,11 @@ def main():
     ap.add_argument('--per', action='store_true',
                     help='also print each sequence: AUC / F per seed')
     ap.add_argument('keys', nargs='*', metavar='KEY=VALUE')
-    a = ap.parse_args()
+    # KEY=VALUE anywhere, even after --seeds' or -s' lists
+    argv = sys.argv[1:]
+    keys = [x for x in argv if '=' in x and not x.startswith('-')]
+    a = ap.parse_args([x for x in argv if x not in keys])
+    a.keys += keys
 
     binary = os.path.join(a.build, 'tools', 'lspf-core-eval')
     if not os.access(binary, os.X_OK):
