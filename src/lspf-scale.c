@@ -92,7 +92,10 @@ static void
 dft_real (const LspfScaleFilter * s, const double *x, int dim, double *re,
     double *im)
 {
-  const int n = LSPF_SCALE_COUNT, avx = lspf_have_avx ();
+  const int n = LSPF_SCALE_COUNT;
+#if LSPF_HAVE_V4D
+  const int avx = lspf_have_avx ();
+#endif
   int k, i, l;
 
   memset (re, 0, sizeof (double) * dim * (n / 2 + 1));
