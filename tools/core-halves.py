@@ -21,6 +21,7 @@ Sequences outside the two halves are scored as one group, "all".
 
 import argparse
 import concurrent.futures
+import math
 import os
 import subprocess
 import sys
@@ -29,10 +30,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 
-from eval import metrics, sequences  # noqa: E402
-
-HALVES = {'A': ['bag', 'book', 'car', 'crossing'],
-          'B': ['david', 'girl', 'panda', 'pedestrian1']}
+from eval import metrics, report, sequences  # noqa: E402
 
 
 def parse_dump(text):
@@ -62,16 +60,9 @@ def run_one(binary, keys, path, seed):
         'pcc': [None] * n, 'pd': [None] * n, 'ms': [None] * n})
 
 
-def mean(values):
-    return sum(values) / len(values)
-
-
-def pooled(runs, count, share):
-    """The share @share of all runs' frames counted by @count, in %
-    ('n/a' without such frames)."""
-    total = sum(r[count] for r in runs)
-    hits = sum(r[count] * r[share] for r in runs if r[count])
-    return '%.1f %%' % (100.0 * hits / total) if total else 'n/a'
+def share(v):
+    """A pooled share from report.aggregate, in %."""
+    return 'n/a' if v is None or math.isnan(v) else '%.1f %%' % (100.0 * v)
 
 
 def main():
@@ -80,7 +71,7 @@ def main():
     ap.add_argument('-d', '--data', default=os.path.join(
         ROOT, '..', 'shared', 'data', 'sequences'))
     ap.add_argument('-s', '--sequences', nargs='+',
-                    default=HALVES['A'] + HALVES['B'])
+                    default=[q for _, m in report.HALVES for q in m])
     ap.add_argument('--seeds', nargs='+', type=int, default=[0, 1, 2])
     ap.add_argument('--dsp', default='simd')
     ap.add_argument('-j', '--jobs', type=int, default=os.cpu_count() or 1)
@@ -107,9 +98,7 @@ def main():
                 for job in jobs}
         res = {job: f.result() for job, f in futs.items()}
 
-    groups = [(h, [n for n in names if n in a.sequences])
-              for h, names in HALVES.items()]
-    groups = [(h, names) for h, names in groups if names]
+    groups = report.halves(a.sequences)
     rest = [n for n in a.sequences
             if not any(n in names for _, names in groups)]
     if rest:
@@ -118,22 +107,20 @@ def main():
     for seed in a.seeds:
         cols = []
         for h, names in groups:
-            auc = mean([res[n, seed]['auc'] for n in names])
-            f = metrics.f_score(mean([res[n, seed]['lt_pr'] for n in names]),
-                                mean([res[n, seed]['lt_re'] for n in names]))
-            sums[h][0].append(auc)
-            sums[h][1].append(f)
-            cols.append('%s %.3f / %.3f' % (h, auc, f))
+            g = report.aggregate([res[n, seed] for n in names])
+            sums[h][0].append(g['auc'])
+            sums[h][1].append(g['lt_f'])
+            cols.append('%s %.3f / %.3f' % (h, g['auc'], g['lt_f']))
         print('seed %d   %s' % (seed, '   '.join(cols)))
     print('mean     %s   (AUC / F)' % '   '.join(
-        '%s %.3f / %.3f' % (h, mean(sums[h][0]), mean(sums[h][1]))
+        '%s %.3f / %.3f' % (h, sum(sums[h][0]) / len(sums[h][0]),
+                            sum(sums[h][1]) / len(sums[h][1]))
         for h, _ in groups))
-    runs = list(res.values())
+    every = report.aggregate(list(res.values()))
     print('absent->lost %s   on target->lost %s   '
           'off target->tracking %s' % (
-              pooled(runs, 'absent', 'lost_absent'),
-              pooled(runs, 'on_target', 'lost_on_target'),
-              pooled(runs, 'off_target', 'tracking_off_target')))
+              share(every['lost_absent']), share(every['lost_on_target']),
+              share(every['tracking_off_target'])))
     if a.per:
         for n in a.sequences:
             print('%-12s %s' % (n, '  '.join(
