@@ -215,7 +215,8 @@ one_stage4 (double *LSPF_RESTRICT ra, double *LSPF_RESTRICT ia,
 
 static void
 fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
-    size_t p3, int count, int dist, Twiddle w0, Twiddle w1, Twiddle w2)
+    size_t p3, int count, int dist, int wide, Twiddle w0, Twiddle w1,
+    Twiddle w2)
 {
   double *LSPF_RESTRICT r0 = re + p0, *LSPF_RESTRICT i0 = im + p0;
   double *LSPF_RESTRICT r1 = re + p1, *LSPF_RESTRICT i1 = im + p1;
@@ -224,8 +225,10 @@ fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
   int m = 0;
 
 #if LSPF_HAVE_V4D
-  if (dist == 1 && count >= 4 && lspf_have_avx ())
+  if (wide)
     m = fused_stages4 (r0, i0, r1, i1, r2, i2, r3, i3, count, w0, w1, w2);
+#else
+  (void) wide;
 #endif
 #if LSPF_HAVE_V2D
   /* Neighbouring transforms two by two: element-wise the same IEEE
@@ -261,15 +264,17 @@ fused_stages (double *re, double *im, size_t p0, size_t p1, size_t p2,
  * @pb (k and k + h) of @count transforms @dist apart. */
 static void
 one_stage (double *re, double *im, size_t pa, size_t pb, int count,
-    int dist, Twiddle w)
+    int dist, int wide, Twiddle w)
 {
   double *LSPF_RESTRICT ra = re + pa, *LSPF_RESTRICT ia = im + pa;
   double *LSPF_RESTRICT rb = re + pb, *LSPF_RESTRICT ib = im + pb;
   int m = 0;
 
 #if LSPF_HAVE_V4D
-  if (dist == 1 && count >= 4 && lspf_have_avx ())
+  if (wide)
     m = one_stage4 (ra, ia, rb, ib, count, w);
+#else
+  (void) wide;
 #endif
 #if LSPF_HAVE_V2D
   if (dist == 1) {
@@ -302,6 +307,8 @@ void
 lspf_fft_many (double *re, double *im, int n, int stride, int count,
     int dist, int inverse, const double *tw_re, const double *tw_im)
 {
+  /* Four neighbouring transforms at a time (AVX): asked once. */
+  const int wide = dist == 1 && count >= 4 && lspf_have_avx ();
   int i, j, len, k, m;
 
   /* Bit reversal, then iterative radix-2 butterflies, two stages at a
@@ -338,7 +345,7 @@ lspf_fft_many (double *re, double *im, int n, int stride, int count,
           fused_stages (re, im, (size_t) (i + k) * stride,
               (size_t) (i + k + half) * stride,
               (size_t) (i + k + len) * stride,
-              (size_t) (i + k + len + half) * stride, count, dist,
+              (size_t) (i + k + len + half) * stride, count, dist, wide,
               twiddle (tw_re, tw_im, k * s1, inverse),
               twiddle (tw_re, tw_im, k * s2, inverse),
               twiddle (tw_re, tw_im, (k + half) * s2, inverse));
@@ -347,7 +354,7 @@ lspf_fft_many (double *re, double *im, int n, int stride, int count,
       for (i = 0; i < n; i += len)
         for (k = 0; k < half; k++)
           one_stage (re, im, (size_t) (i + k) * stride,
-              (size_t) (i + k + half) * stride, count, dist,
+              (size_t) (i + k + half) * stride, count, dist, wide,
               twiddle (tw_re, tw_im, k * step, inverse));
     }
   }

@@ -60,11 +60,6 @@ struct _LspfScaleFilter
   double at_cx, at_cy, at_scale;
 };
 
-/* The DFT over the scales (17 points: direct) of @dim real signals, @x
- * sample by sample, into @re / @im frequency by frequency: each
- * feature's sums are taken over the samples in order, over neighbouring
- * memory.  The twiddles mirror exactly, so X(n - k) = conj X(k) to the
- * last bit: the first half is summed, the rest copied. */
 #if LSPF_HAVE_V4D
 /* dft_real's step over the features, four at a time: how many it did. */
 LSPF_AVX static int
@@ -88,6 +83,11 @@ dft_step4 (const double *LSPF_RESTRICT xr, double c, double sn, int dim,
 }
 #endif
 
+/* The DFT over the scales (17 points: direct) of @dim real signals, @x
+ * sample by sample, into @re / @im frequency by frequency: each
+ * feature's sums are taken over the samples in order, over neighbouring
+ * memory.  The twiddles mirror exactly, so X(n - k) = conj X(k) to the
+ * last bit: the first half is summed, the rest copied. */
 static void
 dft_real (const LspfScaleFilter * s, const double *x, int dim, double *re,
     double *im)

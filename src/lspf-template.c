@@ -253,9 +253,6 @@ lspf_template_init (LspfTemplate * f, const LspfDspOps * ops,
   return LSPF_OK;
 }
 
-/* Learns the FFT'd features @x, @xi at @rate.  Channel by channel, so
- * that each loop runs over neighbouring memory; each frequency's sum over
- * the channels is still taken in channel order. */
 #if LSPF_HAVE_V4D
 /* learn's loop over the frequencies of one channel, four at a time:
  * how many it did. */
@@ -291,10 +288,16 @@ learn4 (const double *LSPF_RESTRICT xr, const double *LSPF_RESTRICT xc,
 }
 #endif
 
+/* Learns the FFT'd features @x, @xi at @rate.  Channel by channel, so
+ * that each loop runs over neighbouring memory; each frequency's sum over
+ * the channels is still taken in channel order. */
 static void
 learn (LspfTemplate * f, const double *x, const double *xi, double rate)
 {
   const int nch = lspf_cell_channels (f->features);
+#if LSPF_HAVE_V4D
+  const int avx = lspf_have_avx ();
+#endif
   double den[NC];
   int c, k;
 
@@ -310,7 +313,7 @@ learn (LspfTemplate * f, const double *x, const double *xi, double rate)
     double *LSPF_RESTRICT dn = den;
     k = 0;
 #if LSPF_HAVE_V4D
-    if (lspf_have_avx ())
+    if (avx)
       k = learn4 (xr, xc, yr, yi, nre, nim, dn, rate);
 #endif
 #if LSPF_HAVE_V2D
@@ -423,6 +426,9 @@ answer (LspfTemplate * f, const double *x, const double *xi, double cx,
     double cy, double cs)
 {
   const int nch = lspf_cell_channels (f->features);
+#if LSPF_HAVE_V4D
+  const int avx = lspf_have_avx ();
+#endif
   double re[NC], im[NC];
   int c, k;
 
@@ -437,7 +443,7 @@ answer (LspfTemplate * f, const double *x, const double *xi, double cx,
     const double *nre = f->num_re[c], *nim = f->num_im[c];
     const double *xr = x + c * NC, *xc = xi + c * NC;
 #if LSPF_HAVE_V4D
-    if (lspf_have_avx ()) {
+    if (avx) {
       answer4 (nre, nim, xr, xc, re, im);
       continue;
     }
