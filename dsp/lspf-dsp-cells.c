@@ -114,6 +114,5 @@ lspf_cell_finish (const double *v, int64_t lsum, int cell, int flags,
   for (k = 0; k < no; k++)
     out[(size_t) k * nc] = v[k] / norm;
   if (flags & LSPF_CELL_GREY)
-    out[(size_t) no * nc] = (double) lsum /
-        ((double) (cell * cell) * (255 << LSPF_LUMA_FRAC)) - 0.5;
+    out[(size_t) no * nc] = lspf_cell_grey (lsum, cell);
 }

@@ -36,6 +36,15 @@ extern const LspfMeasureFunc lspf_measure_funcs[LSPF_MEASURE_COUNT];
 void lspf_cell_finish (const double *v, int64_t lsum, int cell, int flags,
     double *out, int nc);
 
+/* Its grey channel: the mean luma of a cell summing to @lsum, in
+ * [-0.5, 0.5] (every form of the kernel takes it from here). */
+static inline double
+lspf_cell_grey (int64_t lsum, int cell)
+{
+  return (double) lsum / ((double) (cell * cell) * (255 << LSPF_LUMA_FRAC))
+      - 0.5;
+}
+
 /* Fills @ops with the simd kernels; 0, or -1 with a static reason. */
 int lspf_dsp_simd_init (LspfDspOps * ops, const char **why);
 void lspf_dsp_simd_fini (LspfDspOps * ops);

@@ -811,8 +811,7 @@ finish_cells (const double (*v)[LSPF_CELL_MAX_CHANNELS], const int64_t * lsum,
       cv::v_store (out + (size_t) k * nc + c, x[k] / norm);
     if (flags & LSPF_CELL_GREY)
       for (int e = 0; e < 2; e++)
-        out[(size_t) no * nc + c + e] = (double) lsum[c + e] /
-            ((double) (cell * cell) * (255 << LSPF_LUMA_FRAC)) - 0.5;
+        out[(size_t) no * nc + c + e] = lspf_cell_grey (lsum[c + e], cell);
   }
 #endif
   for (; c < ncell; c++)
