@@ -170,29 +170,6 @@ next_scale (LspfTracker * t, const LspfDspOps * ops, const LspfFrame * frame)
       c->scale_min, c->scale_max);
 }
 
-typedef struct
-{
-  const LspfFrame *frame;
-  int ret;
-} JudgeSampling;
-
-static void
-judge_sample (LspfTracker * t, const LspfDspOps * ops, void *arg)
-{
-  JudgeSampling *a = arg;
-
-  a->ret = lspf_template_detect (t->tj, ops, a->frame, t->ex, t->ey,
-      t->tw * t->es, t->th * t->es);
-}
-
-/* Where it will be wanted (lspf_filters_learn() on a track): found
- * beside the judge's window, which it does not touch. */
-static void
-scale_ahead (LspfTracker * t, const LspfDspOps * ops, void *arg)
-{
-  t->sf_next = next_scale (t, ops, arg);
-}
-
 /* The template's word on the estimate (t->ex, t->ey, t->es) and its
  * confidence @conf.  The judge, a copy of the template that learns only
  * frames confident enough to be taken back after a loss (LCT's long-term
@@ -215,7 +192,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     double conf)
 {
   const double lt = t->cfg.lost_threshold, w = t->cfg.template_weight;
-  double psr, tc;
+  double psr, tc, scale;
 
   t->tf_cap = 1.0;
   t->tj_conf = -1.0;
@@ -232,28 +209,29 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     t->tf_armed = 1;
   if (!t->tf_armed)
     return conf;
+  /* On a tracked frame the judge answers in the window the frame will
+   * be learnt in, at the scale the scale filter finds there (found now,
+   * and discarded if the frame is not learnt): the template then learns
+   * from the judge's very sampling (lspf_filters_learn()), as DSST and
+   * Staple learn the new scale's window. */
+  scale = t->es;
+  if (!global && t->state == LSPF_STATE_TRACKING && t->cfg.scale_rate > 0.0
+      && t->sf)
+    scale = t->sf_next = next_scale (t, t->ops, frame);
   if (t->use_tf && lspf_template_sampled (t->tf, t->ex, t->ey,
-          t->tw * t->es, t->th * t->es)) {
+          t->tw * scale, t->th * scale)) {
     /* The estimate stayed where the template sampled this frame (a still
      * target, a third of the shipped sequences' frames): the judge
      * answers that very sampling. */
     lspf_template_detect_from (t->tj, t->tf);
     t->tj_src = t->tf;
   } else {
-    JudgeSampling js = { frame, LSPF_OK };
-    /* With threads, the scale filter's detection of a tracked frame
-     * runs beside it: the same answer the learning step would find (it
-     * is discarded if the frame is not learnt). */
-    if (have_threads (t) && !global && t->state == LSPF_STATE_TRACKING
-        && t->cfg.scale_rate > 0.0 && t->sf)
-      run_pair (t, judge_sample, &js, scale_ahead, (void *) frame);
-    else
-      judge_sample (t, t->ops, &js);
-    if (js.ret != LSPF_OK)
+    if (lspf_template_detect (t->tj, t->ops, frame, t->ex, t->ey,
+            t->tw * scale, t->th * scale) != LSPF_OK)
       return conf;
     t->tj_src = t->tj;
   }
-  t->tj_scale = t->es;
+  t->tj_scale = scale;
   psr = lspf_template_psr (t->tj);
   if (psr < PSR_FAILURE) {
     tc = lt * psr / PSR_FAILURE;
@@ -304,8 +282,8 @@ learn_template (LspfTracker * t, const LspfDspOps * ops, void *arg)
 {
   const LearnArgs *a = arg;
   const LspfConfig *c = &t->cfg;
-  /* The estimate's window was sampled for the judge unless the scale
-   * moved since: then both learn it from that one sampling. */
+  /* The judge sampled the estimate's window at this scale (on a frame
+   * it answered): then both learn it from that one sampling. */
   const LspfTemplate *src = t->tf;
 
   if (t->tj_src && t->tj_scale > 0.0 && t->tj_scale == t->es) {

@@ -101,11 +101,12 @@ struct _LspfTracker
                                  * where it did not answer */
   int tf_armed;                 /* it has answered as on a tracked target */
   double sf_next;               /* the scale filter's answer at the
-                                 * estimate, found beside the judge's
-                                 * sampling by a worker (0: not found) */
+                                 * estimate, found for the judge's
+                                 * sampling (0: not found) */
   /* An RGB frame's luma as the filters read it: one for the two
    * templates, one for the scale filter, which a worker may run beside
-   * the judge (lspf_filters_frame() forgets both for each frame). */
+   * the template's learning (lspf_filters_frame() forgets both for each
+   * frame). */
   LspfLumaCache luma_tf, luma_sf;
 };
 
