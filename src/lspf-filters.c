@@ -91,6 +91,7 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
   t->tf_cap = 1.0;
   t->tf_armed = 0;
   t->sf_next = 0.0;
+  t->sf_ahead = 0;
   if (t->cfg.template_weight > 0.0) {
     /* The template and its judge start from the same box. */
     if ((ret = start_template (t, frame, &t->tf)) != LSPF_OK ||
@@ -170,6 +171,28 @@ next_scale (LspfTracker * t, const LspfDspOps * ops, const LspfFrame * frame)
       c->scale_min, c->scale_max);
 }
 
+typedef struct
+{
+  const LspfFrame *frame;
+  double scale;
+  int ret;
+} JudgeSampling;
+
+static void
+judge_sample (LspfTracker * t, const LspfDspOps * ops, void *arg)
+{
+  JudgeSampling *a = arg;
+
+  a->ret = lspf_template_detect (t->tj, ops, a->frame, t->ex, t->ey,
+      t->tw * a->scale, t->th * a->scale);
+}
+
+static void
+scale_ahead (LspfTracker * t, const LspfDspOps * ops, void *arg)
+{
+  lspf_scale_sample (t->sf, ops, arg, t->ex, t->ey, t->sf_next);
+}
+
 /* The template's word on the estimate (t->ex, t->ey, t->es) and its
  * confidence @conf.  The judge, a copy of the template that learns only
  * frames confident enough to be taken back after a loss (LCT's long-term
@@ -199,6 +222,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   t->tj_scale = 0.0;
   t->tj_src = NULL;
   t->sf_next = 0.0;
+  t->sf_ahead = 0;
   if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
   if (!global && !t->use_tf)
@@ -226,8 +250,17 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     lspf_template_detect_from (t->tj, t->tf);
     t->tj_src = t->tf;
   } else {
-    if (lspf_template_detect (t->tj, t->ops, frame, t->ex, t->ey,
-            t->tw * scale, t->th * scale) != LSPF_OK)
+    JudgeSampling js = { frame, scale, LSPF_OK };
+    /* With threads, the samples the scale filter will learn at its new
+     * scale are taken beside the judge's (discarded if the frame is not
+     * learnt): the same samples lspf_filters_learn() would take. */
+    if (have_threads (t) && t->sf_next > 0.0 && t->sf_next != t->es) {
+      run_pair (t, judge_sample, &js, scale_ahead, (void *) frame);
+      t->sf_ahead = 1;
+    } else {
+      judge_sample (t, t->ops, &js);
+    }
+    if (js.ret != LSPF_OK)
       return conf;
     t->tj_src = t->tj;
   }
@@ -262,7 +295,23 @@ typedef struct
 {
   const LspfFrame *frame;
   double conf, was;
+  int ahead;                    /* t->sf_ahead */
 } LearnArgs;
+
+/* Whether the scale filter holds this frame's samples at the new
+ * scale. */
+static int
+scale_sampled (const LspfTracker * t, const LearnArgs * a)
+{
+  return t->es == a->was || a->ahead;
+}
+
+/* Whether the judge sampled the estimate's window at the new scale. */
+static int
+window_sampled (const LspfTracker * t)
+{
+  return t->tj_src && t->tj_scale > 0.0 && t->tj_scale == t->es;
+}
 
 static void
 learn_scale (LspfTracker * t, const LspfDspOps * ops, void *arg)
@@ -272,9 +321,10 @@ learn_scale (LspfTracker * t, const LspfDspOps * ops, void *arg)
   /* Where the scale moved (between the steps too, so on most frames),
    * the update samples afresh there, as DSST does: learning the
    * detection's samples would teach the model the old scale as the new
-   * one.  Where it did not, they are the very samples. */
-  lspf_scale_update (t->sf, ops, t->es == a->was ? NULL : a->frame, t->ex,
-      t->ey, t->es, t->cfg.scale_rate);
+   * one.  Where it did not, they are the very samples; where a worker
+   * took them beside the judge, they are those. */
+  lspf_scale_update (t->sf, ops, scale_sampled (t, a) ? NULL : a->frame,
+      t->ex, t->ey, t->es, t->cfg.scale_rate);
 }
 
 static void
@@ -286,7 +336,7 @@ learn_template (LspfTracker * t, const LspfDspOps * ops, void *arg)
    * it answered): then both learn it from that one sampling. */
   const LspfTemplate *src = t->tf;
 
-  if (t->tj_src && t->tj_scale > 0.0 && t->tj_scale == t->es) {
+  if (window_sampled (t)) {
     src = t->tj_src;
     lspf_template_update_from (t->tf, src, LSPF_TEMPLATE_RATE);
   } else {
@@ -307,11 +357,12 @@ void
 lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
 {
   const LspfConfig *c = &t->cfg;
-  LearnArgs a = { frame, conf, t->es };
+  LearnArgs a = { frame, conf, t->es, t->sf_ahead };
   int scale = c->scale_rate > 0.0 && t->sf;
   double ahead = t->sf_next;
 
   t->sf_next = 0.0;
+  t->sf_ahead = 0;
   /* Conservative update (Bolme; Ma et al. 2015, LCT): a frame the
    * template calls a failure is not learnt. */
   if (t->tf_cap < 1.0)
@@ -319,11 +370,14 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
 
   if (scale)
     t->es = ahead > 0.0 ? ahead : next_scale (t, t->ops, frame);
-  /* The two filters' updates, at the new scale. */
-  if (scale && t->use_tf)
+  /* The two filters' updates, at the new scale: beside each other where
+   * both sample the frame. */
+  if (scale && t->use_tf && !window_sampled (t) && !scale_sampled (t, &a)) {
     run_pair (t, learn_template, &a, learn_scale, &a);
-  else if (scale)
-    learn_scale (t, t->ops, &a);
-  else if (t->use_tf)
-    learn_template (t, t->ops, &a);
+  } else {
+    if (t->use_tf)
+      learn_template (t, t->ops, &a);
+    if (scale)
+      learn_scale (t, t->ops, &a);
+  }
 }

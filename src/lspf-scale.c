@@ -368,6 +368,14 @@ lspf_scale_init (LspfScaleFilter * s, const LspfDspOps * ops,
 }
 
 void
+lspf_scale_sample (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double scale)
+{
+  if (s->dim > 0)
+    samples (s, ops, frame, cx, cy, scale);
+}
+
+void
 lspf_scale_update (LspfScaleFilter * s, const LspfDspOps * ops,
     const LspfFrame * frame, double cx, double cy, double scale, double rate)
 {

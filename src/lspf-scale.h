@@ -39,10 +39,16 @@ double lspf_scale_detect (LspfScaleFilter * s, const LspfDspOps * ops,
     const LspfFrame * frame,
     double cx, double cy, double scale);
 
+/* Takes the samples at @scale around (@cx, @cy) in @frame that
+ * lspf_scale_update (@frame NULL) then learns, as lspf_scale_detect
+ * leaves its own. */
+void lspf_scale_sample (LspfScaleFilter * s, const LspfDspOps * ops,
+    const LspfFrame * frame, double cx, double cy, double scale);
+
 /* Blends the sample at @scale around (@cx, @cy) into the filter at
- * @rate (0..1).  @frame NULL: the samples the last lspf_scale_detect
- * took, of the same frame, at the same (@cx, @cy) and @scale (nothing
- * is learnt where they are not those). */
+ * @rate (0..1).  @frame NULL: the samples the last lspf_scale_detect or
+ * lspf_scale_sample took, of the same frame, at the same (@cx, @cy) and
+ * @scale (nothing is learnt where they are not those). */
 void lspf_scale_update (LspfScaleFilter * s, const LspfDspOps * ops,
     const LspfFrame * frame,
     double cx, double cy, double scale, double rate);
