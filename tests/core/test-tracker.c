@@ -235,7 +235,7 @@ run_threads (const LspfDspOps * ops, int n_particles, int threads,
  * same for 1, 2 and 3 threads, also when the count changes mid-stream,
  * on the reference and simd tables; with few particles the batch stays
  * on the calling thread (also the same), while the scale filter still
- * works beside the template on tracked frames. */
+ * samples beside the judge on tracked frames. */
 static void
 test_threads (void)
 {
