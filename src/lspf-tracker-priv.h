@@ -108,8 +108,8 @@ struct _LspfTracker
                                  * beside the judge */
   /* An RGB frame's luma as the filters read it: one for the two
    * templates, one for the scale filter, which a worker may run beside
-   * the template's learning (lspf_filters_frame() forgets both for each
-   * frame). */
+   * the judge or the template's learning (lspf_filters_frame() forgets
+   * both for each frame). */
   LspfLumaCache luma_tf, luma_sf;
 };
 
