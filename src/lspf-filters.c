@@ -91,7 +91,6 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
   t->tf_cap = 1.0;
   t->tf_armed = 0;
   t->sf_next = 0.0;
-  t->sf_ahead = 0;
   if (t->cfg.template_weight > 0.0) {
     /* The template and its judge start from the same box. */
     if ((ret = start_template (t, frame, &t->tf)) != LSPF_OK ||
@@ -222,7 +221,6 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
   t->tj_scale = 0.0;
   t->tj_src = NULL;
   t->sf_next = 0.0;
-  t->sf_ahead = 0;
   if (w <= 0.0 || !t->tf || !t->tj)
     return conf;
   if (!global && !t->use_tf)
@@ -254,12 +252,11 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     /* With threads, the samples the scale filter will learn at its new
      * scale are taken beside the judge's (discarded if the frame is not
      * learnt): the same samples lspf_filters_learn() would take. */
-    if (have_threads (t) && t->sf_next > 0.0 && t->sf_next != t->es) {
+    if (have_threads (t) && t->sf_next > 0.0
+        && !lspf_scale_sampled (t->sf, t->ex, t->ey, t->sf_next))
       run_pair (t, judge_sample, &js, scale_ahead, (void *) frame);
-      t->sf_ahead = 1;
-    } else {
+    else
       judge_sample (t, t->ops, &js);
-    }
     if (js.ret != LSPF_OK)
       return conf;
     t->tj_src = t->tj;
@@ -294,16 +291,17 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
 typedef struct
 {
   const LspfFrame *frame;
-  double conf, was;
-  int ahead;                    /* t->sf_ahead */
+  double conf;
 } LearnArgs;
 
-/* Whether the scale filter holds this frame's samples at the new
- * scale. */
+/* Whether the scale filter holds samples at the new scale: its
+ * detection's, where the scale did not move, or those a worker took
+ * beside the judge; of this frame either way, since the detection ran on
+ * it before any learning. */
 static int
-scale_sampled (const LspfTracker * t, const LearnArgs * a)
+scale_sampled (const LspfTracker * t)
 {
-  return t->es == a->was || a->ahead;
+  return lspf_scale_sampled (t->sf, t->ex, t->ey, t->es);
 }
 
 /* Whether the judge sampled the estimate's window at the new scale. */
@@ -323,7 +321,7 @@ learn_scale (LspfTracker * t, const LspfDspOps * ops, void *arg)
    * detection's samples would teach the model the old scale as the new
    * one.  Where it did not, they are the very samples; where a worker
    * took them beside the judge, they are those. */
-  lspf_scale_update (t->sf, ops, scale_sampled (t, a) ? NULL : a->frame,
+  lspf_scale_update (t->sf, ops, scale_sampled (t) ? NULL : a->frame,
       t->ex, t->ey, t->es, t->cfg.scale_rate);
 }
 
@@ -357,12 +355,11 @@ void
 lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
 {
   const LspfConfig *c = &t->cfg;
-  LearnArgs a = { frame, conf, t->es, t->sf_ahead };
+  LearnArgs a = { frame, conf };
   int scale = c->scale_rate > 0.0 && t->sf;
   double ahead = t->sf_next;
 
   t->sf_next = 0.0;
-  t->sf_ahead = 0;
   /* Conservative update (Bolme; Ma et al. 2015, LCT): a frame the
    * template calls a failure is not learnt. */
   if (t->tf_cap < 1.0)
@@ -372,7 +369,7 @@ lspf_filters_learn (LspfTracker * t, const LspfFrame * frame, double conf)
     t->es = ahead > 0.0 ? ahead : next_scale (t, t->ops, frame);
   /* The two filters' updates, at the new scale: beside each other where
    * both sample the frame. */
-  if (scale && t->use_tf && !window_sampled (t) && !scale_sampled (t, &a)) {
+  if (scale && t->use_tf && !window_sampled (t) && !scale_sampled (t)) {
     run_pair (t, learn_template, &a, learn_scale, &a);
   } else {
     if (t->use_tf)

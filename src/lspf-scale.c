@@ -375,6 +375,13 @@ lspf_scale_sample (LspfScaleFilter * s, const LspfDspOps * ops,
     samples (s, ops, frame, cx, cy, scale);
 }
 
+int
+lspf_scale_sampled (const LspfScaleFilter * s, double cx, double cy,
+    double scale)
+{
+  return s->fresh && s->at_cx == cx && s->at_cy == cy && s->at_scale == scale;
+}
+
 void
 lspf_scale_update (LspfScaleFilter * s, const LspfDspOps * ops,
     const LspfFrame * frame, double cx, double cy, double scale, double rate)
@@ -386,7 +393,7 @@ lspf_scale_update (LspfScaleFilter * s, const LspfDspOps * ops,
     return;
   /* frame NULL: the samples of the last detection, if it was here. */
   if (!frame) {
-    if (!s->fresh || s->at_cx != cx || s->at_cy != cy || s->at_scale != scale)
+    if (!lspf_scale_sampled (s, cx, cy, scale))
       return;
   } else if (samples (s, ops, frame, cx, cy, scale) != LSPF_OK) {
     return;

@@ -45,6 +45,12 @@ double lspf_scale_detect (LspfScaleFilter * s, const LspfDspOps * ops,
 void lspf_scale_sample (LspfScaleFilter * s, const LspfDspOps * ops,
     const LspfFrame * frame, double cx, double cy, double scale);
 
+/* Whether @s holds samples at @scale around (@cx, @cy), taken by the
+ * last lspf_scale_detect or lspf_scale_sample (its owner knows of which
+ * frame). */
+int lspf_scale_sampled (const LspfScaleFilter * s, double cx, double cy,
+    double scale);
+
 /* Blends the sample at @scale around (@cx, @cy) into the filter at
  * @rate (0..1).  @frame NULL: the samples the last lspf_scale_detect or
  * lspf_scale_sample took, of the same frame, at the same (@cx, @cy) and

@@ -103,9 +103,6 @@ struct _LspfTracker
   double sf_next;               /* the scale filter's answer at the
                                  * estimate, found for the judge's
                                  * sampling (0: not found) */
-  int sf_ahead;                 /* the scale filter holds this frame's
-                                 * samples at sf_next, taken by a worker
-                                 * beside the judge */
   /* An RGB frame's luma as the filters read it: one for the two
    * templates, one for the scale filter, which a worker may run beside
    * the judge or the template's learning (lspf_filters_frame() forgets
