@@ -833,6 +833,7 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
   }
   const int cw = mw / cell, ch = mh / cell, nc = cw * ch;
   const int chunk = CELL_CHUNK / cell * cell;
+  const int no = sgn ? LSPF_CELL_SIGNED_ORIENT : LSPF_CELL_ORIENT;
   int16_t bins[CELL_CHUNK];
   double mags[CELL_CHUNK];
   /* the chunk's cells' sums: each gets its pixels in the reference's
@@ -843,8 +844,12 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
   for (int cy = 0; cy < ch; cy++) {
     for (int i0 = 0; i0 < cw * cell; i0 += chunk) {
       int i1 = std::min (i0 + chunk, cw * cell), ncell = (i1 - i0) / cell;
-      std::memset (v, 0, sizeof (v[0]) * ncell);
-      std::memset (lsum, 0, sizeof (lsum[0]) * ncell);
+      /* only the orientations in use: the bins never reach the rest */
+      for (int c = 0; c < ncell; c++) {
+        for (int k = 0; k < no; k++)
+          v[c][k] = 0.0;
+        lsum[c] = 0;
+      }
       for (int j = cy * cell; j < (cy + 1) * cell; j++) {
         int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
         const int *row = p + (size_t) j * mw;
