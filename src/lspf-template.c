@@ -109,18 +109,61 @@ lspf_template_share_luma (LspfTemplate * f, LspfLumaCache * cache)
   f->sampler.cache = cache;
 }
 
+#if LSPF_HAVE_V2D
+#if defined(__clang__)
+#define V2_LO(a, b) __builtin_shufflevector (a, b, 0, 2)
+#define V2_HI(a, b) __builtin_shufflevector (a, b, 1, 3)
+#else
+typedef long long v2i __attribute__ ((vector_size (16)));
+#define V2_LO(a, b) __builtin_shuffle (a, b, (v2i) { 0, 2 })
+#define V2_HI(a, b) __builtin_shuffle (a, b, (v2i) { 1, 3 })
+#endif
+
+/* The 2 x 2 block at row @j, column @i of @a, transposed: its columns
+ * as @lo and @hi. */
+static inline void
+block_t (const double *a, int j, int i, lspf_v2d * lo, lspf_v2d * hi)
+{
+  lspf_v2d r0 = lspf_v2d_load (a + j * GRID + i);
+  lspf_v2d r1 = lspf_v2d_load (a + (j + 1) * GRID + i);
+
+  *lo = V2_LO (r0, r1);
+  *hi = V2_HI (r0, r1);
+}
+#endif
+
 /* 2-D FFT of a GRID x GRID plane. */
 static void
 transpose (double *a)
 {
   int i, j;
 
+#if LSPF_HAVE_V2D
+  /* In 2 x 2 blocks (GRID is even), each pair of blocks across the
+   * diagonal swapped transposed: the same values moved, with half the
+   * loads and stores. */
+  for (j = 0; j < GRID; j += 2) {
+    lspf_v2d lo, hi, plo, phi;
+    block_t (a, j, j, &lo, &hi);
+    lspf_v2d_store (a + j * GRID + j, lo);
+    lspf_v2d_store (a + (j + 1) * GRID + j, hi);
+    for (i = j + 2; i < GRID; i += 2) {
+      block_t (a, j, i, &lo, &hi);
+      block_t (a, i, j, &plo, &phi);
+      lspf_v2d_store (a + i * GRID + j, lo);
+      lspf_v2d_store (a + (i + 1) * GRID + j, hi);
+      lspf_v2d_store (a + j * GRID + i, plo);
+      lspf_v2d_store (a + (j + 1) * GRID + i, phi);
+    }
+  }
+#else
   for (j = 0; j < GRID; j++)
     for (i = j + 1; i < GRID; i++) {
       double t = a[j * GRID + i];
       a[j * GRID + i] = a[i * GRID + j];
       a[i * GRID + j] = t;
     }
+#endif
 }
 
 static void
@@ -167,7 +210,13 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
   for (c = 0; c < nch; c++) {
     double *LSPF_RESTRICT re = f->x + c * NC;
     const double *LSPF_RESTRICT w2 = f->win2;
-    for (k = 0; k < NC; k++)
+    k = 0;
+#if LSPF_HAVE_V2D
+    for (; k + 1 < NC; k += 2)
+      lspf_v2d_store (re + k, lspf_v2d_load (re + k) * lspf_v2d_load (w2 +
+              k));
+#endif
+    for (; k < NC; k++)
       re[k] *= w2[k];
   }
   /* Two real channels a, b in one complex transform Z of a + i b, then
