@@ -110,6 +110,9 @@ lspf_template_share_luma (LspfTemplate * f, LspfLumaCache * cache)
 }
 
 #if LSPF_HAVE_V2D
+#if GRID % 2
+#error "transpose() moves 2 x 2 blocks: GRID must be even"
+#endif
 #if defined(__clang__)
 #define V2_LO(a, b) __builtin_shufflevector (a, b, 0, 2)
 #define V2_HI(a, b) __builtin_shufflevector (a, b, 1, 3)
