@@ -102,8 +102,7 @@ void
 lspf_cell_finish (const double *v, int64_t lsum, int cell, int flags,
     double *out, int nc)
 {
-  const int no = (flags & LSPF_CELL_SIGNED) ? LSPF_CELL_SIGNED_ORIENT :
-      LSPF_CELL_ORIENT;
+  const int no = lspf_cell_orientations (flags);
   double norm = 0.0;
   int k;
 

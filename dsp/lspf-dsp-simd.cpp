@@ -796,8 +796,7 @@ finish_cells (const double (*v)[LSPF_CELL_MAX_CHANNELS], const int64_t * lsum,
   int c = 0;
 
 #if CV_SIMD128 && CV_SIMD128_64F
-  const int no = (flags & LSPF_CELL_SIGNED) ? LSPF_CELL_SIGNED_ORIENT :
-      LSPF_CELL_ORIENT;
+  const int no = lspf_cell_orientations (flags);
   const cv::v_float64x2 floor2 = cv::v_setall_f64 ((double) (cell * cell <<
           LSPF_LUMA_FRAC));
   for (; c + 2 <= ncell; c += 2) {
@@ -833,7 +832,7 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
   }
   const int cw = mw / cell, ch = mh / cell, nc = cw * ch;
   const int chunk = CELL_CHUNK / cell * cell;
-  const int no = sgn ? LSPF_CELL_SIGNED_ORIENT : LSPF_CELL_ORIENT;
+  const int no = lspf_cell_orientations (flags);
   int16_t bins[CELL_CHUNK];
   double mags[CELL_CHUNK];
   /* the chunk's cells' sums: each gets its pixels in the reference's

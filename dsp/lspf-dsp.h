@@ -424,12 +424,20 @@ typedef enum
   LSPF_CELL_SIGNED = 1 << 1
 } LspfCellFlags;
 
-/* The channels a cell has with @flags (LspfCellFlags). */
+/* The orientation channels a cell has with @flags (LspfCellFlags). */
+static inline int
+lspf_cell_orientations (int flags)
+{
+  return (flags & LSPF_CELL_SIGNED) ? LSPF_CELL_SIGNED_ORIENT :
+      LSPF_CELL_ORIENT;
+}
+
+/* The channels a cell has with @flags: its orientations, then its grey
+ * mean with LSPF_CELL_GREY. */
 static inline int
 lspf_cell_channels (int flags)
 {
-  return ((flags & LSPF_CELL_SIGNED) ? LSPF_CELL_SIGNED_ORIENT :
-      LSPF_CELL_ORIENT) + ((flags & LSPF_CELL_GREY) ? 1 : 0);
+  return lspf_cell_orientations (flags) + ((flags & LSPF_CELL_GREY) ? 1 : 0);
 }
 
 /**

@@ -213,14 +213,15 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
   for (c = 0; c < nch; c++) {
     double *LSPF_RESTRICT re = f->x + c * NC;
     const double *LSPF_RESTRICT w2 = f->win2;
-    k = 0;
 #if LSPF_HAVE_V2D
-    for (; k + 1 < NC; k += 2)
+    /* two at a time: NC is even (GRID is) */
+    for (k = 0; k < NC; k += 2)
       lspf_v2d_store (re + k, lspf_v2d_load (re + k) * lspf_v2d_load (w2 +
               k));
-#endif
-    for (; k < NC; k++)
+#else
+    for (k = 0; k < NC; k++)
       re[k] *= w2[k];
+#endif
   }
   /* Two real channels a, b in one complex transform Z of a + i b, then
    * split by symmetry: A(k) = (Z(k) + conj Z(-k)) / 2,
