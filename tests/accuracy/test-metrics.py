@@ -393,6 +393,32 @@ def main():
         check('no chain without --pre', 'videobalance' not in
               runner.pipeline_description(full, 'lspftracker'))
 
+        # Grey JPEG frames: told by their frame header, and sent past
+        # jpegdec, which drops them.
+        def jpeg(path, components):
+            app0 = b'\xff\xe0\x00\x10JFIF\x00\x01\x01\x00\x00\x01' \
+                b'\x00\x01\x00\x00'
+            sof = bytes([0xff, 0xc0, 0, 8 + 3 * components, 8, 0, 16, 0, 16,
+                         components]) + b'\x01\x11\x00' * components
+            with open(path, 'wb') as f:
+                f.write(b'\xff\xd8' + app0 + sof + b'\xff\xd9')
+        first = os.path.join(d, 'img', '0001.jpg')
+        jpeg(first, 3)
+        colour = runner.jpeg_components(first)
+        desc_colour = runner.pipeline_description(full, 'lspftracker')
+        jpeg(first, 1)
+        check('a JPEG frame header gives its components (3, 1)',
+              colour == 3 and runner.jpeg_components(first) == 1)
+        check('colour JPEG frames go to jpegdec',
+              '! jpegdec ! videoconvert' in desc_colour)
+        try:
+            desc_grey = runner.pipeline_description(full, 'lspftracker')
+            check('grey JPEG frames go to avdec_mjpeg',
+                  'jpegparse ! avdec_mjpeg ! videoconvert' in desc_grey)
+        except RuntimeError as e:
+            check('without avdec_mjpeg, grey JPEG frames are refused',
+                  'avdec_mjpeg' in str(e))
+
     if failures:
         print('%d check(s) failed' % len(failures))
         return 1

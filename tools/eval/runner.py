@@ -78,13 +78,48 @@ class TrackerSpec:
 _initial_box = metrics.pixel_box
 
 
+def jpeg_components(path):
+    """How many colour components the JPEG file @path holds (1: grey),
+    from its first frame header (SOF marker), or None if it has none."""
+    with open(path, 'rb') as f:
+        data = f.read(1 << 16)
+    i = 2
+    while i + 9 < len(data) and data[i] == 0xFF:
+        marker, size = data[i + 1], (data[i + 2] << 8) | data[i + 3]
+        # SOF0-SOF15 but DHT (C4), JPG (C8) and DAC (CC)
+        if 0xC0 <= marker <= 0xCF and marker not in (0xC4, 0xC8, 0xCC):
+            return data[i + 9]
+        i += 2 + size
+    return None
+
+
+def _jpeg_decoder(seq):
+    """jpegdec, but for grey JPEG frames: Debian 12's jpegdec (GStreamer
+    1.22.0) fails on every one-component frame ("Buffer passed to JPEG
+    library is too small") and drops it, so those go to libav's decoder."""
+    import gi
+    gi.require_version('Gst', '1.0')
+    from gi.repository import Gst
+
+    if not Gst.is_initialized():
+        Gst.init(None)
+    first = seq.frame_pattern % seq.first_index
+    if jpeg_components(first) != 1:
+        return 'jpegdec'
+    if not Gst.ElementFactory.find('avdec_mjpeg'):
+        raise RuntimeError('%s: grey JPEG frames need avdec_mjpeg '
+                           '(gstreamer1.0-libav)' % seq.name)
+    return 'jpegparse ! avdec_mjpeg'
+
+
 def _source_description(seq):
     """The pipeline's source part; locations are set as properties later."""
     if seq.video:
         return 'filesrc name=src ! decodebin'
     png = seq.frame_pattern.lower().endswith('.png')
     return ('multifilesrc name=src caps="image/%s,framerate=30/1" ! %s'
-            % ('png' if png else 'jpeg', 'pngdec' if png else 'jpegdec'))
+            % ('png' if png else 'jpeg',
+               'pngdec' if png else _jpeg_decoder(seq)))
 
 
 def pipeline_description(seq, factory):
@@ -382,6 +417,11 @@ def run_job(seq, spec_text, max_frames=0, pixel=True, progress=True,
         raise RuntimeError('%s / %s: %s' % (seq.name, spec.label, error))
 
     frames = state['count']
+    if frames < n_frames and (not seq.video or frames == 0):
+        # A decoder drops the frames it cannot decode with a warning only.
+        # (A video may end before its ground truth does.)
+        raise RuntimeError('%s / %s: %d of its %d frames reached the tracker'
+                           % (seq.name, spec.label, frames, n_frames))
     # The first frame only initialises cvtracker: give it the initial box.
     if frames and boxes[0] is None:
         boxes[0] = tuple(float(v) for v in (x, y, w, h))
