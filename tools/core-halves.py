@@ -14,6 +14,7 @@ state's shares pool the frames of every run.
     /usr/bin/python3 tools/core-halves.py --build OTHER/build \\
         --seeds 0 1 2 --per model-update=0.04
     /usr/bin/python3 tools/core-halves.py -d HELD -s ball1 car1
+    /usr/bin/python3 tools/core-halves.py -d HELD      # every sequence in HELD
 
 KEY=VALUE arguments go to lspf-core-eval (its --help lists them).
 Sequences outside the two halves are scored as one group, "all".
@@ -71,7 +72,8 @@ def main():
     ap.add_argument('-d', '--data', default=os.path.join(
         ROOT, '..', 'shared', 'data', 'sequences'))
     ap.add_argument('-s', '--sequences', nargs='+',
-                    default=[q for _, m in report.HALVES for q in m])
+                    help='names under --data (default: the halves; with '
+                    'another --data, every folder in it)')
     ap.add_argument('--seeds', nargs='+', type=int, default=[0, 1, 2])
     ap.add_argument('--dsp', default='simd')
     ap.add_argument('-j', '--jobs', type=int, default=os.cpu_count() or 1)
@@ -90,6 +92,12 @@ def main():
     if not os.path.isdir(a.data):
         print('no sequences in %s: nothing to score' % a.data)
         return 0
+    if not a.sequences:
+        if a.data == ap.get_default('data'):
+            a.sequences = [q for _, m in report.HALVES for q in m]
+        else:
+            a.sequences = sorted(n for n in os.listdir(a.data)
+                                 if os.path.isdir(os.path.join(a.data, n)))
     keys = ['dsp=' + a.dsp] + a.keys
     jobs = [(name, seed) for seed in a.seeds for name in a.sequences]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
