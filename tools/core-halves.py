@@ -97,7 +97,8 @@ def main():
             a.sequences = [q for _, m in report.HALVES for q in m]
         else:
             a.sequences = sorted(n for n in os.listdir(a.data)
-                                 if os.path.isdir(os.path.join(a.data, n)))
+                                 if not n.startswith('.') and
+                                 os.path.isdir(os.path.join(a.data, n)))
     keys = ['dsp=' + a.dsp] + a.keys
     jobs = [(name, seed) for seed in a.seeds for name in a.sequences]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:

@@ -17,6 +17,50 @@ def close(a, b, eps=1e-9):
     return abs(a - b) <= eps
 
 
+def check_heldout_layout(heldout, check):
+    """tools/heldout.py's layout of one sequence from a repository made
+    here."""
+    import os
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as d:
+        src = os.path.join(d, 'src')
+        os.makedirs(os.path.join(src, 'seq', 'img'))
+        for i in range(4):
+            with open(os.path.join(src, 'seq', 'img', '%03d.jpg' % i),
+                      'wb') as f:
+                f.write(b'frame %d' % i)
+        with open(os.path.join(src, 'seq', 'gt.txt'), 'w') as f:
+            f.write('1,2,3,4\r\n\r\n5,6,7,8\r\n9,9,9,9\r\n')
+        git = ['git', '-C', src, '-c', 'user.name=t', '-c', 'user.email=t@t']
+        subprocess.run(['git', 'init', '-q', src], check=True)
+        subprocess.run(git + ['add', '.'], check=True)
+        subprocess.run(git + ['commit', '-q', '-m', 'seq'], check=True)
+        commit = subprocess.run(git + ['rev-parse', 'HEAD'], check=True,
+                                capture_output=True, text=True).stdout.strip()
+        e = {'name': 'one', 'repo': 'o/n', 'commit': commit,
+             'first': 'seq/img/001.jpg', 'last': 'seq/img/002.jpg',
+             'frames': 2, 'gt': 'seq/gt.txt', 'layout': 'otb'}
+        out = heldout.lay_out(e, os.path.join(d, 'repos'), src,
+                              os.path.join(d, 'out'))
+        got = sorted(os.listdir(os.path.join(out, 'img')))
+        with open(os.path.join(out, 'groundtruth_rect.txt')) as f:
+            gt = f.read()
+        with open(os.path.join(out, 'img', '0001.jpg'), 'rb') as f:
+            first = f.read()
+        check('heldout: frames first to last, renumbered, copied as they are',
+              got == ['0001.jpg', '0002.jpg'] and first == b'frame 1')
+        check('heldout: ground truth without blank rows, CRLF or rows past '
+              'the frames', gt == '1,2,3,4\n5,6,7,8\n')
+        try:
+            heldout.lay_out(dict(e, frames=3), os.path.join(d, 'repos'),
+                            src, os.path.join(d, 'out'))
+            check('heldout: a frame count that differs is refused', False)
+        except RuntimeError:
+            check('heldout: a frame count that differs is refused', True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--tools', required=True, help='the tools/ folder')
@@ -418,6 +462,28 @@ def main():
         except RuntimeError as e:
             check('without avdec_mjpeg, grey JPEG frames are refused',
                   'avdec_mjpeg' in str(e))
+
+    # The held-out set's list, and its layout from a repository.
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        'heldout', os.path.join(args.tools, 'heldout.py'))
+    heldout = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(heldout)
+    entries = heldout.load()
+    names = [e['name'] for e in entries]
+    shipped = {q for _, m in report.HALVES for q in m}
+    check('heldout.json: 49 sequences, each once, none of the shipped 8',
+          len(names) == 49 and len(set(names)) == 49
+          and not shipped & set(names))
+    check('heldout.json: first and last frame in one folder, a commit each',
+          all(os.path.dirname(e['first']) == os.path.dirname(e['last'])
+              and len(e['commit']) == 40 and e['frames'] > 0
+              and e['layout'] in ('otb', 'vot') for e in entries))
+    import shutil
+    if not shutil.which('git'):
+        print('skip: no git, so no layout of a held-out sequence')
+    else:
+        check_heldout_layout(heldout, check)
 
     if failures:
         print('%d check(s) failed' % len(failures))

@@ -201,13 +201,15 @@ def find_sequences(specs, data_dir, every=1, pre=None):
     """Resolves names (under @data_dir) or paths to Sequence objects,
     taken at 1/@every of their frame rate, their frames through @pre.
 
-    With no @specs, every folder in @data_dir that reads as a sequence.
+    With no @specs, every folder in @data_dir that reads as a sequence
+    (not hidden ones: tools/heldout.py keeps its clones in .repos).
     """
     if not specs:
         if not os.path.isdir(data_dir):
             raise SequenceError('%s: no such folder' % data_dir)
         specs = sorted(d for d in os.listdir(data_dir)
-                       if os.path.isdir(os.path.join(data_dir, d)))
+                       if not d.startswith('.')
+                       and os.path.isdir(os.path.join(data_dir, d)))
     out = []
     for s in specs:
         path = s if os.path.isdir(s) else os.path.join(data_dir, s)
