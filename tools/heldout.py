@@ -16,7 +16,7 @@ belongs to its authors: evaluate on it, never commit it.
     /usr/bin/python3 tools/heldout.py OUT [--repos DIR] [-s NAME ...]
     /usr/bin/python3 tools/heldout.py --table    # the table of sources
 
-Needs git and about 3 GB of disk for the clones.
+Needs git, 2.7 GB of disk for the clones and 1.6 GB for the frames.
 """
 
 import argparse
