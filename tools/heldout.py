@@ -79,6 +79,10 @@ def lay_out(e, repos, url, out):
         names = sorted(n for n in os.listdir(os.path.join(tmp, folder))
                        if n.lower().endswith('.jpg'))
         first, last = (os.path.basename(e[k]) for k in ('first', 'last'))
+        if first not in names or last not in names:
+            raise RuntimeError('%s: no %s or %s in %s at %s'
+                               % (e['name'], first, last, folder,
+                                  e['commit'][:12]))
         frames = names[names.index(first):names.index(last) + 1]
         if len(frames) != e['frames']:
             raise RuntimeError('%s: %d frames from %s to %s, expected %d'
@@ -146,7 +150,10 @@ def main():
     repos = a.repos or os.path.join(a.out, '.repos')
     os.makedirs(repos, exist_ok=True)
     for e in entries:
-        dest = lay_out(e, repos, a.url, a.out)
+        try:
+            dest = lay_out(e, repos, a.url, a.out)
+        except (RuntimeError, subprocess.CalledProcessError) as err:
+            sys.exit('heldout: %s: %s' % (e['name'], err))
         print('%-16s %4d frames  %s' % (e['name'], e['frames'], dest),
               flush=True)
     return 0
