@@ -135,7 +135,7 @@ block_t (const double *a, int j, int i, lspf_v2d * lo, lspf_v2d * hi)
 }
 #endif
 
-/* 2-D FFT of a GRID x GRID plane. */
+/* Transposes the GRID x GRID plane @a in place. */
 static void
 transpose (double *a)
 {
@@ -169,6 +169,7 @@ transpose (double *a)
 #endif
 }
 
+/* 2-D FFT of a GRID x GRID plane. */
 static void
 fft2 (LspfTemplate * f, double *re, double *im, int inverse, int real)
 {
