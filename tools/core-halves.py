@@ -96,9 +96,7 @@ def main():
         if a.data == ap.get_default('data'):
             a.sequences = [q for _, m in report.HALVES for q in m]
         else:
-            a.sequences = sorted(n for n in os.listdir(a.data)
-                                 if not n.startswith('.') and
-                                 os.path.isdir(os.path.join(a.data, n)))
+            a.sequences = sequences.folder_names(a.data)
     keys = ['dsp=' + a.dsp] + a.keys
     jobs = [(name, seed) for seed in a.seeds for name in a.sequences]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:

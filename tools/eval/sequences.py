@@ -197,19 +197,23 @@ def parse_groundtruth(path, corners=False):
     return boxes
 
 
+def folder_names(data_dir):
+    """The sequence folders' names in @data_dir, sorted: its folders but
+    hidden ones (tools/heldout.py keeps its clones in .repos)."""
+    return sorted(d for d in os.listdir(data_dir) if not d.startswith('.')
+                  and os.path.isdir(os.path.join(data_dir, d)))
+
+
 def find_sequences(specs, data_dir, every=1, pre=None):
     """Resolves names (under @data_dir) or paths to Sequence objects,
     taken at 1/@every of their frame rate, their frames through @pre.
 
-    With no @specs, every folder in @data_dir that reads as a sequence
-    (not hidden ones: tools/heldout.py keeps its clones in .repos).
+    With no @specs, every folder in @data_dir (folder_names()).
     """
     if not specs:
         if not os.path.isdir(data_dir):
             raise SequenceError('%s: no such folder' % data_dir)
-        specs = sorted(d for d in os.listdir(data_dir)
-                       if not d.startswith('.')
-                       and os.path.isdir(os.path.join(data_dir, d)))
+        specs = folder_names(data_dir)
     out = []
     for s in specs:
         path = s if os.path.isdir(s) else os.path.join(data_dir, s)
