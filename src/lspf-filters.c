@@ -218,6 +218,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
 
   t->tf_cap = 1.0;
   t->tj_conf = -1.0;
+  t->tj_psr = -1.0;
   t->tj_scale = 0.0;
   t->tj_src = NULL;
   t->sf_next = 0.0;
@@ -262,7 +263,7 @@ lspf_filters_judge (LspfTracker * t, const LspfFrame * frame, int global,
     t->tj_src = t->tj;
   }
   t->tj_scale = scale;
-  psr = lspf_template_psr (t->tj);
+  psr = t->tj_psr = lspf_template_psr (t->tj);
   if (psr < PSR_FAILURE) {
     tc = lt * psr / PSR_FAILURE;
     t->tf_cap = tc;

@@ -155,6 +155,8 @@ fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
   res->iterations = iters;
   res->evaluations = t->evals;
   res->global = global;
+  res->colour_confidence = clampd (t->colour_conf, 0.0, 1.0);
+  res->judge_psr = t->tj_psr;
 }
 
 /* The threads cfg.threads asks for, with tables like the tracker's.  No
@@ -315,6 +317,8 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
   ret = lspf_filters_init (t, frame);
   if (ret != LSPF_OK)
     return ret;
+  t->colour_conf = 1.0;
+  t->tj_psr = -1.0;
   fill_result (t, frame, 1.0, 1.0, 0.0, 0, 0, res);
   return LSPF_OK;
 }
@@ -640,6 +644,7 @@ step_estimate (LspfTracker * t, LspfStep * u)
     if (sc < u->conf)
       u->conf = sc;
   }
+  t->colour_conf = u->conf;
   u->conf = lspf_filters_judge (t, frame, u->global, u->conf);
 }
 

@@ -219,6 +219,11 @@ int lspf_config_apply (LspfConfig * cfg, const char *settings,
  * @iterations: local search moves made this frame
  * @evaluations: box histograms compared this frame
  * @global: the particles were spread over the whole frame this frame
+ * @colour_confidence: the confidence from the colour and edge match and
+ *   the particles' spread, before the template's judge has its word
+ *   (1 at selection)
+ * @judge_psr: the judge's peak-to-sidelobe ratio at the estimate this
+ *   frame, or -1 where it did not answer (no template, not yet armed)
  */
 typedef struct
 {
@@ -234,6 +239,8 @@ typedef struct
   int iterations;
   int evaluations;
   int global;
+  double colour_confidence;
+  double judge_psr;
 } LspfResult;
 
 /* One particle: centre, scale and weight. */

@@ -26,7 +26,8 @@
  * dsp=none|simd|opencl|auto (kernels; default none), dump=1 (instead of
  * the table, every frame's state, box, confidence, score, spread and
  * contrast at full precision, for byte-for-byte comparisons of two
- * builds), paper=1 (the paper's tracker, LSPF_PAPER_SETTINGS; the keys
+ * builds; dump=2 adds the colour confidence and the judge's PSR, cc= and
+ * psr=), paper=1 (the paper's tracker, LSPF_PAPER_SETTINGS; the keys
  * after it change it).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
@@ -241,7 +242,7 @@ print_help (void)
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
       "  frames=N  verbose=1  upscale=F  every=K  grey=1  dim=F  zoom=F\n"
-      "  dsp=none|simd|opencl|auto  dump=1\n"
+      "  dsp=none|simd|opencl|auto  dump=1|2\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
       "\nTracker parameters (lspftracker's properties):\n");
@@ -274,14 +275,20 @@ print_help (void)
   printf ("\n");
 }
 
+/* dump=2 adds the confidence's parts (the line of dump=1 unchanged
+ * before them, so that dumps of builds before them still compare). */
 static void
-dump_result (const std::string & seq, size_t i, const LspfResult & r)
+dump_result (const std::string & seq, size_t i, const LspfResult & r,
+    int dump)
 {
   printf ("%s %zu %d %d,%d %dx%d c=%.17g s=%.17g sp=%.17g ct=%.17g "
-      "xy=%.17g,%.17g sc=%.17g it=%d ev=%d g=%d\n", seq.c_str (), i,
+      "xy=%.17g,%.17g sc=%.17g it=%d ev=%d g=%d", seq.c_str (), i,
       r.state, r.box.x, r.box.y, r.box.width, r.box.height, r.confidence,
       r.score, r.spread, r.contrast, r.cx, r.cy, r.scale, r.iterations,
       r.evaluations, r.global);
+  if (dump > 1)
+    printf (" cc=%.17g psr=%.17g", r.colour_confidence, r.judge_psr);
+  printf ("\n");
 }
 
 int
@@ -405,7 +412,7 @@ main (int argc, char **argv)
         };
         lspf_tracker_set_target (t, &f, &b, &r);
         if (dump)
-          dump_result (seq, i, r);
+          dump_result (seq, i, r, dump);
         if (verbose)
           fprintf (stderr, "0: target %d,%d %dx%d contrast %.3f\n", r.box.x,
               r.box.y, r.box.width, r.box.height, r.contrast);
@@ -416,7 +423,7 @@ main (int argc, char **argv)
       ms += std::chrono::duration < double, std::milli >
           (std::chrono::steady_clock::now () - t0).count ();
       if (dump) {
-        dump_result (seq, i, r);
+        dump_result (seq, i, r, dump);
         continue;
       }
       bool lost = r.state != LSPF_STATE_TRACKING;

@@ -485,6 +485,23 @@ def main():
     else:
         check_heldout_layout(heldout, check)
 
+    # cue-separation.py: the ROC area and the frames' classes.
+    spec = importlib.util.spec_from_file_location(
+        'cue_separation', os.path.join(args.tools, 'cue-separation.py'))
+    cues = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cues)
+    check('ROC area: 1 when every on value is above, 0 below, ties half',
+          cues.roc_auc([3, 4], [1, 2]) == 1.0
+          and cues.roc_auc([1, 2], [3, 4]) == 0.0
+          and cues.roc_auc([1, 1], [1]) == 0.5
+          and close(cues.roc_auc([1, 3], [2]), 0.5)
+          and math.isnan(cues.roc_auc([], [1])))
+    check('on: centre in the true box; off: apart or absent; else none',
+          cues.label((0, 0, 10, 10), (2, 2, 4, 4)) == 'on'
+          and cues.label((0, 0, 10, 10), (20, 0, 4, 4)) == 'off'
+          and cues.label(None, (2, 2, 4, 4)) == 'off'
+          and cues.label((0, 0, 10, 10), (8, 8, 6, 6)) is None)
+
     if failures:
         print('%d check(s) failed' % len(failures))
         return 1

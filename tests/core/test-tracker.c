@@ -323,6 +323,67 @@ test_lost_and_found (void)
   lspf_tracker_free (t);
 }
 
+/* The confidence's parts in LspfResult, as the target leaves and comes
+ * back: the colour confidence in [0,1], the judge's PSR where it
+ * answered, and under Bolme's failure level 7 the state lost (its cap);
+ * without the template, no PSR and the colour confidence is the
+ * confidence. */
+static void
+test_confidence_parts (void)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfConfig c;
+  int pass;
+
+  lspf_config_init (&c);
+  c.seed = 5;
+  for (pass = 0; pass < 2; pass++) {
+    LspfTracker *t;
+    LspfFrame f = rgb_frame (rgb, W, H);
+    LspfRect init = { 200, 90, TW, TH };
+    LspfResult r;
+    int i, x = 200, judged = 0, failed = 0;
+
+    if (pass == 1)
+      c.template_weight = 0.0;
+    t = lspf_tracker_new (&c, NULL);
+    make_frame (rgb, x, 90);
+    CHECK (lspf_tracker_set_target (t, &f, &init, &r) == LSPF_OK, "target");
+    CHECK (r.colour_confidence == 1.0 && r.judge_psr == -1.0,
+        "at selection: colour %.2f, psr %.2f", r.colour_confidence,
+        r.judge_psr);
+    for (i = 1; i < 140; i++) {
+      if (i < 50)
+        x += 4;
+      else if (i >= 90 && x > 200)
+        x -= 4;
+      make_frame (rgb, x, 90);
+      CHECK (lspf_tracker_update (t, &f, &r) == LSPF_OK, "update %d", i);
+      CHECK (r.colour_confidence >= 0.0 && r.colour_confidence <= 1.0,
+          "frame %d: colour confidence %g", i, r.colour_confidence);
+      if (pass == 1) {
+        CHECK (r.judge_psr == -1.0 && r.confidence == r.colour_confidence,
+            "no template, frame %d: psr %g, confidence %g of %g", i,
+            r.judge_psr, r.confidence, r.colour_confidence);
+        continue;
+      }
+      if (r.judge_psr >= 0.0)
+        judged++;
+      if (r.judge_psr >= 0.0 && r.judge_psr < 7.0) {
+        failed++;
+        CHECK (r.confidence < c.lost_threshold
+            && r.state == LSPF_STATE_LOST, "frame %d: psr %.1f, "
+            "confidence %.2f, state %d", i, r.judge_psr, r.confidence,
+            r.state);
+      }
+    }
+    if (pass == 0)
+      CHECK (judged > 100 && failed > 0, "judged %d frames, %d failures",
+          judged, failed);
+    lspf_tracker_free (t);
+  }
+}
+
 /* Fills the frame with noisy orange, or draws a @tw x @th patch of it. */
 static void
 orange (uint8_t * rgb, int x0, int y0, int tw, int th)
@@ -919,6 +980,7 @@ main (void)
   test_follow ();
   test_determinism ();
   test_lost_and_found ();
+  test_confidence_parts ();
   test_look_alike ();
   test_wall_template ();
   test_low_contrast ();

@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""How well each part of the core's confidence tells a box on the target
+from a box off it: the colour confidence (the colour and edge match and
+the particles' spread), the template's judge's peak-to-sidelobe ratio
+and the confidence they make, over the frames of lspf-core-eval dump=2.
+
+A frame is "on" where the box's centre is inside the true box, "off"
+where the box does not touch it or the target is absent (the two classes
+of the state's measures in docs/accuracy.md); boxes that touch the target
+off its centre are left out.  Each cue's separation is the area under its
+ROC curve (1: every on frame above every off frame; 0.5: no better than
+chance; under 0.5: backwards), on the frames searched around the estimate
+(tracking) and those searched over the whole frame (lost), apart: a cue
+can serve one search and not the other.  The PSR counts only where the
+judge answered.
+
+    /usr/bin/python3 tools/cue-separation.py              # the 8 shipped
+    /usr/bin/python3 tools/cue-separation.py -d HELD --seeds 0 1 2
+
+KEY=VALUE arguments go to lspf-core-eval (its --help lists them).
+"""
+
+import argparse
+import concurrent.futures
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+from eval import metrics, sequences  # noqa: E402
+
+CUES = (('cc', 'colour confidence'), ('psr', 'judge PSR'),
+        ('c', 'confidence'))
+
+
+def roc_auc(pos, neg):
+    """P(a random on value > a random off value), ties counted half."""
+    if not pos or not neg:
+        return float('nan')
+    v = np.concatenate([np.asarray(pos, float), np.asarray(neg, float)])
+    order = v.argsort(kind='mergesort')
+    ranks = np.empty(len(v))
+    ranks[order] = np.arange(1, len(v) + 1)
+    # ties share their mean rank
+    _, inv, counts = np.unique(v, return_inverse=True, return_counts=True)
+    sums = np.bincount(inv, weights=ranks)
+    ranks = (sums / counts)[inv]
+    n = len(pos)
+    return (ranks[:n].sum() - n * (n + 1) / 2.0) / (n * len(neg))
+
+
+def label(g, b):
+    """'on', 'off' or None (touching it off its centre) for box @b."""
+    if g is None:
+        return 'off'
+    cx, cy = b[0] + b[2] / 2.0, b[1] + b[3] / 2.0
+    if g[0] <= cx <= g[0] + g[2] and g[1] <= cy <= g[1] + g[3]:
+        return 'on'
+    return 'off' if metrics.iou(g, b) <= 0.0 else None
+
+
+def frames(binary, keys, path, seed):
+    """(search, label, {cue: value}) of each frame after the first."""
+    out = subprocess.run([binary, 'dump=2', 'seed=%d' % seed] + keys
+                         + [path], capture_output=True, text=True,
+                         check=True).stdout
+    gt = sequences.Sequence(path).boxes
+    rows = []
+    for line in out.splitlines():
+        f = line.split()
+        if len(f) < 6 or not f[5].startswith('c='):
+            continue
+        i = int(f[1])
+        if i == 0 or i >= len(gt):
+            continue
+        x, y = map(int, f[3].split(','))
+        w, h = map(int, f[4].split('x'))
+        kv = dict(t.split('=', 1) for t in f[5:] if '=' in t)
+        if 'psr' not in kv:
+            sys.exit('%s gives no psr=: a build before dump=2' % binary)
+        lab = label(gt[i], (x, y, w, h))
+        if lab:
+            rows.append(('lost' if kv['g'] != '0' else 'tracking', lab,
+                         {k: float(kv[k]) for k, _ in CUES}))
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--build', default=os.path.join(ROOT, 'build'))
+    ap.add_argument('-d', '--data', default=os.path.join(
+        ROOT, '..', 'shared', 'data', 'sequences'))
+    ap.add_argument('-s', '--sequences', nargs='+',
+                    help='names under --data (default: every folder)')
+    ap.add_argument('--seeds', nargs='+', type=int, default=[0])
+    ap.add_argument('--dsp', default='simd')
+    ap.add_argument('-j', '--jobs', type=int, default=os.cpu_count() or 1)
+    ap.add_argument('keys', nargs='*', metavar='KEY=VALUE')
+    argv = sys.argv[1:]
+    keys = [x for x in argv if '=' in x and not x.startswith('-')]
+    a = ap.parse_args([x for x in argv if x not in keys])
+    a.keys += keys
+
+    binary = os.path.join(a.build, 'tools', 'lspf-core-eval')
+    if not os.access(binary, os.X_OK):
+        sys.exit('no %s: build the project first' % binary)
+    if not os.path.isdir(a.data):
+        print('no sequences in %s: nothing to measure' % a.data)
+        return 0
+    names = a.sequences or sequences.folder_names(a.data)
+    keys = ['dsp=' + a.dsp] + a.keys
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
+        futs = [ex.submit(frames, binary, keys, os.path.join(a.data, n), s)
+                for s in a.seeds for n in names]
+        rows = [r for f in futs for r in f.result()]
+
+    print('%d sequences, seeds %s; ROC area, on against off' % (
+        len(names), ' '.join(map(str, a.seeds))))
+    print('| search | on frames | off frames | %s |' % ' | '.join(
+        name for _, name in CUES))
+    print('|---|---:|---:|' + '---:|' * len(CUES))
+    for search in ('tracking', 'lost'):
+        part = [r for r in rows if r[0] == search]
+        on = [r[2] for r in part if r[1] == 'on']
+        off = [r[2] for r in part if r[1] == 'off']
+        cells = []
+        for k, _ in CUES:
+            pos = [v[k] for v in on if k != 'psr' or v[k] >= 0]
+            neg = [v[k] for v in off if k != 'psr' or v[k] >= 0]
+            cells.append('%.3f' % roc_auc(pos, neg))
+        print('| %s | %d | %d | %s |' % (search, len(on), len(off),
+                                         ' | '.join(cells)))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
