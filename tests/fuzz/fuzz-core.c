@@ -272,6 +272,9 @@ check_result (const LspfResult * res, const LspfFrame * f)
   CHECK ((long long) res->box.y + res->box.height <= f->height);
   CHECK (res->confidence >= 0.0 && res->confidence <= 1.0);
   CHECK (res->score >= 0.0 && res->score <= 1.0);
+  CHECK (res->colour_confidence >= 0.0 && res->colour_confidence <= 1.0);
+  CHECK (res->judge_psr == -1.0 || (res->judge_psr >= 0.0
+          && isfinite (res->judge_psr)));
 }
 
 /* Other kernel tables than the reference, created once. */
