@@ -24,36 +24,18 @@ import argparse
 import concurrent.futures
 import math
 import os
-import subprocess
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from eval import metrics, report, sequences  # noqa: E402
-
-
-def parse_dump(text):
-    """Boxes, lost flags and confidences of one lspf-core-eval dump."""
-    boxes, lost, conf = [], [], []
-    for line in text.splitlines():
-        f = line.split()
-        if len(f) < 6 or not f[5].startswith('c='):
-            continue
-        x, y = map(int, f[3].split(','))
-        w, h = map(int, f[4].split('x'))
-        boxes.append((x, y, w, h))
-        lost.append(int(f[2]) != 1)
-        conf.append(float(f[5][2:]))
-    return boxes, lost, conf
+from eval import coredump, metrics, report, sequences  # noqa: E402
 
 
 def run_one(binary, keys, path, seed):
-    out = subprocess.run([binary, 'dump=1', 'seed=%d' % seed] + keys
-                         + [path], capture_output=True, text=True,
-                         check=True).stdout
-    boxes, lost, conf = parse_dump(out)
+    rows = list(coredump.frames(coredump.run(binary, keys, path, seed)))
+    boxes = [box for _, _, box, _ in rows]
+    lost = [state != 1 for _, state, _, _ in rows]
+    conf = [float(kv['c']) for _, _, _, kv in rows]
     n = len(boxes)
     seq = sequences.Sequence(path)
     return metrics.evaluate(seq.boxes, {
@@ -68,27 +50,14 @@ def share(v):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
-    ap.add_argument('--build', default=os.path.join(ROOT, 'build'))
-    ap.add_argument('-d', '--data', default=os.path.join(
-        ROOT, '..', 'shared', 'data', 'sequences'))
-    ap.add_argument('-s', '--sequences', nargs='+',
-                    help='names under --data (default: the halves; with '
-                    'another --data, every folder in it)')
-    ap.add_argument('--seeds', nargs='+', type=int, default=[0, 1, 2])
-    ap.add_argument('--dsp', default='simd')
-    ap.add_argument('-j', '--jobs', type=int, default=os.cpu_count() or 1)
+    coredump.add_arguments(ap, 'names under --data (default: the halves; '
+                           'with another --data, every folder in it)',
+                           [0, 1, 2])
     ap.add_argument('--per', action='store_true',
                     help='also print each sequence: AUC / F per seed')
-    ap.add_argument('keys', nargs='*', metavar='KEY=VALUE')
-    # KEY=VALUE anywhere, even after --seeds' or -s' lists
-    argv = sys.argv[1:]
-    keys = [x for x in argv if '=' in x and not x.startswith('-')]
-    a = ap.parse_args([x for x in argv if x not in keys])
-    a.keys += keys
+    a = coredump.parse_args(ap)
 
-    binary = os.path.join(a.build, 'tools', 'lspf-core-eval')
-    if not os.access(binary, os.X_OK):
-        sys.exit('no %s: build the project first' % binary)
+    binary = coredump.binary(a.build)
     if not os.path.isdir(a.data):
         print('no sequences in %s: nothing to score' % a.data)
         return 0

@@ -23,16 +23,13 @@ KEY=VALUE arguments go to lspf-core-eval (its --help lists them).
 import argparse
 import concurrent.futures
 import os
-import subprocess
 import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from eval import metrics, sequences  # noqa: E402
+from eval import coredump, metrics, sequences  # noqa: E402
 
 CUES = (('cc', 'colour confidence'), ('psr', 'judge PSR'),
         ('c', 'confidence'))
@@ -66,24 +63,15 @@ def label(g, b):
 
 def frames(binary, keys, path, seed):
     """(search, label, {cue: value}) of each frame after the first."""
-    out = subprocess.run([binary, 'dump=2', 'seed=%d' % seed] + keys
-                         + [path], capture_output=True, text=True,
-                         check=True).stdout
     gt = sequences.Sequence(path).boxes
     rows = []
-    for line in out.splitlines():
-        f = line.split()
-        if len(f) < 6 or not f[5].startswith('c='):
-            continue
-        i = int(f[1])
+    for i, _, box, kv in coredump.frames(coredump.run(binary, keys, path,
+                                                      seed, dump=2)):
         if i == 0 or i >= len(gt):
             continue
-        x, y = map(int, f[3].split(','))
-        w, h = map(int, f[4].split('x'))
-        kv = dict(t.split('=', 1) for t in f[5:] if '=' in t)
         if 'psr' not in kv:
             sys.exit('%s gives no psr=: a build before dump=2' % binary)
-        lab = label(gt[i], (x, y, w, h))
+        lab = label(gt[i], box)
         if lab:
             rows.append(('lost' if kv['g'] != '0' else 'tracking', lab,
                          {k: float(kv[k]) for k, _ in CUES}))
@@ -92,23 +80,11 @@ def frames(binary, keys, path, seed):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
-    ap.add_argument('--build', default=os.path.join(ROOT, 'build'))
-    ap.add_argument('-d', '--data', default=os.path.join(
-        ROOT, '..', 'shared', 'data', 'sequences'))
-    ap.add_argument('-s', '--sequences', nargs='+',
-                    help='names under --data (default: every folder)')
-    ap.add_argument('--seeds', nargs='+', type=int, default=[0])
-    ap.add_argument('--dsp', default='simd')
-    ap.add_argument('-j', '--jobs', type=int, default=os.cpu_count() or 1)
-    ap.add_argument('keys', nargs='*', metavar='KEY=VALUE')
-    argv = sys.argv[1:]
-    keys = [x for x in argv if '=' in x and not x.startswith('-')]
-    a = ap.parse_args([x for x in argv if x not in keys])
-    a.keys += keys
+    coredump.add_arguments(ap, 'names under --data (default: every folder)',
+                           [0])
+    a = coredump.parse_args(ap)
 
-    binary = os.path.join(a.build, 'tools', 'lspf-core-eval')
-    if not os.access(binary, os.X_OK):
-        sys.exit('no %s: build the project first' % binary)
+    binary = coredump.binary(a.build)
     if not os.path.isdir(a.data):
         print('no sequences in %s: nothing to measure' % a.data)
         return 0
