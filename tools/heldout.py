@@ -36,8 +36,8 @@ def load():
         return json.load(f)
 
 
-def git(repo_dir, *args, **kw):
-    return subprocess.run(['git', '-C', repo_dir] + list(args), check=True,
+def git(repo_dir, *args, check=True, **kw):
+    return subprocess.run(['git', '-C', repo_dir] + list(args), check=check,
                           **kw)
 
 
@@ -49,8 +49,8 @@ def clone(repos, url, repo, commit):
         subprocess.run(['git', 'clone', '--bare', '--quiet',
                         url.format(repo=repo, owner=owner, name=name),
                         path], check=True)
-    have = subprocess.run(['git', '-C', path, 'cat-file', '-e',
-                           commit + '^{commit}'], capture_output=True)
+    have = git(path, 'cat-file', '-e', commit + '^{commit}', check=False,
+               capture_output=True)
     if have.returncode != 0:
         git(path, 'fetch', '--quiet', 'origin', commit)
     return path
@@ -58,8 +58,7 @@ def clone(repos, url, repo, commit):
 
 def extract(path, commit, paths, into):
     """@paths of @commit in the bare clone @path, written under @into."""
-    arch = subprocess.run(['git', '-C', path, 'archive', commit] + paths,
-                          check=True, capture_output=True).stdout
+    arch = git(path, 'archive', commit, *paths, capture_output=True).stdout
     subprocess.run(['tar', '-x', '-C', into], input=arch, check=True)
 
 
