@@ -100,7 +100,6 @@ struct _LspfTracker
   double tj_conf;               /* its own confidence this frame, or -1
                                  * where it did not answer */
   double tj_psr;                /* its peak-to-sidelobe ratio, or -1 */
-  double colour_conf;           /* the confidence before the judge's word */
   int tf_armed;                 /* it has answered as on a tracked target */
   double sf_next;               /* the scale filter's answer at the
                                  * estimate, found for the judge's

@@ -132,7 +132,8 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
 
 static void
 fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
-    double conf, double spread, int iters, int global, LspfResult * res)
+    double colour, double conf, double spread, int iters, int global,
+    LspfResult * res)
 {
   LspfRect b = box_at (t, t->ex, t->ey, t->es);
 
@@ -155,7 +156,7 @@ fill_result (const LspfTracker * t, const LspfFrame * frame, double score,
   res->iterations = iters;
   res->evaluations = t->evals;
   res->global = global;
-  res->colour_confidence = clampd (t->colour_conf, 0.0, 1.0);
+  res->colour_confidence = clampd (colour, 0.0, 1.0);
   res->judge_psr = t->tj_psr;
 }
 
@@ -317,9 +318,8 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
   ret = lspf_filters_init (t, frame);
   if (ret != LSPF_OK)
     return ret;
-  t->colour_conf = 1.0;
   t->tj_psr = -1.0;
-  fill_result (t, frame, 1.0, 1.0, 0.0, 0, 0, res);
+  fill_result (t, frame, 1.0, 1.0, 1.0, 0.0, 0, 0, res);
   return LSPF_OK;
 }
 
@@ -468,6 +468,7 @@ typedef struct
   double best_score;
   int iters;                    /* local search moves */
   double score, conf, spread;   /* of the estimate */
+  double colour_conf;           /* conf before the judge's word */
 } LspfStep;
 
 /* Before the steps: a new frame size keeps the estimate inside it, a new
@@ -644,7 +645,7 @@ step_estimate (LspfTracker * t, LspfStep * u)
     if (sc < u->conf)
       u->conf = sc;
   }
-  t->colour_conf = u->conf;
+  u->colour_conf = u->conf;
   u->conf = lspf_filters_judge (t, frame, u->global, u->conf);
 }
 
@@ -760,6 +761,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   step_resample (t, &u);
 
   t->frame = NULL;
-  fill_result (t, frame, u.score, u.conf, u.spread, u.iters, u.global, res);
+  fill_result (t, frame, u.score, u.colour_conf, u.conf, u.spread, u.iters,
+      u.global, res);
   return LSPF_OK;
 }
