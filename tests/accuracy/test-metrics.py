@@ -501,6 +501,32 @@ def main():
           and cues.label((0, 0, 10, 10), (20, 0, 4, 4)) == 'off'
           and cues.label(None, (2, 2, 4, 4)) == 'off'
           and cues.label((0, 0, 10, 10), (8, 8, 6, 6)) is None)
+    # Tracked at PSR 20 and 40, lost, then taken back at 15 by a
+    # whole-frame search on the target and, after a second loss, at 60
+    # off it (the target absent).
+    dump = [(0, 1, (0, 0, 4, 4), {'psr': '-1', 'g': '0'}),
+            (1, 1, (0, 0, 4, 4), {'psr': '20', 'g': '0'}),
+            (2, 1, (0, 0, 4, 4), {'psr': '40', 'g': '0'}),
+            (3, 2, (9, 9, 4, 4), {'psr': '5', 'g': '0'}),
+            (4, 1, (1, 1, 4, 4), {'psr': '15', 'g': '1'}),
+            (5, 2, (9, 9, 4, 4), {'psr': '3', 'g': '1'}),
+            (6, 1, (9, 9, 4, 4), {'psr': '60', 'g': '1'})]
+    gt = [(0, 0, 4, 4)] * 6 + [None]
+    ev = cues.reacquisitions(dump, gt, history=30)
+    check('re-acquisitions: on or off, their PSR and its ratio to the '
+          'track\'s mean PSR',
+          len(ev) == 2 and ev[0][0] and not ev[1][0]
+          and ev[0][1] == 15.0 and close(ev[0][2], 0.5)
+          and close(ev[1][2], 2.0)
+          and close(cues.reacquisitions(dump, gt, history=1)[0][2],
+                    15.0 / 40.0))
+    check('re-acquisitions binned: bounds below included, no value left '
+          'out',
+          cues.binned(ev, 2, (0.5, 1.0)) == [('under 0.5', 0, 0),
+                                             ('0.5-1', 1, 0),
+                                             ('1 or more', 0, 1)]
+          and cues.binned([(True, 5.0, None)], 2, (1.0,))
+          == [('under 1', 0, 0), ('1 or more', 0, 0)])
 
     if failures:
         print('%d check(s) failed' % len(failures))
