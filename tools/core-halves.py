@@ -34,7 +34,7 @@ from eval import coredump, metrics, report, sequences  # noqa: E402
 def run_one(binary, keys, path, seed):
     rows = list(coredump.frames(coredump.run(binary, keys, path, seed)))
     boxes = [box for _, _, box, _ in rows]
-    lost = [state != 1 for _, state, _, _ in rows]
+    lost = [state != coredump.TRACKING for _, state, _, _ in rows]
     conf = [float(kv['c']) for _, _, _, kv in rows]
     n = len(boxes)
     seq = sequences.Sequence(path)

@@ -79,13 +79,14 @@ def reacquisitions(dump, gt, history=HISTORY):
     out, psrs, prev = [], [], None
     for i, state, box, kv in dump:
         psr, whole = float(kv['psr']), kv['g'] != '0'
-        if prev == 2 and state == 1 and whole and i < len(gt):
+        if (prev == coredump.LOST and state == coredump.TRACKING
+                and whole and i < len(gt)):
             on = gt[i] is not None and metrics.iou(gt[i], box) > 0.0
             last = psrs[-history:]
             mean = sum(last) / len(last) if last else 0.0
             out.append((on, psr, psr / mean if psr >= 0 and mean > 0
                         else None))
-        if state == 1 and not whole and psr >= 0:
+        if state == coredump.TRACKING and not whole and psr >= 0:
             psrs.append(psr)
         prev = state
     return out

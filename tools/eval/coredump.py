@@ -9,6 +9,8 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))))
 DATA = os.path.join(ROOT, '..', 'shared', 'data', 'sequences')
+# A dump's states, as LspfState numbers them.
+TRACKING, LOST = 1, 2
 
 
 def add_arguments(ap, sequences_help, seeds):
