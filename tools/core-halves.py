@@ -15,6 +15,13 @@ state's shares pool the frames of every run.
         --seeds 0 1 2 --per model-update=0.04
     /usr/bin/python3 tools/core-halves.py -d HELD -s ball1 car1
     /usr/bin/python3 tools/core-halves.py -d HELD      # every sequence in HELD
+    /usr/bin/python3 tools/core-halves.py --save base.json
+    /usr/bin/python3 tools/core-halves.py --against base.json KEY=VALUE
+
+--save keeps every run's scores; --against compares this run with such a
+file on the sequences and seeds both hold: per group, the change of AUC
+and F with its standard error over the seeds and over the sequences, and
+how many sequences rose and fell.
 
 KEY=VALUE arguments go to lspf-core-eval (its --help lists them).
 Sequences outside the two halves are scored as one group, "all".
@@ -48,6 +55,30 @@ def share(v):
     return 'n/a' if v is None or math.isnan(v) else '%.1f %%' % (100.0 * v)
 
 
+def pm(pair):
+    """'+0.012 +- 0.004' of a (mean, standard error) pair."""
+    m, se = pair
+    if m is None:
+        return 'n/a'
+    return '%+.3f +- %s' % (m, 'n/a' if se is None else '%.3f' % se)
+
+
+def print_against(res, path, groups):
+    base, meta = report.read_runs(path)
+    print('against %s (%s):' % (path, ' '.join(meta.get('keys', []))))
+    diff = report.paired(base, res, groups)
+    if not diff:
+        print('  no sequence and seed in common')
+    for h, d in diff.items():
+        print('  %s  AUC %s (seeds)  %s (sequences: %d up, %d down)   '
+              'F %s (seeds)  %s (sequences)' % (
+                  h, pm(d['auc_seed']), pm(d['auc_seq']), d['auc_up'],
+                  d['auc_down'], pm(d['f_seed']), pm(d['f_seq'])))
+    print('  (over %s; +- one standard error)' % ', '.join(
+        '%s: %d sequences x %d seeds' % (h, d['sequences'], d['seeds'])
+        for h, d in diff.items()))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     coredump.add_arguments(ap, 'names under --data (default: the halves; '
@@ -55,6 +86,10 @@ def main():
                            [0, 1, 2])
     ap.add_argument('--per', action='store_true',
                     help='also print each sequence: AUC / F per seed')
+    ap.add_argument('--save', metavar='FILE',
+                    help='write every run\'s scores to FILE (JSON)')
+    ap.add_argument('--against', metavar='FILE',
+                    help='compare with the runs that --save wrote to FILE')
     a = coredump.parse_args(ap)
 
     binary = coredump.binary(a.build)
@@ -97,6 +132,11 @@ def main():
           'off target->tracking %s' % (
               share(every['lost_absent']), share(every['lost_on_target']),
               share(every['tracking_off_target'])))
+    if a.save:
+        report.write_runs(res, a.save, {'data': a.data, 'keys': keys,
+                                        'build': a.build})
+    if a.against:
+        print_against(res, a.against, groups)
     if a.per:
         for n in a.sequences:
             print('%-12s %s' % (n, '  '.join(

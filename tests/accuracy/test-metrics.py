@@ -350,6 +350,47 @@ def main():
           and data['a|t']['fmax_threshold'] is None
           and close(data['a|t']['lt_f'], 0.25))
 
+    # core-halves --save / --against: runs kept, then compared in pairs.
+    def run_(auc, pr, re):
+        return {'auc': auc, 'lt_pr': pr, 'lt_re': re,
+                'lt_f': metrics.f_score(pr, re), 'lost_absent': None}
+    base = {('p', 0): run_(0.5, 0.5, 0.5), ('q', 0): run_(0.3, 0.5, 0.5),
+            ('p', 1): run_(0.4, 0.5, 0.5), ('q', 1): run_(0.2, 0.5, 0.5),
+            ('r', 0): run_(0.9, 0.9, 0.9)}
+    new = {('p', 0): run_(0.6, 0.7, 0.7), ('q', 0): run_(0.3, 0.5, 0.5),
+           ('p', 1): run_(0.4, 0.5, 0.5), ('q', 1): run_(0.1, 0.3, 0.3)}
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, 'runs.json')
+        kept = dict(base)
+        kept['n', 0] = dict(run_(0.1, 0.1, 0.1), iou_per_frame=[1.0],
+                            pcc=float('nan'))
+        report.write_runs(kept, path, {'keys': ['k=1']})
+        back, meta = report.read_runs(path)
+    check('runs saved: keyed by sequence and seed, lists dropped, NaN '
+          'as null',
+          meta == {'keys': ['k=1']} and back[('p', 1)] == base[('p', 1)]
+          and 'iou_per_frame' not in back[('n', 0)]
+          and back[('n', 0)]['pcc'] is None and len(back) == 6)
+    pd_ = report.paired(back, new, [('G', ['p', 'q', 'r'])])['G']
+    # Seed 0: AUC (0.6 + 0.3) / 2 - (0.5 + 0.3) / 2 = +0.05, F 0.6 - 0.5;
+    # seed 1: -0.05, F -0.1.  Sequences: p +0.05, q -0.05 (AUC), p +0.1,
+    # q -0.1 (F).  r is in base alone: left out.
+    check('paired: the seeds\' mean change and its standard error',
+          pd_['seeds'] == 2 and pd_['sequences'] == 2
+          and close(pd_['auc_seed'][0], 0.0)
+          and close(pd_['auc_seed'][1], 0.05)
+          and close(pd_['f_seed'][0], 0.0)
+          and close(pd_['f_seed'][1], 0.1))
+    check('paired: per sequence, mean over its seeds, counted up and down',
+          close(pd_['auc_seq'][0], 0.0) and close(pd_['auc_seq'][1], 0.05)
+          and close(pd_['f_seq'][1], 0.1)
+          and pd_['auc_up'] == 1 and pd_['auc_down'] == 1)
+    one = report.paired({('p', 0): base[('p', 0)]},
+                        {('p', 0): new[('p', 0)]}, [('G', ['p'])])['G']
+    check('paired: one seed has no standard error',
+          close(one['auc_seed'][0], 0.1) and one['auc_seed'][1] is None
+          and report.paired(base, new, [('H', ['x'])]) == {})
+
     # Pooling over sequences: by frames for the shares, plain means else.
     s2 = dict(s, scored=15, box_off=0.2, lost_present=0.0, auc=0.0)
     summ = report.summarise({('a', 't'): s, ('b', 't'): s2}, ['t'])['t']

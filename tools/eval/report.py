@@ -102,6 +102,66 @@ def mean_of(summaries):
     return out
 
 
+def _mean_se(values):
+    """(mean, standard error of the mean) of @values; the error is None
+    for fewer than two."""
+    v = [x for x in values if not _bad(x)]
+    if not v:
+        return None, None
+    m = float(np.mean(v))
+    if len(v) < 2:
+        return m, None
+    return m, float(np.std(v, ddof=1) / math.sqrt(len(v)))
+
+
+def paired(base, new, groups):
+    """How the runs @new differ from the runs @base, both {(sequence,
+    seed): scores}, on the pairs that both hold, per group of @groups
+    ([(name, [sequence, ...])]).
+
+    Two spreads, since a change is judged on both: over the seeds (the
+    group's AUC and F at each seed, as the halves are read, differ by d_s;
+    is the mean of d_s more than the seeds' noise?) and over the sequences
+    (each sequence's AUC and F, mean over the seeds, differ by d_q; would
+    another set of sequences see the same?).  Returns {group: {'seeds',
+    'sequences', 'auc_seed', 'f_seed', 'auc_seq', 'f_seq', 'auc_up',
+    'auc_down'}}, each *_seed and *_seq a (mean, standard error) pair.
+    """
+    out = {}
+    for name, members in groups:
+        seeds = sorted({s for (q, s) in base if q in members
+                        and (q, s) in new})
+        seqs = [q for q in members
+                if any((q, s) in base and (q, s) in new for s in seeds)]
+        if not seeds:
+            continue
+        d_auc, d_f = [], []
+        for s in seeds:
+            qs = [q for q in seqs if (q, s) in base and (q, s) in new]
+            b = aggregate([base[q, s] for q in qs])
+            n = aggregate([new[q, s] for q in qs])
+            d_auc.append(_diff(n['auc'], b['auc']))
+            d_f.append(_diff(n['lt_f'], b['lt_f']))
+        q_auc, q_f = [], []
+        for q in seqs:
+            ss = [s for s in seeds if (q, s) in base and (q, s) in new]
+            q_auc.append(_mean([_diff(new[q, s].get('auc'),
+                                      base[q, s].get('auc')) for s in ss]))
+            q_f.append(_mean([_diff(new[q, s].get('lt_f'),
+                                    base[q, s].get('lt_f')) for s in ss]))
+        out[name] = {
+            'seeds': len(seeds), 'sequences': len(seqs),
+            'auc_seed': _mean_se(d_auc), 'f_seed': _mean_se(d_f),
+            'auc_seq': _mean_se(q_auc), 'f_seq': _mean_se(q_f),
+            'auc_up': sum(1 for d in q_auc if not _bad(d) and d > 0),
+            'auc_down': sum(1 for d in q_auc if not _bad(d) and d < 0)}
+    return out
+
+
+def _diff(a, b):
+    return None if _bad(a) or _bad(b) else a - b
+
+
 def summarise(scores, trackers, sequences=None):
     """@trackers' figures over the sequences (all, or only @sequences).
 
@@ -436,6 +496,29 @@ def write_json(scores, path):
              if k not in ('iou_per_frame', 'lt_frames')})
     with open(path, 'w') as f:
         json.dump(data, f, indent=1, sort_keys=True, allow_nan=False)
+
+
+def write_runs(runs, path, meta=None):
+    """Runs {(sequence, seed): scores}, without the per-frame lists, as
+    JSON keyed 'sequence|seed', beside @meta (what was run)."""
+    data = {'meta': meta or {}, 'runs': {}}
+    for (q, seed), s in runs.items():
+        data['runs']['%s|%d' % (q, seed)] = _json_safe(
+            {k: v for k, v in s.items()
+             if isinstance(v, (int, float)) or v is None})
+    with open(path, 'w') as f:
+        json.dump(data, f, indent=1, sort_keys=True, allow_nan=False)
+
+
+def read_runs(path):
+    """(runs, meta) as write_runs() wrote them."""
+    with open(path) as f:
+        data = json.load(f)
+    runs = {}
+    for key, s in data['runs'].items():
+        q, seed = key.rsplit('|', 1)
+        runs[q, int(seed)] = s
+    return runs, data.get('meta', {})
 
 
 def write_summary_json(scores, sequences, trackers, groups, path):
