@@ -65,7 +65,8 @@ def pm(pair):
 
 def print_against(res, path, groups):
     base, meta = report.read_runs(path)
-    print('against %s (%s):' % (path, ' '.join(meta.get('keys', []))))
+    print('against %s (run with %s):' % (
+        path, ' '.join(meta.get('keys', [])) or 'no keys'))
     diff = report.paired(base, res, groups)
     if not diff:
         print('  no sequence and seed in common')
