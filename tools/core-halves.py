@@ -70,6 +70,7 @@ def print_against(res, path, groups):
     diff = report.paired(base, res, groups)
     if not diff:
         print('  no sequence and seed in common')
+        return
     for h, d in diff.items():
         print('  %s  AUC %s (seeds)  %s (sequences: %d up, %d down)   '
               'F %s (seeds)  %s (sequences)' % (

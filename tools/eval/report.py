@@ -108,10 +108,9 @@ def _mean_se(values):
     v = [x for x in values if not _bad(x)]
     if not v:
         return None, None
-    m = float(np.mean(v))
     if len(v) < 2:
-        return m, None
-    return m, float(np.std(v, ddof=1) / math.sqrt(len(v)))
+        return v[0], None
+    return _mean(v), float(np.std(v, ddof=1) / math.sqrt(len(v)))
 
 
 def paired(base, new, groups):
@@ -129,26 +128,24 @@ def paired(base, new, groups):
     """
     out = {}
     for name, members in groups:
-        seeds = sorted({s for (q, s) in base if q in members
-                        and (q, s) in new})
-        seqs = [q for q in members
-                if any((q, s) in base and (q, s) in new for s in seeds)]
-        if not seeds:
+        pairs = {k for k in base if k[0] in members and k in new}
+        if not pairs:
             continue
+        seeds = sorted({s for _, s in pairs})
+        seqs = [q for q in members if any((q, s) in pairs for s in seeds)]
         d_auc, d_f = [], []
         for s in seeds:
-            qs = [q for q in seqs if (q, s) in base and (q, s) in new]
+            qs = [q for q in seqs if (q, s) in pairs]
             b = aggregate([base[q, s] for q in qs])
             n = aggregate([new[q, s] for q in qs])
             d_auc.append(_diff(n['auc'], b['auc']))
             d_f.append(_diff(n['lt_f'], b['lt_f']))
-        q_auc, q_f = [], []
-        for q in seqs:
-            ss = [s for s in seeds if (q, s) in base and (q, s) in new]
-            q_auc.append(_mean([_diff(new[q, s].get('auc'),
-                                      base[q, s].get('auc')) for s in ss]))
-            q_f.append(_mean([_diff(new[q, s].get('lt_f'),
-                                    base[q, s].get('lt_f')) for s in ss]))
+
+        def per_sequence(q, key):
+            return _mean([_diff(new[q, s].get(key), base[q, s].get(key))
+                          for s in seeds if (q, s) in pairs])
+        q_auc = [per_sequence(q, 'auc') for q in seqs]
+        q_f = [per_sequence(q, 'lt_f') for q in seqs]
         out[name] = {
             'seeds': len(seeds), 'sequences': len(seqs),
             'auc_seed': _mean_se(d_auc), 'f_seed': _mean_se(d_f),
@@ -494,6 +491,11 @@ def write_json(scores, path):
         data['%s|%s' % (q, t)] = _json_safe(
             {k: v for k, v in s.items()
              if k not in ('iou_per_frame', 'lt_frames')})
+    _dump(data, path)
+
+
+def _dump(data, path):
+    """@data (JSON-safe already) to @path, keys sorted."""
     with open(path, 'w') as f:
         json.dump(data, f, indent=1, sort_keys=True, allow_nan=False)
 
@@ -506,8 +508,7 @@ def write_runs(runs, path, meta=None):
         data['runs']['%s|%d' % (q, seed)] = _json_safe(
             {k: v for k, v in s.items()
              if isinstance(v, (int, float)) or v is None})
-    with open(path, 'w') as f:
-        json.dump(data, f, indent=1, sort_keys=True, allow_nan=False)
+    _dump(data, path)
 
 
 def read_runs(path):
@@ -528,9 +529,7 @@ def write_summary_json(scores, sequences, trackers, groups, path):
     data = {}
     for n, m in [('all', None)] + halves(sequences):
         data[n] = {label: tab.summary(label, m) for label, _ in tab.order}
-    with open(path, 'w') as f:
-        json.dump(_json_safe(data), f, indent=1, sort_keys=True,
-                  allow_nan=False)
+    _dump(_json_safe(data), path)
 
 
 def paper_tables(scores, trackers):
