@@ -471,6 +471,41 @@ int lspf_cell_bin (int dx, int dy);
 int lspf_cell_bin_signed (int dx, int dy);
 
 
+/* ---- where a global search looks first (lspf-dsp-places.c) ---- */
+
+/* The most box positions lspf_likely_places() scores in one frame. */
+#define LSPF_PLACES_GRID 65536
+
+/* The number of pixels of each value in the @w x @h bin map @map (rows
+ * @stride apart) into @counts[256]; all zero for a bad map. */
+void lspf_map_counts (const uint8_t * map, int w, int h, int stride,
+    uint32_t * counts);
+
+/* The uint64_t values of work lspf_likely_places() needs; 0 for a bad
+ * size. */
+size_t lspf_places_work_size (int w, int h, int bw, int bh);
+
+/**
+ * lspf_likely_places:
+ * @map: a @w x @h bin map, rows @stride apart
+ * @lik: each bin value's likelihood of being the target's, 0-255 (256
+ *   entries)
+ * @bw: @bh: the box's size in pixels
+ * @kmax: the most places wanted
+ * @px: @py: out: the places' top-left corners in the map, best first
+ * @work: lspf_places_work_size (@w, @h, @bw, @bh) values
+ *
+ * The places of @bw x @bh boxes where @lik summed over the box is highest,
+ * on a grid of a quarter of the box's shorter side (coarser where the map
+ * would give over LSPF_PLACES_GRID positions), the box rounded to whole
+ * steps; each overlapping none before it.  Returns how many were found:
+ * 0 for bad arguments or a box larger than the map.
+ */
+int lspf_likely_places (const uint8_t * map, int w, int h, int stride,
+    const uint8_t * lik, int bw, int bh, int kmax, int *px, int *py,
+    uint64_t * work);
+
+
 /* ---- choosing an implementation ---- */
 
 /**

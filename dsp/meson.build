@@ -1,5 +1,6 @@
 dsp_sources = files('lspf-dsp-pixel.c', 'lspf-dsp-measure.c', 'lspf-dsp-grad.c',
-  'lspf-dsp-cells.c', 'lspf-dsp-ref.c', 'lspf-dsp-select.c')
+  'lspf-dsp-cells.c', 'lspf-dsp-places.c', 'lspf-dsp-ref.c',
+  'lspf-dsp-select.c')
 dsp_deps = [libm]
 dsp_c_args = ['-DLSPF_COMPILATION']
 

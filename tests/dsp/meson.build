@@ -12,6 +12,10 @@ test_grad = executable('test-grad', 'test-grad.c',
   dependencies : [lspf_dsp_dep, libm], include_directories : test_common_inc)
 test('grad', test_grad, suite : 'dsp', timeout : 60)
 
+test_places = executable('test-places', 'test-places.c',
+  dependencies : [lspf_dsp_dep], include_directories : test_common_inc)
+test('places', test_places, suite : 'dsp', timeout : 60)
+
 if opencv_dep.found()
   test_kernels_opencv = executable('test-kernels-opencv',
     'test-kernels-opencv.cpp',

@@ -1,0 +1,146 @@
+/* gst-lspf: the places of a bin map most like the target (shared kernel)
+ *
+ * A global search that throws its particles uniformly over a large frame
+ * seldom lands one on a small target: a 30 x 30 target in 1280 x 720 is
+ * a thousandth of the frame.  The colour likelihood of each pixel, the
+ * target's share of its bin against the frame's (the object model of
+ * DAT, Possegger et al., CVPR 2015, with the frame as the surroundings),
+ * summed over boxes of the target's size at every place of a grid, says
+ * where to look first.  It reads the bin map only, which every path makes
+ * the same, so one implementation serves them all; it runs on the frames
+ * of a global search only.  Integer arithmetic, exact.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include "lspf-dsp.h"
+
+void
+lspf_map_counts (const uint8_t * map, int w, int h, int stride,
+    uint32_t * counts)
+{
+  int x, y;
+
+  for (x = 0; x < 256; x++)
+    counts[x] = 0;
+  if (!map || w < 1 || h < 1 || stride < w)
+    return;
+  for (y = 0; y < h; y++) {
+    const uint8_t *row = map + (size_t) y * stride;
+    for (x = 0; x < w; x++)
+      counts[row[x]]++;
+  }
+}
+
+/* The grid's step: a quarter of the box's shorter side, coarser where the
+ * frame would hold more than LSPF_PLACES_GRID blocks. */
+static int
+grid_step (int w, int h, int bw, int bh)
+{
+  int s = (bw < bh ? bw : bh) / 4;
+
+  if (s < 1)
+    s = 1;
+  while ((int64_t) (w / s) * (h / s) > LSPF_PLACES_GRID)
+    s++;
+  return s;
+}
+
+/* The box's side in blocks of @s pixels, rounded, at least one. */
+static int
+blocks_of (int side, int s)
+{
+  int k = (side + s / 2) / s;
+  return k < 1 ? 1 : k;
+}
+
+size_t
+lspf_places_work_size (int w, int h, int bw, int bh)
+{
+  int s;
+
+  if (w < 1 || h < 1 || bw < 1 || bh < 1)
+    return 0;
+  s = grid_step (w, h, bw, bh);
+  /* the blocks' sums table, then one score a place */
+  return (size_t) (w / s + 1) * (h / s + 1) + (size_t) (w / s) * (h / s);
+}
+
+int
+lspf_likely_places (const uint8_t * map, int w, int h, int stride,
+    const uint8_t * lik, int bw, int bh, int kmax, int *px, int *py,
+    uint64_t * work)
+{
+  int s, nbx, nby, kx, ky, gx, gy, x, y, n = 0;
+  size_t tw;
+  uint64_t *sum;
+  int64_t *score;
+
+  if (!map || !lik || !px || !py || !work || kmax < 1 || w < 1 || h < 1
+      || stride < w || bw < 1 || bh < 1)
+    return 0;
+  s = grid_step (w, h, bw, bh);
+  nbx = w / s;
+  nby = h / s;
+  kx = blocks_of (bw, s);
+  ky = blocks_of (bh, s);
+  if (nbx < 1 || nby < 1 || kx > nbx || ky > nby)
+    return 0;
+  tw = (size_t) nbx + 1;
+  sum = work;
+  score = (int64_t *) (work + tw * (nby + 1));
+
+  /* Each block's likelihood (the pixels past the last whole block are
+   * left out), then the table of sums of all blocks above and left. */
+  for (x = 0; x < (int) (tw * (nby + 1)); x++)
+    sum[x] = 0;
+  for (y = 0; y < nby * s; y++) {
+    const uint8_t *row = map + (size_t) y * stride;
+    uint64_t *out = sum + (size_t) (y / s + 1) * tw + 1;
+    int b, i;
+    for (b = 0; b < nbx; b++) {
+      uint32_t acc = 0;
+      for (i = 0; i < s; i++)
+        acc += lik[row[b * s + i]];
+      out[b] += acc;
+    }
+  }
+  for (y = 1; y <= nby; y++)
+    for (x = 1; x <= nbx; x++)
+      sum[(size_t) y * tw + x] += sum[(size_t) (y - 1) * tw + x]
+          + sum[(size_t) y * tw + x - 1] - sum[(size_t) (y - 1) * tw + x - 1];
+
+  /* Every box of kx x ky blocks: the same number of pixels each, so the
+   * sums compare as the means would. */
+  gx = nbx - kx + 1;
+  gy = nby - ky + 1;
+  for (y = 0; y < gy; y++)
+    for (x = 0; x < gx; x++) {
+      const uint64_t *a = sum + (size_t) y * tw + x;
+      const uint64_t *b = sum + (size_t) (y + ky) * tw + x;
+      score[(size_t) y * gx + x] = (int64_t) (b[kx] - b[0] - a[kx] + a[0]);
+    }
+
+  /* The best box, then the best that overlaps none taken before (ties to
+   * the first in row order). */
+  while (n < kmax) {
+    int64_t best = -1;
+    int bx = 0, by = 0;
+    for (y = 0; y < gy; y++)
+      for (x = 0; x < gx; x++)
+        if (score[(size_t) y * gx + x] > best) {
+          best = score[(size_t) y * gx + x];
+          bx = x;
+          by = y;
+        }
+    if (best < 0)
+      break;
+    px[n] = bx * s;
+    py[n] = by * s;
+    n++;
+    for (y = by - ky + 1; y < by + ky; y++)
+      for (x = bx - kx + 1; x < bx + kx; x++)
+        if (x >= 0 && y >= 0 && x < gx && y < gy)
+          score[(size_t) y * gx + x] = -1;
+  }
+  return n;
+}
