@@ -267,6 +267,21 @@ static const LspfParam params[] = {
     .since = "0.1",
   },
   {
+    INT_ROW ("global-places", global_places, 0, LSPF_MAX_PLACES, 16),
+    .nick = "Global places",
+    .blurb = "Places most like the target that a global search looks at "
+        "(0: particles thrown uniformly)",
+    .doc = "How many places a global search (the target lost) sends half of "
+        "its particles to: the boxes of the target's size whose pixels' "
+        "colours are most likely the target's against the whole frame's "
+        "(DAT's object model), none overlapping another.  The other half are "
+        "thrown uniformly over the frame, so that a target whose colours "
+        "changed can still be found.  0 throws them all uniformly, as the "
+        "paper's tracker does (docs/algorithm.md, step 1).",
+    .invalid = "global places out of range",
+    .since = "0.2",
+  },
+  {
     DOUBLE_ROW ("lost-spread", lost_spread, 0.0, 100.0, 0.7),
     .nick = "Lost spread",
     .blurb = "Spread of the particle weights, in target sizes, at which the "

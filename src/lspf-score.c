@@ -63,6 +63,31 @@ lspf_make_map (LspfTracker * t, const LspfFrame * frame,
   return LSPF_OK;
 }
 
+/* Each bin value's likelihood of being the target's in the mapped region
+ * (the whole frame in a global search), 0-255 into @lik[256]: the target's
+ * share of the bin over the sum of its share and the region's, DAT's
+ * object model P(target | bin) with the region as the surroundings and
+ * equal priors.  The target's shares are the first model's, the cells'
+ * averaged. */
+void
+lspf_colour_likelihood (LspfTracker * t, uint8_t * lik)
+{
+  const LspfRefHist *m = model_set (t, 0, LSPF_SET_FIRST);
+  double area = (double) t->region.width * t->region.height;
+  uint32_t counts[256];
+  int b, k;
+
+  lspf_map_counts (t->map, t->region.width, t->region.height,
+      t->region.width, counts);
+  for (b = 0; b < 256; b++) {
+    double pt = 0.0, pf = area > 0.0 ? counts[b] / area : 0.0;
+    for (k = 0; b < t->n_bins && k < t->n_cells; k++)
+      pt += m[k].p[b];
+    pt /= t->n_cells > 0 ? t->n_cells : 1;
+    lik[b] = pt + pf > 0.0 ? (uint8_t) (255.0 * pt / (pt + pf) + 0.5) : 0;
+  }
+}
+
 /* Splits each of the @n @boxes into the grid's cells, cell-major. */
 static void
 split_cells (LspfTracker * t, const LspfRect * boxes, int n, LspfRect * cells)

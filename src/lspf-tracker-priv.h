@@ -79,6 +79,8 @@ struct _LspfTracker
   int *idx;
   uint8_t *map, *gmap, *scratch;
   size_t map_cap, scratch_cap;
+  uint64_t *places;              /* lspf_likely_places()'s work */
+  size_t places_cap;
   LspfRect region;
 
   /* For the local search callback. */
@@ -214,6 +216,7 @@ box_at (const LspfTracker * t, double cx, double cy, double scale)
 /* lspf-score.c */
 int lspf_make_map (LspfTracker * t, const LspfFrame * frame,
     const LspfRect * region);
+void lspf_colour_likelihood (LspfTracker * t, uint8_t * lik);
 void lspf_box_histograms (LspfTracker * t, const LspfRect * boxes, int n,
     int base);
 void lspf_match_boxes (LspfTracker * t, const LspfRefHist * ref,

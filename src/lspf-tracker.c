@@ -3,7 +3,9 @@
  * One update (docs/algorithm.md):
  *  1. predict: move each particle by the random walk (plus a share of the
  *     last displacement), or spread them over the frame when (re)acquiring
- *  2. convert the region the particles cover to a map of HSV bins, once
+ *  2. convert the region the particles cover to a map of HSV bins, once;
+ *     in a global search, move half the spread particles near the places
+ *     whose colours are most like the target's
  *  3. weigh each particle by the match of its box's histogram with the
  *     target's: w = exp (-lambda (1 - score)), normalised
  *  4. take the best particle and refine it by hill climbing over its 8
@@ -216,6 +218,7 @@ lspf_tracker_free (LspfTracker * t)
   free (t->map);
   free (t->gmap);
   free (t->scratch);
+  free (t->places);
   lspf_filters_free (t);
   lspf_workers_free (t->workers);
   free (t);
@@ -497,6 +500,56 @@ begin_update (LspfTracker * t, const LspfFrame * frame, LspfStep * u)
   u->py = t->ey;
 }
 
+/* A global search's particles thrown over the frame by predict(): every
+ * other one goes instead near one of the places whose colours are most
+ * like the target's (lspf_likely_places()), by the random walk's step, so
+ * that a small target in a large frame is looked at where it is likely
+ * to be.  Where the work cannot be had the particles stay where thrown. */
+static void
+seed_places (LspfTracker * t, const LspfFrame * frame, int lost)
+{
+  const LspfConfig *c = &t->cfg;
+  const LspfRect *r = &t->region;
+  LspfRect b = box_at (t, t->ex, t->ey, t->es);
+  int px[LSPF_MAX_PLACES], py[LSPF_MAX_PLACES], np, i, g = 0;
+  uint8_t lik[256];
+  size_t need;
+
+  if (c->global_places <= 0)
+    return;
+  need = lspf_places_work_size (r->width, r->height, b.width, b.height);
+  if (need == 0)
+    return;
+  if (need > t->places_cap) {
+    uint64_t *w = malloc (need * sizeof (uint64_t));
+    if (!w)
+      return;
+    free (t->places);
+    t->places = w;
+    t->places_cap = need;
+  }
+  lspf_colour_likelihood (t, lik);
+  np = lspf_likely_places (t->map, r->width, r->height, r->width, lik,
+      b.width, b.height, c->global_places, px, py, t->places);
+  for (i = 0; i < c->n_particles && np > 0; i++) {
+    LspfParticle *p = &t->parts[i];
+    int k;
+
+    if (lost && (i & 1))
+      continue;                 /* near the last place */
+    k = g++;
+    if (!(k & 1))
+      continue;                 /* left where thrown */
+    k = (k / 2) % np;
+    p->x = (float) clampd (r->x + px[k] + b.width * 0.5
+        + c->sigma_pos * lspf_rng_gauss (&t->rng), 0.0, frame->width - 1.0);
+    p->y = (float) clampd (r->y + py[k] + b.height * 0.5
+        + c->sigma_pos * lspf_rng_gauss (&t->rng), 0.0, frame->height - 1.0);
+    p->scale = (float) t->es;
+    t->boxes[i] = box_at (t, p->x, p->y, p->scale);
+  }
+}
+
 /* Steps 1 and 2: moves the particles and maps the region they cover. */
 static int
 step_predict (LspfTracker * t, LspfStep * u)
@@ -526,6 +579,8 @@ step_predict (LspfTracker * t, LspfStep * u)
   if (ret != LSPF_OK)
     return ret;
   t->frame = frame;
+  if (u->global)
+    seed_places (t, frame, t->state == LSPF_STATE_LOST);
   lspf_check_distractors (t);
   return LSPF_OK;
 }

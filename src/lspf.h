@@ -87,6 +87,7 @@ typedef struct
   double lambda;
   double lost_threshold;
   double reacquire_threshold;
+  int global_places;
   int grid_cols;
   int grid_rows;
   double grad_weight;
@@ -106,6 +107,7 @@ typedef struct
 
 #define LSPF_MAX_PARTICLES 100000
 #define LSPF_MAX_DISTRACTORS 8
+#define LSPF_MAX_PLACES 64
 /* See LspfResult.contrast; docs/element.md gives the contrast of the
  * shipped sequences' targets. */
 #define LSPF_LOW_CONTRAST 0.15
@@ -119,7 +121,8 @@ void lspf_config_init (LspfConfig * cfg);
  * Bhattacharyya, local search, residual resampling).  docs/element.md
  * gives it as a gst-launch line. */
 #define LSPF_PAPER_SETTINGS "grid-cols=1 grid-rows=1 edge-weight=0 " \
-    "h-bins=8 s-bins=8 v-bins=8 s-min=26 template-weight=0 scale-rate=0"
+    "h-bins=8 s-bins=8 v-bins=8 s-min=26 template-weight=0 scale-rate=0 " \
+    "global-places=0"
 
 /* Fills @cfg with the defaults, then LSPF_PAPER_SETTINGS. */
 void lspf_config_paper (LspfConfig * cfg);

@@ -323,6 +323,75 @@ test_lost_and_found (void)
   lspf_tracker_free (t);
 }
 
+/* A small target that vanishes and comes back far away in a large frame,
+ * at 8 seeds: the global search's places (global-places) find it on the
+ * frame it returns, where particles thrown uniformly find it later; while
+ * it is away, no place on background is taken for it.  far_return()
+ * gives the frame it was found at, 40 for never. */
+#define BW 960
+#define BH 540
+#define BTW 16
+#define BTH 20
+
+static int
+far_return (int places, int seed, int *lost_absent, int *absent)
+{
+  static uint8_t back[BW * BH * 3], rgb[BW * BH * 3];
+  LspfConfig c;
+  LspfTracker *t;
+  LspfFrame f = rgb_frame (rgb, BW, BH);
+  LspfRect init = { 100, 100, BTW, BTH };
+  LspfResult r;
+  int i, found = 40;
+
+  synth_background (back, BW, BH, BW * 3, 11);
+  lspf_config_init (&c);
+  c.seed = seed;
+  c.global_places = places;
+  t = lspf_tracker_new (&c, NULL);
+  memcpy (rgb, back, sizeof (back));
+  synth_target (rgb, BW, BH, BW * 3, 100, 100, BTW, BTH);
+  CHECK (lspf_tracker_set_target (t, &f, &init, NULL) == LSPF_OK, "set");
+  *lost_absent = *absent = 0;
+  for (i = 1; i < 40; i++) {
+    memcpy (rgb, back, sizeof (back));
+    if (i >= 20)
+      synth_target (rgb, BW, BH, BW * 3, 800, 420, BTW, BTH);
+    CHECK (lspf_tracker_update (t, &f, &r) == LSPF_OK, "update %d", i);
+    if (i < 20) {
+      (*absent)++;
+      *lost_absent += r.state == LSPF_STATE_LOST;
+    } else if (found == 40 && r.state == LSPF_STATE_TRACKING
+        && hypot (r.box.x - 800, r.box.y - 420) <= 6.0) {
+      found = i;
+    }
+  }
+  lspf_tracker_free (t);
+  return found;
+}
+
+static void
+test_global_places (void)
+{
+  int lost, absent, seed, late = 0, late_uniform = 0;
+
+  for (seed = 1; seed <= 8; seed++) {
+    int a = far_return (16, seed, &lost, &absent);
+    CHECK (lost == absent, "seed %d, absent: lost on %d of %d frames", seed,
+        lost, absent);
+    CHECK (a <= 21, "seed %d: found at frame %d, back at 20", seed, a);
+    late += a - 20;
+    a = far_return (0, seed, &lost, &absent);
+    CHECK (lost == absent, "seed %d, uniformly, absent: lost on %d of %d "
+        "frames", seed, lost, absent);
+    late_uniform += a - 20;
+  }
+  printf ("global places: found %d frames late over 8 seeds, uniformly %d\n",
+      late, late_uniform);
+  CHECK (late < late_uniform, "places %d frames late, uniformly %d", late,
+      late_uniform);
+}
+
 /* The confidence's parts in LspfResult, as the target leaves and comes
  * back: the colour confidence in [0,1], the judge's PSR where it
  * answered, and under Bolme's failure level 7 the state lost (its cap);
@@ -980,6 +1049,7 @@ main (void)
   test_follow ();
   test_determinism ();
   test_lost_and_found ();
+  test_global_places ();
   test_confidence_parts ();
   test_look_alike ();
   test_wall_template ();

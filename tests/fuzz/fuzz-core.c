@@ -221,6 +221,8 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
       cfg->scale_rate = fuzz_double (r, 0.0, 1.0);
     if (more & 64)
       cfg->template_signed = !cfg->template_signed;
+    if (more & 128)
+      cfg->global_places = fuzz_int (r, 0, LSPF_MAX_PLACES);
   }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)

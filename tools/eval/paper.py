@@ -2,12 +2,14 @@
 
 The same words as LSPF_PAPER_SETTINGS in src/lspf.h (the docs test suite
 checks that the copies agree): one 8x8x8 HSV histogram of the box, no
-edges, no template or scale filter; 250 particles, Bhattacharyya, local
-search and residual resampling are the element's defaults.
+edges, no template or scale filter, a global search thrown uniformly;
+250 particles, Bhattacharyya, local search and residual resampling are
+the element's defaults.
 """
 
 PAPER_SETTINGS = ("grid-cols=1 grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 "
-                  "v-bins=8 s-min=26 template-weight=0 scale-rate=0")
+                  "v-bins=8 s-min=26 template-weight=0 scale-rate=0 "
+                  "global-places=0")
 
 MEASURES = ('bhattacharyya', 'chi-square', 'correlation', 'intersection')
 
