@@ -33,14 +33,19 @@ SKIP = 77
 # (0.447) hold the template term and its judge; david, a target of low
 # contrast (0.089), its confidence from the judge alone (docs/accuracy.md,
 # "A target of low contrast judged by the template"; 0.159/0.180/75.3%
-# before).
+# before).  With the global search's places (global-places, 16), panda
+# and bag at seed 0 were measured at 0.359/0.756/28.2% with 100% of its
+# 270 absent frames lost and 0.547/0.492/32.3% (docs/accuracy.md, "The
+# global search's places"), and their floors follow that, as above; over
+# ten seeds the two are where they were (panda 0.443 -> 0.432, bag 0.528
+# -> 0.527), so seed 0 is the one that moved.
 FLOORS = {
     'crossing': (0.72, 0.94, 0.06, None),
     'girl': (0.52, 0.76, 0.27, None),
     'book': (0.32, 0.53, 0.57, None),
     'car': (0.78, 0.93, 0.07, 0.28),
-    'panda': (0.38, 0.75, 0.29, 0.73),
-    'bag': (0.46, 0.52, 0.40, None),
+    'panda': (0.30, 0.70, 0.34, 0.88),
+    'bag': (0.46, 0.43, 0.40, None),
     'david': (0.26, 0.33, 0.67, None),
 }
 # Changed conditions (lspf-eval's --every and --pre): every frame the
