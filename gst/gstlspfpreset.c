@@ -3,7 +3,8 @@
  * GstPreset's own presets (saved by an application in the user's preset
  * file) work as for any element; one is built in and always listed:
  * "paper", the tracker of Majumdar et al. (LSPF_PAPER_SETTINGS: one 8x8x8
- * HSV histogram of the box, no edges, no template or scale filter).
+ * HSV histogram of the box, no edges, no template or scale filter, a
+ * global search thrown uniformly).
  * Loading it sets those properties and no others, as gst-launch would
  * from the same words, with the same effect (on a tracked target, from
  * the next frame: the colour model is made again, the template and the

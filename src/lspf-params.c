@@ -271,13 +271,13 @@ static const LspfParam params[] = {
     .nick = "Global places",
     .blurb = "Places most like the target that a global search looks at "
         "(0: particles thrown uniformly)",
-    .doc = "How many places a global search (the target lost) sends half of "
-        "its particles to: the boxes of the target's size whose pixels' "
+    .doc = "How many places a global search (the target lost, or after a "
+        "flush) sends half of its particles to: the boxes of the target's size whose pixels' "
         "colours are most likely the target's against the whole frame's "
         "(DAT's object model), none overlapping another.  The other half are "
         "thrown uniformly over the frame, so that a target whose colours "
         "changed can still be found.  0 throws them all uniformly, as the "
-        "paper's tracker does (docs/algorithm.md, step 1).",
+        "paper's tracker does (docs/algorithm.md, step 2).",
     .invalid = "global places out of range",
     .since = "0.2",
   },
