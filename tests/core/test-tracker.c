@@ -324,10 +324,11 @@ test_lost_and_found (void)
 }
 
 /* A small target that vanishes and comes back far away in a large frame,
- * at 8 seeds: the global search's places (global-places) find it on the
- * frame it returns, where particles thrown uniformly find it later; while
- * it is away, no place on background is taken for it.  far_return()
- * gives the frame it was found at, 40 for never. */
+ * at 8 seeds: the global search's places (global-places) find it within a
+ * frame of its return, where particles thrown uniformly find it later
+ * (39 frames late over the 8 when written); while it is away, no place on
+ * background is taken for it.  far_return() gives the frame it was found
+ * at, 40 for never. */
 #define BW 960
 #define BH 540
 #define BTW 16
