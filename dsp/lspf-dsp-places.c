@@ -31,20 +31,6 @@ lspf_map_counts (const uint8_t * map, int w, int h, int stride,
   }
 }
 
-/* The grid's step: a quarter of the box's shorter side, coarser where the
- * frame would hold more than LSPF_PLACES_GRID blocks. */
-static int
-grid_step (int w, int h, int bw, int bh)
-{
-  int s = (bw < bh ? bw : bh) / 4;
-
-  if (s < 1)
-    s = 1;
-  while ((int64_t) (w / s) * (h / s) > LSPF_PLACES_GRID)
-    s++;
-  return s;
-}
-
 /* The box's side in blocks of @s pixels, rounded, at least one. */
 static int
 blocks_of (int side, int s)
@@ -53,14 +39,31 @@ blocks_of (int side, int s)
   return k < 1 ? 1 : k;
 }
 
-size_t
-lspf_places_work_size (int w, int h, int bw, int bh)
+int
+lspf_places_grid (int w, int h, int bw, int bh, int *step, int *kx, int *ky)
 {
   int s;
 
   if (w < 1 || h < 1 || bw < 1 || bh < 1)
     return 0;
-  s = grid_step (w, h, bw, bh);
+  s = (bw < bh ? bw : bh) / 4;
+  if (s < 1)
+    s = 1;
+  while ((int64_t) (w / s) * (h / s) > LSPF_PLACES_GRID)
+    s++;
+  *step = s;
+  *kx = blocks_of (bw, s);
+  *ky = blocks_of (bh, s);
+  return 1;
+}
+
+size_t
+lspf_places_work_size (int w, int h, int bw, int bh)
+{
+  int s, kx, ky;
+
+  if (!lspf_places_grid (w, h, bw, bh, &s, &kx, &ky))
+    return 0;
   /* the blocks' sums table, then one score a place */
   return (size_t) (w / s + 1) * (h / s + 1) + (size_t) (w / s) * (h / s);
 }
@@ -75,14 +78,11 @@ lspf_likely_places (const uint8_t * map, int w, int h, int stride,
   uint64_t *sum;
   int64_t *score;
 
-  if (!map || !lik || !px || !py || !work || kmax < 1 || w < 1 || h < 1
-      || stride < w || bw < 1 || bh < 1)
+  if (!map || !lik || !px || !py || !work || kmax < 1 || stride < w
+      || !lspf_places_grid (w, h, bw, bh, &s, &kx, &ky))
     return 0;
-  s = grid_step (w, h, bw, bh);
   nbx = w / s;
   nby = h / s;
-  kx = blocks_of (bw, s);
-  ky = blocks_of (bh, s);
   if (nbx < 1 || nby < 1 || kx > nbx || ky > nby)
     return 0;
   tw = (size_t) nbx + 1;

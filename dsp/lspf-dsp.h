@@ -481,6 +481,14 @@ int lspf_cell_bin_signed (int dx, int dy);
 void lspf_map_counts (const uint8_t * map, int w, int h, int stride,
     uint32_t * counts);
 
+/* The grid lspf_likely_places() scores @bw x @bh boxes on in a @w x @h
+ * map: its step @step in pixels, a quarter of the box's shorter side (at
+ * least 1, raised until the map holds at most LSPF_PLACES_GRID blocks),
+ * and the box in whole steps, @kx x @ky (rounded, at least 1).  0 for a
+ * bad size, else 1. */
+int lspf_places_grid (int w, int h, int bw, int bh, int *step, int *kx,
+    int *ky);
+
 /* The uint64_t values of work lspf_likely_places() needs; 0 for a bad
  * size. */
 size_t lspf_places_work_size (int w, int h, int bw, int bh);

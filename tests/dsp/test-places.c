@@ -13,35 +13,19 @@
 #include "lspf-dsp.h"
 #include "test-util.h"
 
-/* The kernel's grid, restated: a quarter of the shorter side, raised
- * until at most LSPF_PLACES_GRID blocks. */
-static int
-step_of (int w, int h, int bw, int bh)
-{
-  int s = (bw < bh ? bw : bh) / 4;
-  if (s < 1)
-    s = 1;
-  while ((long long) (w / s) * (h / s) > LSPF_PLACES_GRID)
-    s++;
-  return s;
-}
-
-static int
-blocks (int side, int s)
-{
-  int k = (side + s / 2) / s;
-  return k < 1 ? 1 : k;
-}
-
-/* The places by summing every box's pixels directly. */
+/* The places on the kernel's grid (checked apart, test_grid()) by
+ * summing every box's pixels directly. */
 static int
 direct_places (const uint8_t * map, int w, int h, int stride,
     const uint8_t * lik, int bw, int bh, int kmax, int *px, int *py)
 {
-  int s = step_of (w, h, bw, bh), kx = blocks (bw, s), ky = blocks (bh, s);
-  int gx = w / s - kx + 1, gy = h / s - ky + 1, x, y, n = 0;
+  int s, kx, ky, gx, gy, x, y, n = 0;
   long long *score;
 
+  if (!lspf_places_grid (w, h, bw, bh, &s, &kx, &ky))
+    return 0;
+  gx = w / s - kx + 1;
+  gy = h / s - ky + 1;
   if (gx < 1 || gy < 1)
     return 0;
   score = malloc (sizeof (long long) * gx * gy);
@@ -88,6 +72,42 @@ run (const uint8_t * map, int w, int h, int stride, const uint8_t * lik,
       work);
   free (work);
   return n;
+}
+
+/* The grid: a quarter of the box's shorter side, at least 1, raised until
+ * the map holds at most LSPF_PLACES_GRID blocks; the box rounded to whole
+ * steps, at least one. */
+static void
+test_grid (void)
+{
+  static const struct
+  {
+    int w, h, bw, bh, s, kx, ky;
+  } cases[] = {
+    {320, 240, 40, 80, 10, 4, 8},
+    {320, 240, 42, 81, 10, 4, 8},       /* 4.2 and 8.1 steps */
+    {320, 240, 46, 86, 11, 4, 8},       /* 46 / 4 = 11: 4.2, 7.8 */
+    {200, 200, 3, 9, 1, 3, 9},          /* a quarter of 3 is 0: 1 */
+    {320, 240, 3, 9, 2, 2, 5},          /* 1 gives 76,800 blocks: 2 */
+    {1280, 720, 30, 30, 7, 4, 4},       /* 182 x 102 blocks */
+    {3840, 2160, 2, 2, 12, 1, 1},       /* 320 x 180 blocks */
+    {3840, 2160, 8, 5, 12, 1, 1},       /* 8 / 12 and 5 / 12 round to 1 */
+    {1024, 64, 1024, 64, 16, 64, 4},
+  };
+  int i, s, kx, ky;
+
+  for (i = 0; i < (int) (sizeof (cases) / sizeof (cases[0])); i++) {
+    int ok = lspf_places_grid (cases[i].w, cases[i].h, cases[i].bw,
+        cases[i].bh, &s, &kx, &ky);
+    CHECK (ok && s == cases[i].s && kx == cases[i].kx && ky == cases[i].ky,
+        "%dx%d, box %dx%d: step %d, box %dx%d steps; want %d, %dx%d",
+        cases[i].w, cases[i].h, cases[i].bw, cases[i].bh, s, kx, ky,
+        cases[i].s, cases[i].kx, cases[i].ky);
+    CHECK ((long long) (cases[i].w / s) * (cases[i].h / s) <= LSPF_PLACES_GRID,
+        "case %d: %d x %d blocks", i, cases[i].w / s, cases[i].h / s);
+  }
+  CHECK (!lspf_places_grid (0, 240, 40, 80, &s, &kx, &ky), "no map");
+  CHECK (!lspf_places_grid (320, 240, 40, 0, &s, &kx, &ky), "no box");
 }
 
 static void
@@ -217,6 +237,7 @@ test_bounded (void)
 int
 main (void)
 {
+  test_grid ();
   test_against_direct ();
   test_meaning ();
   test_bounded ();
