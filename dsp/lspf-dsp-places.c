@@ -12,23 +12,42 @@
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
+#include <string.h>
+
 #include "lspf-dsp.h"
 
 void
 lspf_map_counts (const uint8_t * map, int w, int h, int stride,
     uint32_t * counts)
 {
+  /* Eight tables, a pixel in eight to each: runs of one bin (flat
+   * background) would otherwise wait on the count just written. */
+  uint32_t tab[8][256];
   int x, y;
 
   for (x = 0; x < 256; x++)
     counts[x] = 0;
   if (!map || w < 1 || h < 1 || stride < w)
     return;
+  memset (tab, 0, sizeof (tab));
   for (y = 0; y < h; y++) {
     const uint8_t *row = map + (size_t) y * stride;
-    for (x = 0; x < w; x++)
-      counts[row[x]]++;
+    for (x = 0; x + 8 <= w; x += 8) {
+      tab[0][row[x]]++;
+      tab[1][row[x + 1]]++;
+      tab[2][row[x + 2]]++;
+      tab[3][row[x + 3]]++;
+      tab[4][row[x + 4]]++;
+      tab[5][row[x + 5]]++;
+      tab[6][row[x + 6]]++;
+      tab[7][row[x + 7]]++;
+    }
+    for (; x < w; x++)
+      tab[0][row[x]]++;
   }
+  for (x = 0; x < 256; x++)
+    counts[x] = tab[0][x] + tab[1][x] + tab[2][x] + tab[3][x] + tab[4][x]
+        + tab[5][x] + tab[6][x] + tab[7][x];
 }
 
 /* The box's side in blocks of @s pixels, rounded, at least one. */
@@ -68,6 +87,18 @@ lspf_places_work_size (int w, int h, int bw, int bh)
   return (size_t) (w / s + 1) * (h / s + 1) + (size_t) (w / s) * (h / s);
 }
 
+/* The first column of the highest of the @n scores of @row. */
+static int
+row_best (const int64_t * row, int n)
+{
+  int x, bx = 0;
+
+  for (x = 1; x < n; x++)
+    if (row[x] > row[bx])
+      bx = x;
+  return bx;
+}
+
 int
 lspf_likely_places (const uint8_t * map, int w, int h, int stride,
     const uint8_t * lik, int bw, int bh, int kmax, int *px, int *py,
@@ -76,7 +107,7 @@ lspf_likely_places (const uint8_t * map, int w, int h, int stride,
   int s, nbx, nby, kx, ky, gx, gy, x, y, n = 0;
   size_t tw;
   uint64_t *sum;
-  int64_t *score;
+  int64_t *score, *best_col;
 
   if (!map || !lik || !px || !py || !work || kmax < 1 || stride < w
       || !lspf_places_grid (w, h, bw, bh, &s, &kx, &ky))
@@ -98,10 +129,16 @@ lspf_likely_places (const uint8_t * map, int w, int h, int stride,
     uint64_t *out = sum + (size_t) (y / s + 1) * tw + 1;
     int b, i;
     for (b = 0; b < nbx; b++) {
-      uint32_t acc = 0;
-      for (i = 0; i < s; i++)
-        acc += lik[row[b * s + i]];
-      out[b] += acc;
+      /* two sums, so that the lookups do not wait on one another */
+      const uint8_t *p = row + (size_t) b * s;
+      uint32_t a0 = 0, a1 = 0;
+      for (i = 0; i + 2 <= s; i += 2) {
+        a0 += lik[p[i]];
+        a1 += lik[p[i + 1]];
+      }
+      if (i < s)
+        a0 += lik[p[i]];
+      out[b] += a0 + a1;
     }
   }
   for (y = 1; y <= nby; y++)
@@ -121,26 +158,36 @@ lspf_likely_places (const uint8_t * map, int w, int h, int stride,
     }
 
   /* The best box, then the best that overlaps none taken before (ties to
-   * the first in row order). */
+   * the first in row order): each row's best column is kept (in the
+   * sums' room, free now), so that a choice reads one score a row and
+   * rescans only the rows it covered. */
+  best_col = (int64_t *) sum;
+  for (y = 0; y < gy; y++)
+    best_col[y] = row_best (score + (size_t) y * gx, gx);
   while (n < kmax) {
     int64_t best = -1;
     int bx = 0, by = 0;
     for (y = 0; y < gy; y++)
-      for (x = 0; x < gx; x++)
-        if (score[(size_t) y * gx + x] > best) {
-          best = score[(size_t) y * gx + x];
-          bx = x;
-          by = y;
-        }
+      if (score[(size_t) y * gx + best_col[y]] > best) {
+        best = score[(size_t) y * gx + best_col[y]];
+        bx = (int) best_col[y];
+        by = y;
+      }
     if (best < 0)
       break;
     px[n] = bx * s;
     py[n] = by * s;
     n++;
-    for (y = by - ky + 1; y < by + ky; y++)
+    for (y = by - ky + 1; y < by + ky; y++) {
+      int64_t *r;
+      if (y < 0 || y >= gy)
+        continue;
+      r = score + (size_t) y * gx;
       for (x = bx - kx + 1; x < bx + kx; x++)
-        if (x >= 0 && y >= 0 && x < gx && y < gy)
-          score[(size_t) y * gx + x] = -1;
+        if (x >= 0 && x < gx)
+          r[x] = -1;
+      best_col[y] = row_best (r, gx);
+    }
   }
   return n;
 }
