@@ -17,11 +17,15 @@ state's shares pool the frames of every run.
     /usr/bin/python3 tools/core-halves.py -d HELD      # every sequence in HELD
     /usr/bin/python3 tools/core-halves.py --save base.json
     /usr/bin/python3 tools/core-halves.py --against base.json KEY=VALUE
+    /usr/bin/python3 tools/core-halves.py --hold-lost --against base.json
 
 --save keeps every run's scores; --against compares this run with such a
 file on the sequences and seeds both hold: per group, the change of AUC
 and F with its standard error over the seeds and over the sequences, and
 how many sequences rose and fell.
+
+--hold-lost scores each lost frame with the last box tracked before it:
+what the same run would score had the core held its box while lost.
 
 KEY=VALUE arguments go to lspf-core-eval (its --help lists them).
 Sequences outside the two halves are scored as one group, "all".
@@ -38,10 +42,18 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from eval import coredump, metrics, report, sequences  # noqa: E402
 
 
-def run_one(binary, keys, path, seed):
+def run_one(binary, keys, path, seed, hold=False):
     rows = list(coredump.frames(coredump.run(binary, keys, path, seed)))
     boxes = [box for _, _, box, _ in rows]
     lost = [state != coredump.TRACKING for _, state, _, _ in rows]
+    if hold:
+        # What a lost state that kept its last tracked box would score.
+        last = None
+        for i, box in enumerate(boxes):
+            if not lost[i]:
+                last = box
+            elif last is not None:
+                boxes[i] = last
     conf = [float(kv['c']) for _, _, _, kv in rows]
     n = len(boxes)
     seq = sequences.Sequence(path)
@@ -86,6 +98,9 @@ def main():
     coredump.add_arguments(ap, 'names under --data (default: the halves; '
                            'with another --data, every folder in it)',
                            [0, 1, 2])
+    ap.add_argument('--hold-lost', action='store_true',
+                    help='score each lost frame with the last box tracked '
+                    'before it, as if the core held its box while lost')
     ap.add_argument('--per', action='store_true',
                     help='also print each sequence: AUC / F per seed')
     ap.add_argument('--save', metavar='FILE',
@@ -107,7 +122,8 @@ def main():
     jobs = [(name, seed) for seed in a.seeds for name in a.sequences]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as ex:
         futs = {job: ex.submit(run_one, binary, keys,
-                               os.path.join(a.data, job[0]), job[1])
+                               os.path.join(a.data, job[0]), job[1],
+                               a.hold_lost)
                 for job in jobs}
         res = {job: f.result() for job, f in futs.items()}
 
@@ -136,7 +152,8 @@ def main():
               share(every['tracking_off_target'])))
     if a.save:
         report.write_runs(res, a.save, {'data': a.data, 'keys': keys,
-                                        'build': a.build})
+                                        'build': a.build,
+                                        'hold_lost': a.hold_lost})
     if a.against:
         print_against(res, a.against, groups)
     if a.per:
