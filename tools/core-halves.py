@@ -47,13 +47,7 @@ def run_one(binary, keys, path, seed, hold=False):
     boxes = [box for _, _, box, _ in rows]
     lost = [state != coredump.TRACKING for _, state, _, _ in rows]
     if hold:
-        # What a lost state that kept its last tracked box would score.
-        last = None
-        for i, box in enumerate(boxes):
-            if not lost[i]:
-                last = box
-            elif last is not None:
-                boxes[i] = last
+        boxes = coredump.hold_lost(boxes, lost)
     conf = [float(kv['c']) for _, _, _, kv in rows]
     n = len(boxes)
     seq = sequences.Sequence(path)

@@ -71,7 +71,7 @@ def main():
         print('SKIP: numpy is not installed (apt install python3-numpy)')
         return SKIP
     sys.path.insert(0, args.tools)
-    from eval import driver, metrics, report
+    from eval import coredump, driver, metrics, report
 
     failures = []
 
@@ -349,6 +349,13 @@ def main():
           and data['a|t']['pcc'] is None
           and data['a|t']['fmax_threshold'] is None
           and close(data['a|t']['lt_f'], 0.25))
+
+    # core-halves --hold-lost: a lost frame shows the last tracked box;
+    # lost frames before any tracked one keep their own.
+    held = coredump.hold_lost(['a', 'b', 'c', 'd', 'e', 'f'],
+                              [True, False, True, True, False, True])
+    check('hold_lost: lost frames hold the last tracked box',
+          held == ['a', 'b', 'b', 'b', 'e', 'e'])
 
     # core-halves --save / --against: runs kept, then compared in pairs.
     def run_(auc, pr, re):

@@ -59,3 +59,16 @@ def frames(text):
         w, h = map(int, f[4].split('x'))
         yield (int(f[1]), int(f[2]), (x, y, w, h),
                dict(t.split('=', 1) for t in f[5:] if '=' in t))
+
+
+def hold_lost(boxes, lost):
+    """@boxes with each lost frame's box replaced by the last box of a
+    frame not lost before it (kept where there is none): what a lost
+    state that held its box would report."""
+    out, last = list(boxes), None
+    for i, box in enumerate(boxes):
+        if not lost[i]:
+            last = box
+        elif last is not None:
+            out[i] = last
+    return out
