@@ -27,7 +27,8 @@
  * the table, every frame's state, box, confidence, score, spread and
  * contrast at full precision, for byte-for-byte comparisons of two
  * builds; dump=2 adds the colour confidence and the judge's PSR, cc= and
- * psr=), paper=1 (the paper's tracker, LSPF_PAPER_SETTINGS; the keys
+ * psr=; dump=3 adds each update's wall time, ms=, for timings: such lines
+ * differ from run to run), paper=1 (the paper's tracker, LSPF_PAPER_SETTINGS; the keys
  * after it change it).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
@@ -242,7 +243,7 @@ print_help (void)
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
       "  frames=N  verbose=1  upscale=F  every=K  grey=1  dim=F  zoom=F\n"
-      "  dsp=none|simd|opencl|auto  dump=1|2\n"
+      "  dsp=none|simd|opencl|auto  dump=1|2|3\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
       "\nTracker parameters (lspftracker's properties):\n");
@@ -276,10 +277,11 @@ print_help (void)
 }
 
 /* dump=2 adds the confidence's parts (the line of dump=1 unchanged
- * before them, so that dumps of builds before them still compare). */
+ * before them, so that dumps of builds before them still compare);
+ * dump=3 adds the update's time, @ms. */
 static void
 dump_result (const std::string & seq, size_t i, const LspfResult & r,
-    int dump)
+    int dump, double ms = -1.0)
 {
   printf ("%s %zu %d %d,%d %dx%d c=%.17g s=%.17g sp=%.17g ct=%.17g "
       "xy=%.17g,%.17g sc=%.17g it=%d ev=%d g=%d", seq.c_str (), i,
@@ -288,6 +290,8 @@ dump_result (const std::string & seq, size_t i, const LspfResult & r,
       r.evaluations, r.global);
   if (dump > 1)
     printf (" cc=%.17g psr=%.17g", r.colour_confidence, r.judge_psr);
+  if (dump > 2)
+    printf (" ms=%.4f", ms);
   printf ("\n");
 }
 
@@ -420,10 +424,11 @@ main (int argc, char **argv)
       }
       auto t0 = std::chrono::steady_clock::now ();
       lspf_tracker_update (t, &f, &r);
-      ms += std::chrono::duration < double, std::milli >
+      double dt = std::chrono::duration < double, std::milli >
           (std::chrono::steady_clock::now () - t0).count ();
+      ms += dt;
       if (dump) {
-        dump_result (seq, i, r, dump);
+        dump_result (seq, i, r, dump, dt);
         continue;
       }
       bool lost = r.state != LSPF_STATE_TRACKING;
