@@ -272,7 +272,8 @@ static const LspfParam params[] = {
     .blurb = "Places most like the target that a global search looks at "
         "(0: particles thrown uniformly)",
     .doc = "How many places a global search (the target lost, or after a "
-        "flush) sends half of its particles to: the boxes of the target's size whose pixels' "
+        "flush) sends half of its particles to: the boxes of the target's "
+        "size whose pixels' "
         "colours are most likely the target's against the whole frame's "
         "(DAT's object model), none overlapping another.  The other half are "
         "thrown uniformly over the frame, so that a target whose colours "

@@ -359,9 +359,16 @@ lspf_tracker_get_particles (const LspfTracker * t, int *n)
   return t ? t->prev : NULL;
 }
 
-/* Step 1: move the particles, or spread them over the frame.  While
- * lost, every other particle searches around the last place the target
- * was seen instead: a target lost for a moment is found there again. */
+/* While lost, every other particle searches around the last place the
+ * target was seen: a target lost for a moment is found there again. */
+static inline int
+near_last_place (int lost, int i)
+{
+  return lost && (i & 1);
+}
+
+/* Step 1: move the particles, or spread them over the frame (but those
+ * near_last_place()). */
 static void
 predict (LspfTracker * t, const LspfFrame * frame, int global, int lost)
 {
@@ -373,7 +380,7 @@ predict (LspfTracker * t, const LspfFrame * frame, int global, int lost)
     LspfParticle *p = &t->parts[i];
     double x, y, s = p->scale;
 
-    if (lost && (i & 1)) {
+    if (near_last_place (lost, i)) {
       x = t->lx + 2.0 * c->sigma_pos * lspf_rng_gauss (&t->rng);
       y = t->ly + 2.0 * c->sigma_pos * lspf_rng_gauss (&t->rng);
       s = t->ls;
@@ -535,8 +542,8 @@ seed_places (LspfTracker * t, const LspfFrame * frame, int lost)
     LspfParticle *p = &t->parts[i];
     int k;
 
-    if (lost && (i & 1))
-      continue;                 /* near the last place */
+    if (near_last_place (lost, i))
+      continue;
     k = g++;
     if (!(k & 1))
       continue;                 /* left where thrown */

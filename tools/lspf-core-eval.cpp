@@ -28,8 +28,8 @@
  * contrast at full precision, for byte-for-byte comparisons of two
  * builds; dump=2 adds the colour confidence and the judge's PSR, cc= and
  * psr=; dump=3 adds each update's wall time, ms=, for timings: such lines
- * differ from run to run), paper=1 (the paper's tracker, LSPF_PAPER_SETTINGS; the keys
- * after it change it).
+ * differ from run to run), paper=1 (the paper's tracker,
+ * LSPF_PAPER_SETTINGS; the keys after it change it).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
