@@ -11,14 +11,15 @@
 #include "lspf-tracker-priv.h"
 
 /* Maps of @bytes for colour and edges, and edge scratch for rows of
- * @width pixels. */
+ * @width pixels.  The edge map starts as bins (zeros): tiles that a
+ * frame does not make (defer_edges()) hold an earlier frame's. */
 static int
 ensure_map (LspfTracker * t, size_t bytes, int width)
 {
   size_t sb = 3 * ((size_t) width + 2);
 
   if (bytes > t->map_cap) {
-    uint8_t *m = malloc (bytes), *g = malloc (bytes);
+    uint8_t *m = malloc (bytes), *g = calloc (bytes, 1);
     if (!m || !g) {
       free (m);
       free (g);
@@ -41,10 +42,103 @@ ensure_map (LspfTracker * t, size_t bytes, int width)
   return LSPF_OK;
 }
 
-/* Bins of @region of @frame into t->map. */
+/* The edge map of @rect of @frame into @out, rows @stride apart. */
+static void
+edge_map (LspfTracker * t, const LspfFrame * frame, const LspfRect * rect,
+    uint8_t * out, int stride)
+{
+  if (t->ops->grad_map)
+    t->ops->grad_map (t->ops, frame, rect, t->cfg.grad_bins,
+        t->cfg.grad_min, out, stride, t->scratch);
+  else
+    lspf_grad_map_ref (frame, rect, t->cfg.grad_bins, t->cfg.grad_min,
+        out, stride, t->scratch);
+}
+
+/* Side of the edge map's tiles made on demand. */
+#define EDGE_TILE 16
+
+/* Owes the edge map of the current region by tiles (edges_under()). */
+static int
+defer_edges (LspfTracker * t, const LspfFrame * frame)
+{
+  const LspfRect *r = &t->region;
+  int tx = (r->width + EDGE_TILE - 1) / EDGE_TILE;
+  int ty = (r->height + EDGE_TILE - 1) / EDGE_TILE;
+  size_t n = (size_t) tx * ty;
+
+  if (n > t->tiles_cap) {
+    uint8_t *m = malloc (n);
+    if (!m)
+      return LSPF_ERROR_NO_MEMORY;
+    free (t->tiles);
+    t->tiles = m;
+    t->tiles_cap = n;
+  }
+  memset (t->tiles, 0, n);
+  /* The tiles not made keep bins of an earlier frame: no box reads
+   * them, and where the simd histograms pass over them they count each
+   * as often out as in. */
+  t->tiles_x = tx;
+  t->tiles_y = ty;
+  t->edges_frame = frame;
+  return LSPF_OK;
+}
+
+/* Makes the owed edge map's tiles under the @n boxes @cells: those
+ * marked, then each row's runs of them at once. */
+static void
+edges_under (LspfTracker * t, const LspfRect * cells, int n)
+{
+  const LspfRect *r = &t->region;
+  int i, tx, ty;
+
+  if (!t->edges_frame)
+    return;
+  for (i = 0; i < n; i++) {
+    const LspfRect *c = &cells[i];
+    int64_t x0 = (int64_t) c->x - r->x, y0 = (int64_t) c->y - r->y;
+    int64_t x1 = x0 + c->width, y1 = y0 + c->height;
+
+    x0 = x0 < 0 ? 0 : x0;
+    y0 = y0 < 0 ? 0 : y0;
+    x1 = x1 > r->width ? r->width : x1;
+    y1 = y1 > r->height ? r->height : y1;
+    if (x1 <= x0 || y1 <= y0)
+      continue;
+    for (ty = (int) (y0 / EDGE_TILE); ty <= (y1 - 1) / EDGE_TILE; ty++)
+      for (tx = (int) (x0 / EDGE_TILE); tx <= (x1 - 1) / EDGE_TILE; tx++)
+        if (!t->tiles[(size_t) ty * t->tiles_x + tx])
+          t->tiles[(size_t) ty * t->tiles_x + tx] = 2;
+  }
+  for (ty = 0; ty < t->tiles_y; ty++) {
+    uint8_t *row = t->tiles + (size_t) ty * t->tiles_x;
+    for (tx = 0; tx < t->tiles_x; tx++) {
+      int end = tx, y = ty * EDGE_TILE, x = tx * EDGE_TILE;
+      LspfRect run;
+
+      if (row[tx] != 2)
+        continue;
+      while (end < t->tiles_x && row[end] == 2)
+        row[end++] = 1;
+      run.x = r->x + x;
+      run.y = r->y + y;
+      run.width = (end * EDGE_TILE < r->width ? end * EDGE_TILE : r->width)
+          - x;
+      run.height = y + EDGE_TILE < r->height ? EDGE_TILE : r->height - y;
+      edge_map (t, t->edges_frame, &run,
+          t->gmap + (size_t) y * r->width + x, r->width);
+      tx = end - 1;
+    }
+  }
+}
+
+/* Bins of @region of @frame into t->map, and edges into t->gmap: with
+ * @edges_later only as boxes come to be read (the map is per pixel, so
+ * a tile made late is what the whole map would hold there). */
 int
 lspf_make_map (LspfTracker * t, const LspfFrame * frame,
-    const LspfRect * region)
+    const LspfRect * region, int edges_later)
 {
   int ret = ensure_map (t, (size_t) region->width * region->height,
       region->width);
@@ -52,14 +146,12 @@ lspf_make_map (LspfTracker * t, const LspfFrame * frame,
   if (ret != LSPF_OK)
     return ret;
   t->region = *region;
+  t->edges_frame = NULL;
   t->ops->bin_map (t->ops, frame, region, &t->cfg.binning, t->map,
       region->width);
-  if (t->g_bins && t->ops->grad_map)
-    t->ops->grad_map (t->ops, frame, region, t->cfg.grad_bins,
-        t->cfg.grad_min, t->gmap, region->width, t->scratch);
-  else if (t->g_bins)
-    lspf_grad_map_ref (frame, region, t->cfg.grad_bins, t->cfg.grad_min,
-        t->gmap, region->width, t->scratch);
+  if (!t->g_bins || (edges_later && defer_edges (t, frame) == LSPF_OK))
+    return LSPF_OK;
+  edge_map (t, frame, region, t->gmap, region->width);
   return LSPF_OK;
 }
 
@@ -178,6 +270,8 @@ cell_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base,
   /* The edge call (g = 1) reuses the cells its colour call split. */
   if (g == 0)
     split_cells (t, boxes, n, t->cells + off);
+  else
+    edges_under (t, j.cells, j.n);
   if (t->workers && j.n >= PARALLEL_MIN_BOXES)
     lspf_workers_run (t->workers, t->ops, hist_part, &j);
   else
@@ -279,7 +373,7 @@ lspf_ensure_mapped (LspfTracker * t, const LspfRect * box)
       && in.y + in.height <= r->y + r->height)
     return;
   if (t->wide.width > r->width || t->wide.height > r->height)
-    lspf_make_map (t, t->frame, &t->wide);
+    lspf_make_map (t, t->frame, &t->wide, 0);
 }
 
 /* The score of @box against model set @set. */
@@ -475,7 +569,7 @@ lspf_model_target (LspfTracker * t, const LspfFrame * frame,
   t->n_cells = t->gx * t->gy;
   if (!rect_clip (&around, frame->width, frame->height, &region))
     region = *box;
-  ret = lspf_make_map (t, frame, &region);
+  ret = lspf_make_map (t, frame, &region, 0);
   if (ret != LSPF_OK)
     return ret;
   base = t->n_cap - 1;

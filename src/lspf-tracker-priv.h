@@ -82,6 +82,13 @@ struct _LspfTracker
   uint64_t *places;              /* lspf_likely_places()'s work */
   size_t places_cap;
   LspfRect region;
+  /* An edge map made by tiles under the boxes read (lspf_make_map()'s
+   * edges_later): edges_frame is the frame while tiles are owed, and
+   * tiles[] says which are made. */
+  const LspfFrame *edges_frame;
+  uint8_t *tiles;
+  size_t tiles_cap;
+  int tiles_x, tiles_y;
 
   /* For the local search callback. */
   const LspfFrame *frame;       /* during an update, for lspf_ensure_mapped */
@@ -215,7 +222,7 @@ box_at (const LspfTracker * t, double cx, double cy, double scale)
 
 /* lspf-score.c */
 int lspf_make_map (LspfTracker * t, const LspfFrame * frame,
-    const LspfRect * region);
+    const LspfRect * region, int edges_later);
 void lspf_colour_likelihood (LspfTracker * t, uint8_t * lik);
 void lspf_box_histograms (LspfTracker * t, const LspfRect * boxes, int n,
     int base);

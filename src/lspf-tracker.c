@@ -219,6 +219,7 @@ lspf_tracker_free (LspfTracker * t)
   free (t->gmap);
   free (t->scratch);
   free (t->places);
+  free (t->tiles);
   lspf_filters_free (t);
   lspf_workers_free (t->workers);
   free (t);
@@ -582,7 +583,9 @@ step_predict (LspfTracker * t, LspfStep * u)
    * the union always meets the frame (centres stay inside it). */
   widen (&region, c->local_search ? (int64_t) c->ls_step * c->ls_max_iter
       : 0, frame->width, frame->height, &t->wide);
-  ret = lspf_make_map (t, frame, &region);
+  /* A global search's boxes cover part of the frame; its places need
+   * all of the colour map, but no step the whole edge map. */
+  ret = lspf_make_map (t, frame, &region, u->global);
   if (ret != LSPF_OK)
     return ret;
   t->frame = frame;
@@ -823,6 +826,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   step_resample (t, &u);
 
   t->frame = NULL;
+  t->edges_frame = NULL;
   fill_result (t, frame, u.score, u.colour_conf, u.conf, u.spread, u.iters,
       u.global, res);
   return LSPF_OK;

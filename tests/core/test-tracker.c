@@ -13,6 +13,7 @@
 #include <string.h>
 #include "lspf.h"
 #include "lspf-synth.h"
+#include "lspf-tracker-priv.h"
 #include "test-util.h"
 
 #define W 320
@@ -945,6 +946,70 @@ test_formats (void)
   }
 }
 
+/* A global search's edge map, made by tiles under the boxes read
+ * (lspf_make_map()'s edges_later), equals the whole map under them, on
+ * both paths, for boxes across tile and frame edges, in a region at the
+ * frame's origin and in one off it; and it is not made whole. */
+static void
+test_edges_later (void)
+{
+  enum { FW = 333, FH = 211, N = 40 };
+  static uint8_t rgb[FW * FH * 3], lazy[FW * FH];
+  LspfFrame f = rgb_frame (rgb, FW, FH);
+  const LspfRect regions[2] = { {0, 0, FW, FH}, {17, 9, 290, 181} };
+  const LspfRect sel = { 150, 90, TW, TH };
+  LspfDspOps *simd = lspf_dsp_new (LSPF_DSP_PATH_SIMD, NULL, NULL);
+  const LspfDspOps *tables[2] = { NULL, simd };
+  LspfRect boxes[N];
+  uint32_t seed = 7;
+
+  synth_background (rgb, FW, FH, FW * 3, 99);
+  synth_target (rgb, FW, FH, FW * 3, sel.x, sel.y, TW, TH);
+  for (int o = 0; o < 2; o++)
+    for (int k = 0; k < 2; k++) {
+      const LspfRect *r = &regions[k];
+      LspfConfig c;
+      LspfTracker *t;
+      long bad = 0, unmade = 0;
+
+      lspf_config_init (&c);
+      t = lspf_tracker_new (&c, tables[o]);
+      CHECK (lspf_tracker_set_target (t, &f, &sel, NULL) == LSPF_OK,
+          "no target");
+      for (int i = 0; i < N; i++) {
+        boxes[i].x = r->x - 20 + (int) (synth_rand (&seed) % (r->width + 20));
+        boxes[i].y = r->y - 20 + (int) (synth_rand (&seed) % (r->height + 20));
+        boxes[i].width = 1 + (int) (synth_rand (&seed) % 40);
+        boxes[i].height = 1 + (int) (synth_rand (&seed) % 40);
+      }
+      /* over the region's last, partial tiles and past the frame */
+      boxes[0].x = r->x + r->width - 5;
+      boxes[0].y = r->y + r->height - 7;
+      CHECK (lspf_make_map (t, &f, r, 1) == LSPF_OK, "no map");
+      lspf_box_histograms (t, boxes, N, 0);
+      memcpy (lazy, t->gmap, (size_t) r->width * r->height);
+      CHECK (lspf_make_map (t, &f, r, 0) == LSPF_OK, "no map");
+      for (int y = 0; y < r->height; y++)
+        for (int x = 0; x < r->width; x++) {
+          int fx = r->x + x, fy = r->y + y, under = 0;
+          size_t at = (size_t) y * r->width + x;
+          for (int i = 0; i < N && !under; i++)
+            under = fx >= boxes[i].x && fx < boxes[i].x + boxes[i].width
+                && fy >= boxes[i].y && fy < boxes[i].y + boxes[i].height;
+          if (under)
+            bad += lazy[at] != t->gmap[at];
+          else
+            unmade += lazy[at] != t->gmap[at];
+        }
+      CHECK (bad == 0, "%s, region %d: %ld edge pixels under boxes differ",
+          o ? "simd" : "none", k, bad);
+      CHECK (unmade > 0, "%s, region %d: the edge map was made whole",
+          o ? "simd" : "none", k);
+      lspf_tracker_free (t);
+    }
+  lspf_dsp_free (simd);
+}
+
 /* Edges: tiny frames, boxes outside or larger than the frame, size
  * changes, misuse. */
 static void
@@ -1060,6 +1125,7 @@ main (void)
   test_model_update ();
   test_formats ();
   test_edges ();
+  test_edges_later ();
   test_threads ();
   return test_summary ("tracker");
 }
