@@ -30,6 +30,7 @@ ensure_map (LspfTracker * t, size_t bytes, int width)
     t->map = m;
     t->gmap = g;
     t->map_cap = bytes;
+    t->gmap_top = 0;
   }
   if (sb > t->scratch_cap) {
     uint8_t *sc = malloc (sb);
@@ -47,6 +48,8 @@ static void
 edge_map (LspfTracker * t, const LspfFrame * frame, const LspfRect * rect,
     uint8_t * out, int stride)
 {
+  if (t->cfg.grad_bins > t->gmap_top)
+    t->gmap_top = t->cfg.grad_bins;
   if (t->ops->grad_map)
     t->ops->grad_map (t->ops, frame, rect, t->cfg.grad_bins,
         t->cfg.grad_min, out, stride, t->scratch);
@@ -78,7 +81,12 @@ defer_edges (LspfTracker * t, const LspfFrame * frame)
   memset (t->tiles, 0, n);
   /* The tiles not made keep bins of an earlier frame: no box reads
    * them, and where the simd histograms pass over them they count each
-   * as often out as in. */
+   * as often out as in, in its own column's counts, if it is one of
+   * this binning's bins (a larger one would land in the next column's). */
+  if (t->gmap_top > t->cfg.grad_bins) {
+    memset (t->gmap, 0, t->map_cap);
+    t->gmap_top = 0;
+  }
   t->tiles_x = tx;
   t->tiles_y = ty;
   t->edges_frame = frame;

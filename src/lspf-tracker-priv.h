@@ -84,11 +84,13 @@ struct _LspfTracker
   LspfRect region;
   /* An edge map made by tiles under the boxes read (lspf_make_map()'s
    * edges_later): edges_frame is the frame while tiles are owed, and
-   * tiles[] says which are made. */
+   * tiles[] says which are made.  gmap_top: the highest bin gmap may
+   * hold anywhere. */
   const LspfFrame *edges_frame;
   uint8_t *tiles;
   size_t tiles_cap;
   int tiles_x, tiles_y;
+  int gmap_top;
 
   /* For the local search callback. */
   const LspfFrame *frame;       /* during an update, for lspf_ensure_mapped */

@@ -1010,6 +1010,57 @@ test_edges_later (void)
   lspf_dsp_free (simd);
 }
 
+/* Fewer edge bins after a whole edge map of more: the tiles a global
+ * search leaves unmade hold the former bins, and the simd histograms'
+ * column counts, which pass over them, still give the reference's
+ * scores for boxes close together (a former bin past this binning's
+ * would count in the next column's). */
+static void
+test_edges_later_rebinned (void)
+{
+  enum { N = 60 };
+  static uint8_t rgb[W * H * 3];
+  static double scores[2][N];
+  LspfFrame f = rgb_frame (rgb, W, H);
+  const LspfRect full = { 0, 0, W, H }, sel = { 150, 90, TW, TH };
+  LspfDspOps *simd = lspf_dsp_new (LSPF_DSP_PATH_SIMD, NULL, NULL);
+  const LspfDspOps *tables[2] = { NULL, simd };
+  LspfRect boxes[N];
+  uint32_t seed = 11;
+
+  make_frame (rgb, sel.x, sel.y);
+  for (int i = 0; i < N; i++) {
+    boxes[i] = sel;
+    boxes[i].x += (int) (synth_rand (&seed) % 11) - 5;
+    boxes[i].y += (int) (synth_rand (&seed) % 11) - 5;
+  }
+  /* one box above the others and to their left: the columns between
+   * are counted over the others' rows, outside every box */
+  boxes[0].x = 40;
+  boxes[0].y = 10;
+  for (int o = 0; o < 2; o++) {
+    LspfConfig c;
+    LspfTracker *t;
+
+    lspf_config_init (&c);
+    c.grad_bins = 16;
+    t = lspf_tracker_new (&c, tables[o]);
+    CHECK (lspf_tracker_set_target (t, &f, &sel, NULL) == LSPF_OK,
+        "no target");
+    CHECK (lspf_make_map (t, &f, &full, 0) == LSPF_OK, "no map");
+    c.grad_bins = 4;
+    CHECK (lspf_tracker_configure (t, &c) == LSPF_OK, "configure");
+    CHECK (lspf_tracker_set_target (t, &f, &sel, NULL) == LSPF_OK,
+        "no target");
+    CHECK (lspf_make_map (t, &f, &full, 1) == LSPF_OK, "no map");
+    lspf_score_boxes (t, boxes, N, 0, 0, scores[o]);
+    lspf_tracker_free (t);
+  }
+  CHECK (memcmp (scores[0], scores[1], sizeof (scores[0])) == 0,
+      "none and simd differ on a global search after fewer edge bins");
+  lspf_dsp_free (simd);
+}
+
 /* Edges: tiny frames, boxes outside or larger than the frame, size
  * changes, misuse. */
 static void
@@ -1126,6 +1177,7 @@ main (void)
   test_formats ();
   test_edges ();
   test_edges_later ();
+  test_edges_later_rebinned ();
   test_threads ();
   return test_summary ("tracker");
 }
