@@ -283,6 +283,20 @@ static const LspfParam params[] = {
     .since = "0.2",
   },
   {
+    INT_ROW ("lost-search-interval", lost_search_interval, 1, 1000, 1),
+    .nick = "Lost search interval",
+    .blurb = "While lost, search the whole frame on one frame in this many "
+        "(1: every frame)",
+    .doc = "While the target is lost, a whole-frame search runs on one "
+        "frame in this many; the frames between report the target lost "
+        "at the last search's box without searching, so that a lost "
+        "target costs that much less CPU in large frames "
+        "(docs/benchmarks.md).  A flush or a re-acquire request searches "
+        "at once.  1 searches every frame.",
+    .invalid = "lost search interval out of range",
+    .since = "0.2",
+  },
+  {
     DOUBLE_ROW ("lost-spread", lost_spread, 0.0, 100.0, 0.7),
     .nick = "Lost spread",
     .blurb = "Spread of the particle weights, in target sizes, at which the "

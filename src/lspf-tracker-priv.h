@@ -58,6 +58,10 @@ struct _LspfTracker
   LspfDistractor dis[LSPF_MAX_DISTRACTORS];
   int n_dis;
   int run;                      /* frames tracked since last lost */
+  int lost_wait;                /* lost frames left before the next search
+                                 * (lost-search-interval) */
+  double held[4];               /* the last search's score, colour
+                                 * confidence, confidence and spread */
   LspfRefHist *dref;            /* their models: see dis_ref() */
   int dis_cap;                  /* distractors dref has room for */
 

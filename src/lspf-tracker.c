@@ -309,6 +309,7 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
   t->need_remodel = 0;
   t->n_dis = 0;
   t->run = 0;
+  t->lost_wait = 0;
   t->state = LSPF_STATE_TRACKING;
   /* The same seed gives the same run from each new target. */
   lspf_rng_seed (&t->rng, t->cfg.seed);
@@ -814,6 +815,16 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   if (!lspf_frame_is_valid (frame))
     return LSPF_ERROR_BAD_FRAME;
 
+  /* Lost, between whole-frame searches: the last search's word holds. */
+  if (t->state == LSPF_STATE_LOST && t->lost_wait > 0 && !t->need_global) {
+    t->lost_wait--;
+    t->ex = clampd (t->ex, 0.0, frame->width - 1.0);
+    t->ey = clampd (t->ey, 0.0, frame->height - 1.0);
+    t->evals = 0;
+    fill_result (t, frame, t->held[0], t->held[1], t->held[2], t->held[3],
+        0, 0, res);
+    return LSPF_OK;
+  }
   begin_update (t, frame, &u);
   ret = step_predict (t, &u);
   if (ret != LSPF_OK)
@@ -827,6 +838,13 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
 
   t->frame = NULL;
   t->edges_frame = NULL;
+  if (t->state == LSPF_STATE_LOST && u.global) {
+    t->lost_wait = t->cfg.lost_search_interval - 1;
+    t->held[0] = u.score;
+    t->held[1] = u.colour_conf;
+    t->held[2] = u.conf;
+    t->held[3] = u.spread;
+  }
   fill_result (t, frame, u.score, u.colour_conf, u.conf, u.spread, u.iters,
       u.global, res);
   return LSPF_OK;

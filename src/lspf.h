@@ -88,6 +88,7 @@ typedef struct
   double lost_threshold;
   double reacquire_threshold;
   int global_places;
+  int lost_search_interval;
   int grid_cols;
   int grid_rows;
   double grad_weight;

@@ -324,6 +324,66 @@ test_lost_and_found (void)
   lspf_tracker_free (t);
 }
 
+/* lost-search-interval 3: lost, one frame in three searches the whole
+ * frame and the two between hold its box without a box scored; a
+ * re-acquire request searches at once; the target is found again within
+ * the interval of its return, as with every frame searched. */
+static void
+test_lost_search_interval (void)
+{
+  static uint8_t rgb[W * H * 3];
+  LspfConfig c;
+  LspfTracker *t;
+  LspfFrame f = rgb_frame (rgb, W, H);
+  LspfRect init = { 200, 90, TW, TH };
+  LspfResult r, last;
+  int i, searches = 0, held = 0, wrong = 0, since = -1, found_at = -1;
+
+  lspf_config_init (&c);
+  c.seed = 5;
+  c.lost_search_interval = 3;
+  t = lspf_tracker_new (&c, NULL);
+  make_frame (rgb, init.x, init.y);
+  lspf_tracker_set_target (t, &f, &init, NULL);
+  memset (&last, 0, sizeof (last));
+  for (i = 1; i < 120; i++) {
+    int gone = i >= 10 && i < 80;
+    if (gone)
+      memcpy (rgb, bg, sizeof (bg));
+    else
+      make_frame (rgb, init.x, init.y);
+    if (i == 40)
+      lspf_tracker_reacquire (t);
+    lspf_tracker_update (t, &f, &r);
+    if (last.state == LSPF_STATE_LOST && gone) {
+      CHECK (i != 40 || r.global, "frame 40: the request waited");
+      if (r.global) {
+        searches++;
+        /* two held frames between searches, but for the request */
+        if (since >= 0 && since != 2 && i != 40)
+          wrong++;
+        since = 0;
+      } else {
+        held++;
+        since++;
+        CHECK (r.state == LSPF_STATE_LOST && r.evaluations == 0
+            && memcmp (&r.box, &last.box, sizeof (r.box)) == 0,
+            "frame %d: a held frame changed state %d, box or scored %d",
+            i, r.state, r.evaluations);
+      }
+    }
+    if (i >= 80 && found_at < 0 && r.state == LSPF_STATE_TRACKING)
+      found_at = i;
+    last = r;
+  }
+  CHECK (wrong == 0, "%d searches not one frame in three", wrong);
+  CHECK (searches >= 20 && held >= 40, "%d searches, %d held frames",
+      searches, held);
+  CHECK (found_at >= 80 && found_at <= 83, "found again at frame %d",
+      found_at);
+  lspf_tracker_free (t);
+}
+
 /* A small target that vanishes and comes back far away in a large frame,
  * at 8 seeds: the global search's places (global-places) find it within a
  * frame of its return, where particles thrown uniformly find it later
@@ -1166,6 +1226,7 @@ main (void)
   test_follow ();
   test_determinism ();
   test_lost_and_found ();
+  test_lost_search_interval ();
   test_global_places ();
   test_confidence_parts ();
   test_look_alike ();

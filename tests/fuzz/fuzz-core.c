@@ -223,6 +223,9 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
       cfg->template_signed = !cfg->template_signed;
     if (more & 128)
       cfg->global_places = fuzz_int (r, 0, LSPF_MAX_PLACES);
+    more = fuzz_u8 (r);
+    if (more & 1)
+      cfg->lost_search_interval = fuzz_int (r, 1, 8);
   }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)
