@@ -58,8 +58,8 @@ struct _LspfTracker
   LspfDistractor dis[LSPF_MAX_DISTRACTORS];
   int n_dis;
   int run;                      /* frames tracked since last lost */
-  int lost_wait;                /* lost frames left before the next search
-                                 * (lost-search-interval) */
+  int lost_searched;            /* the last update searched and ended lost */
+  int lost_held;                /* frames held since (lost-search-interval) */
   double held[4];               /* the last search's score, colour
                                  * confidence, confidence and spread */
   LspfRefHist *dref;            /* their models: see dis_ref() */

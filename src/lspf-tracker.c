@@ -309,7 +309,7 @@ lspf_tracker_set_target (LspfTracker * t, const LspfFrame * frame,
   t->need_remodel = 0;
   t->n_dis = 0;
   t->run = 0;
-  t->lost_wait = 0;
+  t->lost_searched = 0;
   t->state = LSPF_STATE_TRACKING;
   /* The same seed gives the same run from each new target. */
   lspf_rng_seed (&t->rng, t->cfg.seed);
@@ -816,8 +816,9 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
     return LSPF_ERROR_BAD_FRAME;
 
   /* Lost, between whole-frame searches: the last search's word holds. */
-  if (t->state == LSPF_STATE_LOST && t->lost_wait > 0 && !t->need_global) {
-    t->lost_wait--;
+  if (t->state == LSPF_STATE_LOST && t->lost_searched && !t->need_global
+      && t->lost_held < t->cfg.lost_search_interval - 1) {
+    t->lost_held++;
     t->ex = clampd (t->ex, 0.0, frame->width - 1.0);
     t->ey = clampd (t->ey, 0.0, frame->height - 1.0);
     t->evals = 0;
@@ -838,8 +839,11 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
 
   t->frame = NULL;
   t->edges_frame = NULL;
-  if (t->state == LSPF_STATE_LOST && u.global) {
-    t->lost_wait = t->cfg.lost_search_interval - 1;
+  /* Only a search that ends lost is waited on: a loss found by a tracked
+   * frame is searched for on the next. */
+  t->lost_held = 0;
+  t->lost_searched = t->state == LSPF_STATE_LOST && u.global;
+  if (t->lost_searched) {
     t->held[0] = u.score;
     t->held[1] = u.colour_conf;
     t->held[2] = u.conf;

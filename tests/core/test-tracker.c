@@ -381,6 +381,19 @@ test_lost_search_interval (void)
       searches, held);
   CHECK (found_at >= 80 && found_at <= 83, "found again at frame %d",
       found_at);
+
+  /* lost with a long interval, then a shorter one: no longer wait */
+  memcpy (rgb, bg, sizeof (bg));
+  c.lost_search_interval = 1000;
+  lspf_tracker_configure (t, &c);
+  for (i = 0; i < 4; i++)
+    lspf_tracker_update (t, &f, &r);
+  CHECK (r.state == LSPF_STATE_LOST && !r.global, "not held: state %d",
+      r.state);
+  c.lost_search_interval = 2;
+  lspf_tracker_configure (t, &c);
+  lspf_tracker_update (t, &f, &r);
+  CHECK (r.global, "a shorter interval waited longer");
   lspf_tracker_free (t);
 }
 
