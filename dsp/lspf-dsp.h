@@ -323,7 +323,8 @@ double lspf_measure_score (LspfMeasure m, const LspfRefHist * ref,
  *   @region (the map's extent); writes @n * @n_bins counts to @hists (box
  *   i at @hists + i * @n_bins) and each box's clipped pixel count to
  *   @totals (0, with all counts 0, for an empty box); map values must be
- *   below @n_bins
+ *   below @n_bins in every row of a box, between the leftmost and the
+ *   rightmost box's columns, not only inside the boxes
  * @scores: the score (lspf_measure_score) of each of @n histograms,
  *   @ref->n_bins counts apart in @hists, against @ref
  * @grad_map: (optional) the edge-orientation map, byte for byte as
