@@ -104,18 +104,18 @@ edges_under (LspfTracker * t, const LspfRect * cells, int n)
   if (!t->edges_frame)
     return;
   for (i = 0; i < n; i++) {
-    const LspfRect *c = &cells[i];
-    int64_t x0 = (int64_t) c->x - r->x, y0 = (int64_t) c->y - r->y;
-    int64_t x1 = x0 + c->width, y1 = y0 + c->height;
+    /* the cell in map coordinates (cells are the particles' boxes',
+     * centred in the frame), clipped to the map */
+    LspfRect c = { cells[i].x - r->x, cells[i].y - r->y, cells[i].width,
+      cells[i].height
+    }, in;
 
-    x0 = x0 < 0 ? 0 : x0;
-    y0 = y0 < 0 ? 0 : y0;
-    x1 = x1 > r->width ? r->width : x1;
-    y1 = y1 > r->height ? r->height : y1;
-    if (x1 <= x0 || y1 <= y0)
+    if (!rect_clip (&c, r->width, r->height, &in))
       continue;
-    for (ty = (int) (y0 / EDGE_TILE); ty <= (y1 - 1) / EDGE_TILE; ty++)
-      for (tx = (int) (x0 / EDGE_TILE); tx <= (x1 - 1) / EDGE_TILE; tx++)
+    for (ty = in.y / EDGE_TILE; ty <= (in.y + in.height - 1) / EDGE_TILE;
+        ty++)
+      for (tx = in.x / EDGE_TILE; tx <= (in.x + in.width - 1) / EDGE_TILE;
+          tx++)
         if (!t->tiles[(size_t) ty * t->tiles_x + tx])
           t->tiles[(size_t) ty * t->tiles_x + tx] = 2;
   }

@@ -483,6 +483,14 @@ typedef struct
   double colour_conf;           /* conf before the judge's word */
 } LspfStep;
 
+/* A new frame size keeps the estimate inside it. */
+static void
+keep_inside (LspfTracker * t, const LspfFrame * frame)
+{
+  t->ex = clampd (t->ex, 0.0, frame->width - 1.0);
+  t->ey = clampd (t->ey, 0.0, frame->height - 1.0);
+}
+
 /* Before the steps: a new frame size keeps the estimate inside it, a new
  * binning models the target again. */
 static void
@@ -492,9 +500,7 @@ begin_update (LspfTracker * t, const LspfFrame * frame, LspfStep * u)
   u->frame = frame;
   t->evals = 0;
   lspf_filters_frame (t);
-
-  t->ex = clampd (t->ex, 0.0, frame->width - 1.0);
-  t->ey = clampd (t->ey, 0.0, frame->height - 1.0);
+  keep_inside (t, frame);
 
   if (t->need_remodel) {
     LspfRect b = box_at (t, t->ex, t->ey, t->es), bc;
@@ -819,8 +825,7 @@ lspf_tracker_update (LspfTracker * t, const LspfFrame * frame,
   if (t->state == LSPF_STATE_LOST && t->lost_searched && !t->need_global
       && t->lost_held < t->cfg.lost_search_interval - 1) {
     t->lost_held++;
-    t->ex = clampd (t->ex, 0.0, frame->width - 1.0);
-    t->ey = clampd (t->ey, 0.0, frame->height - 1.0);
+    keep_inside (t, frame);
     t->evals = 0;
     fill_result (t, frame, t->held[0], t->held[1], t->held[2], t->held[3],
         0, 0, res);
