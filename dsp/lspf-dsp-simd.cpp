@@ -24,6 +24,7 @@
  */
 #include "lspf-dsp-simd.h"
 #include "lspf-dsp-pixel.h"
+#include "lspf-dsp-hsv-avx2.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -143,11 +144,22 @@ struct Binner
 
   /* The bins of @w pixels of @scn (3 or 4) bytes each, R, G, B first or,
    * with @bgr, B, G, R: OpenCV's integer HSV (lspf_rgb_to_hsv) and the
-   * bins in one pass, with no HSV row in between (FUSED_HSV). */
+   * bins in one pass, with no HSV row in between (FUSED_HSV); with
+   * @avx2, 32 at a time by lspf_hsv_bins_avx2 first. */
   void run_rgb (const uint8_t * px, int scn, bool bgr, uint8_t * out,
-      int w) const
+      int w, bool avx2) const
   {
     int i = 0;
+#if LSPF_HAVE_AVX2_HSV
+    if (avx2) {
+      const LspfHsvBins b = { h_bins, s_bins, v_bins, s_min, v_min,
+        grey_base
+      };
+      i = lspf_hsv_bins_avx2 (&b, px, scn, bgr, out, w);
+    }
+#else
+    (void) avx2;
+#endif
 #if CV_SIMD128
     alignas (16) uint8_t dq[16], vq[16];
     alignas (16) int32_t hdiv[16], sdiv[16];
@@ -222,18 +234,32 @@ struct Binner
 };
 
 /* Whether the bin map converts to HSV itself (Binner::run_rgb) rather
- * than through cvtColor, unless LSPF_SIMD_HSV says "fused" or "opencv"
- * (the tests run both ways on every machine).  On x86 OpenCV dispatches
- * its conversion to AVX2 at run time, about half the instructions of
- * this 128-bit one (whose two division tables are read lane by lane),
- * and on arm64 to NEON; Debian's armhf OpenCV is built without NEON, so
- * there our own, NEON with -mfpu=neon, is the faster (docs/benchmarks.md,
- * "An HSV conversion of our own for armhf").  Either way the same bins. */
+ * than through cvtColor, unless LSPF_SIMD_HSV says "avx2", "fused" (the
+ * 128-bit form alone) or "opencv" (the tests run each way a machine
+ * can).  On x86 OpenCV dispatches its conversion to AVX2 at run time,
+ * about half the instructions of the 128-bit form (whose two division
+ * tables are read lane by lane); our own AVX2 form, where the CPU has
+ * it, takes half the time of cvtColor and the binning pass after it
+ * (docs/benchmarks.md, "The bin map's HSV in AVX2").  On arm64 OpenCV
+ * dispatches to NEON; Debian's armhf OpenCV is built without NEON, so
+ * there our own, NEON with -mfpu=neon, is the faster ("An HSV conversion
+ * of our own for armhf").  Every way gives the same bins. */
 #if CV_SIMD128 && defined(__arm__)
 const bool FUSED_HSV_DEFAULT = true;
 #else
 const bool FUSED_HSV_DEFAULT = false;
 #endif
+
+/* Whether this CPU runs lspf_hsv_bins_avx2. */
+inline bool
+cpu_has_avx2 ()
+{
+#if LSPF_HAVE_AVX2_HSV
+  return __builtin_cpu_supports ("avx2");
+#else
+  return false;
+#endif
+}
 
 inline bool
 is_packed (LspfFormat f)
@@ -264,7 +290,7 @@ hsv_bins (Simd * st, const Binner & bn, const uint8_t * src, size_t stride,
   if (st->fused_hsv) {
     for (int j = 0; j < rows; j++)
       bn.run_rgb (src + j * stride, scn, bgr, map + (size_t) j * map_stride,
-          w);
+          w, st->avx2_hsv);
     return;
   }
   grow (st->hsv, (size_t) rows * w * 3);
@@ -962,8 +988,16 @@ lspf_dsp_simd_init (LspfDspOps * ops, const char **why)
   }
   {
     const char *hsv = std::getenv ("LSPF_SIMD_HSV");
-    st->fused_hsv = hsv && std::strcmp (hsv, "fused") == 0 ? true
-        : hsv && std::strcmp (hsv, "opencv") == 0 ? false : FUSED_HSV_DEFAULT;
+    bool avx2 = cpu_has_avx2 ();
+    if (hsv && std::strcmp (hsv, "fused") == 0) {
+      st->fused_hsv = true;
+    } else if (hsv && std::strcmp (hsv, "opencv") == 0) {
+      st->fused_hsv = false;
+    } else if (avx2) {
+      st->fused_hsv = st->avx2_hsv = true;
+    } else {
+      st->fused_hsv = FUSED_HSV_DEFAULT;
+    }
   }
   ops->name = "simd";
   ops->bin_map = simd_bin_map;

@@ -40,6 +40,7 @@ struct Simd
   /* bin map */
   std::vector<uint8_t> yuv, rgb, hsv;
   bool fused_hsv = false;       /* HSV by Binner::run_rgb, not cvtColor */
+  bool avx2_hsv = false;        /* ... and there by lspf_hsv_bins_avx2 */
   uint64_t generation = 0;      /* bumped by every bin_map */
   const uint8_t *last_map = nullptr;
   int last_map_stride = 0;

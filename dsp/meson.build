@@ -11,9 +11,18 @@ if simd_opt.enabled() and not opencv_dep.found()
   error('simd needs OpenCV (opencv4)')
 endif
 have_simd = simd_opt.allowed() and opencv_dep.found()
+dsp_link = []
+# On x86 the simd path's bin map has an AVX2 form, used where the CPU has
+# AVX2: its file alone is compiled for AVX2 (lspf-dsp-hsv-avx2.c).
+have_avx2_hsv = have_simd and host_machine.cpu_family() in ['x86', 'x86_64'] \
+  and cc.has_argument('-mavx2')
 if have_simd
   dsp_sources += files('lspf-dsp-simd.cpp', 'lspf-dsp-simd-hist.cpp')
   dsp_deps += opencv_dep
+endif
+if have_avx2_hsv
+  dsp_link += static_library('lspf-dsp-avx2', 'lspf-dsp-hsv-avx2.c',
+    c_args : dsp_c_args + ['-mavx2'], pic : true)
 endif
 dsp_c_args += '-DLSPF_HAVE_SIMD=@0@'.format(have_simd ? 1 : 0)
 
@@ -28,6 +37,8 @@ dsp_c_args += '-DLSPF_HAVE_OPENCL=@0@'.format(have_opencl ? 1 : 0)
 lspf_dsp_lib = static_library('lspf-dsp', dsp_sources,
   dependencies : dsp_deps,
   c_args : dsp_c_args,
+  cpp_args : '-DLSPF_HAVE_AVX2_HSV=@0@'.format(have_avx2_hsv ? 1 : 0),
+  link_whole : dsp_link,
   pic : true)
 
 lspf_dsp_dep = declare_dependency(link_with : lspf_dsp_lib,

@@ -53,12 +53,16 @@ foreach p : ['simd', 'opencl']
       suite : 'dsp', timeout : 120)
   endforeach
 endforeach
-# The simd path's bin map converts to HSV through cvtColor or, on 32-bit
-# ARM, its own kernel (LSPF_SIMD_HSV overrides): the other way is checked
-# too, so that each machine tests both.
-other_hsv = host_machine.cpu_family() == 'arm' ? 'opencv' : 'fused'
-foreach what : ['random', 'colours']
-  test('simd-@0@-hsv-@1@'.format(other_hsv, what), test_dsp_paths,
-    args : ['simd', what], env : ['LSPF_SIMD_HSV=' + other_hsv],
-    suite : 'dsp', timeout : 120)
+# The simd path's bin map converts to HSV through cvtColor or its own
+# kernel: on 32-bit ARM its 128-bit one, on x86 with AVX2 its AVX2 one
+# (LSPF_SIMD_HSV overrides).  The other ways are checked too, so that
+# each machine tests all it can run.
+other_hsv = host_machine.cpu_family() == 'arm' ? ['opencv'] \
+  : ['fused', 'opencv']
+foreach way : other_hsv
+  foreach what : ['random', 'colours']
+    test('simd-@0@-hsv-@1@'.format(way, what), test_dsp_paths,
+      args : ['simd', what], env : ['LSPF_SIMD_HSV=' + way],
+      suite : 'dsp', timeout : 120)
+  endforeach
 endforeach

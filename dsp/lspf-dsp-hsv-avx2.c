@@ -1,0 +1,205 @@
+/* gst-lspf: packed RGB to colour bins, 32 pixels at a time (AVX2)
+ *
+ * The simd path's bin map converts RGB to HSV and bins it.  Here both
+ * stay in registers, 32 pixels at a time, and OpenCV's two division
+ * tables are computed by float divisions (exact, see div_round) rather
+ * than read: cvtColor and the binning pass after it take more than
+ * twice the time (docs/benchmarks.md, "The bin map's HSV in AVX2").  The
+ * arithmetic is lspf_rgb_to_hsv()'s and lspf_hsv_to_bin()'s, so the
+ * bins are the same.
+ *
+ * This file alone is compiled with -mavx2 and holds only static inline
+ * helpers besides its entry point, so that no AVX2 code can stand in for
+ * a function of another file; it is called only where the CPU has AVX2.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#include <immintrin.h>
+
+#include "lspf-dsp-hsv-avx2.h"
+#include "lspf-dsp-pixel.h"
+
+/* The shuffles that gather channel c of 16 pixels of @scn bytes each
+ * from @scn 16-byte registers: pixel i's byte scn i + c lies in register
+ * (scn i + c) / 16 at (scn i + c) % 16; lanes from another register take
+ * index 0x80 (zero). */
+static inline __attribute__ ((always_inline)) void
+make_masks (const int scn, __m128i masks[3][4])
+{
+  int c, k, i;
+
+  for (c = 0; c < 3; c++)
+    for (k = 0; k < scn; k++) {
+      signed char idx[16];
+      for (i = 0; i < 16; i++) {
+        int at = scn * i + c - 16 * k;
+        idx[i] = (signed char) (at >= 0 && at < 16 ? at : -128);
+      }
+      masks[c][k] = _mm_loadu_si128 ((const __m128i *) idx);
+    }
+}
+
+static inline __attribute__ ((always_inline)) __m128i
+channel16 (const __m128i * in, const int scn, const __m128i * mask)
+{
+  __m128i acc = _mm_shuffle_epi8 (in[0], mask[0]);
+  int k;
+
+  for (k = 1; k < scn; k++)
+    acc = _mm_or_si128 (acc, _mm_shuffle_epi8 (in[k], mask[k]));
+  return acc;
+}
+
+/* Channels 0, 1, 2 of 16 pixels at @px. */
+static inline __attribute__ ((always_inline)) void
+load16 (const uint8_t * px, const int scn, const __m128i masks[3][4],
+    __m128i * c0, __m128i * c1, __m128i * c2)
+{
+  __m128i in[4];
+  int k;
+
+  for (k = 0; k < scn; k++)
+    in[k] = _mm_loadu_si128 ((const __m128i *) (px + 16 * k));
+  *c0 = channel16 (in, scn, masks[0]);
+  *c1 = channel16 (in, scn, masks[1]);
+  *c2 = channel16 (in, scn, masks[2]);
+}
+
+/* 16 int16 lanes of two registers of 8 int32 (in order), and 32 bytes of
+ * two registers of 16 int16: the packs work per 128-bit lane, the
+ * permutes put the halves back in order. */
+static inline __m256i
+pack32to16 (__m256i a, __m256i b)
+{
+  return _mm256_permute4x64_epi64 (_mm256_packs_epi32 (a, b), 0xd8);
+}
+
+static inline __m256i
+pack16to8 (__m256i a, __m256i b)
+{
+  return _mm256_permute4x64_epi64 (_mm256_packus_epi16 (a, b), 0xd8);
+}
+
+/* round (@num / x) of 8 int32 lanes x in 1..255, exactly, for @num =
+ * (180 << 12) / 6 and 255 << 12 (OpenCV's tables, lspf_hdiv_table180
+ * and lspf_sdiv_table): each exact quotient lies at least 1 / (2 x)
+ * from a half, and the float one, within a unit in its last place
+ * whatever the rounding mode (@num < 2^20), at most 2^-3 / x from it,
+ * so both round alike (the dsp tests compare all 2^24 colours).
+ * Divisions cost less here than gathers from the tables. */
+static inline __m256i
+div_round (float num, __m256i x)
+{
+  __m256 q = _mm256_div_ps (_mm256_set1_ps (num), _mm256_cvtepi32_ps (x));
+
+  return _mm256_cvttps_epi32 (_mm256_round_ps (q, _MM_FROUND_TO_NEAREST_INT
+          | _MM_FROUND_NO_EXC));
+}
+
+/* 8 pixels' H and S, as int32, from their h' numerator, d and v (int32
+ * lanes): floor ((h' hdiv[d] + 2048) / 4096), + 180 if negative (the
+ * arithmetic shift floors); (d sdiv[v] + 2048) >> 12.  Where d or v is
+ * 0, h' and d are 0 and the divisor is taken as 1 (no division by 0). */
+static inline void
+hs8 (__m256i hn, __m256i d, __m256i v, __m256i * h, __m256i * s)
+{
+  const __m256i half = _mm256_set1_epi32 (1 << (HSV_SHIFT - 1));
+  const __m256i one = _mm256_set1_epi32 (1);
+  __m256i hd = div_round ((float) ((180 << HSV_SHIFT) / 6),
+      _mm256_max_epi32 (d, one));
+  __m256i sd = div_round ((float) (255 << HSV_SHIFT),
+      _mm256_max_epi32 (v, one));
+  __m256i hh = _mm256_srai_epi32 (_mm256_add_epi32 (_mm256_mullo_epi32 (hn,
+              hd), half), HSV_SHIFT);
+
+  *h = _mm256_add_epi32 (hh, _mm256_and_si256 (_mm256_set1_epi32 (180),
+          _mm256_cmpgt_epi32 (_mm256_setzero_si256 (), hh)));
+  *s = _mm256_srai_epi32 (_mm256_add_epi32 (_mm256_mullo_epi32 (d, sd),
+          half), HSV_SHIFT);
+}
+
+/* The bins of 16 pixels (int16 lanes h, s, v): as Binner::bins16. */
+static inline __m256i
+bins16 (const LspfHsvBins * b, __m256i h, __m256i s, __m256i v)
+{
+  const __m256i hb = _mm256_set1_epi16 ((short) b->h_bins);
+  const __m256i sb = _mm256_set1_epi16 ((short) b->s_bins);
+  const __m256i vb = _mm256_set1_epi16 ((short) b->v_bins);
+  /* h h_bins / 180 = ((h h_bins) >> 2) / 45, y / 45 = (y 1457) >> 16
+   * for y <= 1432 */
+  __m256i hq = _mm256_mulhi_epu16 (_mm256_srli_epi16 (_mm256_mullo_epi16 (h,
+              hb), 2), _mm256_set1_epi16 (1457));
+  __m256i chroma = _mm256_add_epi16 (_mm256_mullo_epi16 (hq, sb),
+      _mm256_srli_epi16 (_mm256_mullo_epi16 (s, sb), 8));
+  __m256i grey = _mm256_add_epi16 (_mm256_set1_epi16 ((short) b->grey_base),
+      _mm256_srli_epi16 (_mm256_mullo_epi16 (v, vb), 8));
+  /* 16-bit lanes of 0..255 compare as signed */
+  __m256i is_grey = _mm256_or_si256 (_mm256_cmpgt_epi16 (_mm256_set1_epi16
+          ((short) b->s_min), s), _mm256_cmpgt_epi16 (_mm256_set1_epi16
+          ((short) b->v_min), v));
+
+  return _mm256_blendv_epi8 (chroma, grey, is_grey);
+}
+
+/* The bins of 16 pixels, as int16 lanes, from their R, G, B bytes. */
+static inline __attribute__ ((always_inline)) __m256i
+bins_of16 (const LspfHsvBins * b, __m128i r, __m128i g, __m128i bl)
+{
+  __m128i v = _mm_max_epu8 (r, _mm_max_epu8 (g, bl));
+  __m128i d = _mm_sub_epi8 (v, _mm_min_epu8 (r, _mm_min_epu8 (g, bl)));
+  /* OpenCV's branches: R wins ties, then G */
+  __m256i is_r = _mm256_cvtepi8_epi16 (_mm_cmpeq_epi8 (v, r));
+  __m256i is_g = _mm256_cvtepi8_epi16 (_mm_cmpeq_epi8 (v, g));
+  __m256i r16 = _mm256_cvtepu8_epi16 (r), g16 = _mm256_cvtepu8_epi16 (g);
+  __m256i b16 = _mm256_cvtepu8_epi16 (bl), d16 = _mm256_cvtepu8_epi16 (d);
+  __m256i hg = _mm256_add_epi16 (_mm256_sub_epi16 (b16, r16),
+      _mm256_add_epi16 (d16, d16));
+  __m256i hb = _mm256_add_epi16 (_mm256_sub_epi16 (r16, g16),
+      _mm256_slli_epi16 (d16, 2));
+  __m256i hn = _mm256_blendv_epi8 (_mm256_blendv_epi8 (hb, hg, is_g),
+      _mm256_sub_epi16 (g16, b16), is_r);
+  __m256i h0, h1, s0, s1;
+
+  hs8 (_mm256_cvtepi16_epi32 (_mm256_castsi256_si128 (hn)),
+      _mm256_cvtepu8_epi32 (d), _mm256_cvtepu8_epi32 (v), &h0, &s0);
+  hs8 (_mm256_cvtepi16_epi32 (_mm256_extracti128_si256 (hn, 1)),
+      _mm256_cvtepu8_epi32 (_mm_srli_si128 (d, 8)),
+      _mm256_cvtepu8_epi32 (_mm_srli_si128 (v, 8)), &h1, &s1);
+  return bins16 (b, pack32to16 (h0, h1), pack32to16 (s0, s1),
+      _mm256_cvtepu8_epi16 (v));
+}
+
+/* The loop, inlined for each @scn and @bgr so that its shuffles unroll. */
+static inline __attribute__ ((always_inline)) int
+bins_of (const LspfHsvBins * b, const uint8_t * px, const int scn,
+    const int bgr, uint8_t * out, int w)
+{
+  __m128i masks[3][4];
+  int i;
+
+  make_masks (scn, masks);
+  for (i = 0; i + 32 <= w; i += 32) {
+    __m256i lo, hi;
+    __m128i c0, c1, c2;
+
+    load16 (px + (size_t) scn * i, scn, masks, &c0, &c1, &c2);
+    lo = bgr ? bins_of16 (b, c2, c1, c0) : bins_of16 (b, c0, c1, c2);
+    load16 (px + (size_t) scn * (i + 16), scn, masks, &c0, &c1, &c2);
+    hi = bgr ? bins_of16 (b, c2, c1, c0) : bins_of16 (b, c0, c1, c2);
+    _mm256_storeu_si256 ((__m256i *) (out + i), pack16to8 (lo, hi));
+  }
+  return i;
+}
+
+int
+lspf_hsv_bins_avx2 (const LspfHsvBins * b, const uint8_t * px, int scn,
+    int bgr, uint8_t * out, int w)
+{
+  if (scn == 3)
+    return bgr ? bins_of (b, px, 3, 1, out, w) : bins_of (b, px, 3, 0, out,
+        w);
+  if (scn == 4)
+    return bgr ? bins_of (b, px, 4, 1, out, w) : bins_of (b, px, 4, 0, out,
+        w);
+  return 0;
+}
