@@ -27,8 +27,9 @@
  * the table, every frame's state, box, confidence, score, spread and
  * contrast at full precision, for byte-for-byte comparisons of two
  * builds; dump=2 adds the colour confidence and the judge's PSR, cc= and
- * psr=; dump=3 adds each update's wall time, ms=, for timings: such lines
- * differ from run to run), paper=1 (the paper's tracker,
+ * psr=; dump=3 adds each update's wall time, ms=, and the process's CPU
+ * time over it, cpu= (ms; on a shared machine the steadier one), for
+ * timings: such lines differ from run to run), paper=1 (the paper's tracker,
  * LSPF_PAPER_SETTINGS; the keys after it change it).
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
@@ -47,6 +48,7 @@
 #include <string>
 #include <vector>
 #include <sys/stat.h>
+#include <time.h>
 
 #include "lspf.h"
 
@@ -276,12 +278,23 @@ print_help (void)
   printf ("\n");
 }
 
+/* The CPU time this process has used, in ms. */
+static double
+process_cpu_ms ()
+{
+  struct timespec ts;
+
+  if (clock_gettime (CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
+    return 0.0;
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
 /* dump=2 adds the confidence's parts (the line of dump=1 unchanged
  * before them, so that dumps of builds before them still compare);
- * dump=3 adds the update's time, @ms. */
+ * dump=3 adds the update's wall and CPU times, @ms and @cpu_ms. */
 static void
 dump_result (const std::string & seq, size_t i, const LspfResult & r,
-    int dump, double ms = -1.0)
+    int dump, double ms = -1.0, double cpu_ms = -1.0)
 {
   printf ("%s %zu %d %d,%d %dx%d c=%.17g s=%.17g sp=%.17g ct=%.17g "
       "xy=%.17g,%.17g sc=%.17g it=%d ev=%d g=%d", seq.c_str (), i,
@@ -291,7 +304,7 @@ dump_result (const std::string & seq, size_t i, const LspfResult & r,
   if (dump > 1)
     printf (" cc=%.17g psr=%.17g", r.colour_confidence, r.judge_psr);
   if (dump > 2)
-    printf (" ms=%.4f", ms);
+    printf (" ms=%.4f cpu=%.4f", ms, cpu_ms);
   printf ("\n");
 }
 
@@ -423,12 +436,14 @@ main (int argc, char **argv)
         continue;
       }
       auto t0 = std::chrono::steady_clock::now ();
+      double c0 = process_cpu_ms ();
       lspf_tracker_update (t, &f, &r);
+      double dc = process_cpu_ms () - c0;
       double dt = std::chrono::duration < double, std::milli >
           (std::chrono::steady_clock::now () - t0).count ();
       ms += dt;
       if (dump) {
-        dump_result (seq, i, r, dump, dt);
+        dump_result (seq, i, r, dump, dt, dc);
         continue;
       }
       bool lost = r.state != LSPF_STATE_TRACKING;
