@@ -8,15 +8,16 @@
  * arithmetic is lspf_rgb_to_hsv()'s and lspf_hsv_to_bin()'s, so the
  * bins are the same.
  *
- * This file alone is compiled with -mavx2 and holds only static inline
- * helpers besides its entry point, so that no AVX2 code can stand in for
- * a function of another file; it is called only where the CPU has AVX2.
+ * This file and lspf-dsp-places-avx2.c alone are compiled with -mavx2;
+ * each holds only static inline helpers besides its entry point, so that
+ * no AVX2 code can stand in for a function of another file; they are
+ * called only where the CPU has AVX2.
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
 #include <immintrin.h>
 
-#include "lspf-dsp-hsv-avx2.h"
+#include "lspf-dsp-avx2.h"
 #include "lspf-dsp-pixel.h"
 
 /* The shuffles that gather channel c of 16 pixels of @scn bytes each

@@ -87,6 +87,31 @@ lspf_places_work_size (int w, int h, int bw, int bh)
   return (size_t) (w / s + 1) * (h / s + 1) + (size_t) (w / s) * (h / s);
 }
 
+void
+lspf_block_sums_ref (const uint8_t * map, int stride, int rows, int s,
+    int nb, const uint8_t * lik, uint64_t * out)
+{
+  int y, b, i;
+
+  for (b = 0; b < nb; b++)
+    out[b] = 0;
+  for (y = 0; y < rows; y++) {
+    const uint8_t *row = map + (size_t) y * stride;
+    for (b = 0; b < nb; b++) {
+      /* two sums, so that the lookups do not wait on one another */
+      const uint8_t *p = row + (size_t) b * s;
+      uint32_t a0 = 0, a1 = 0;
+      for (i = 0; i + 2 <= s; i += 2) {
+        a0 += lik[p[i]];
+        a1 += lik[p[i + 1]];
+      }
+      if (i < s)
+        a0 += lik[p[i]];
+      out[b] += a0 + a1;
+    }
+  }
+}
+
 /* The first column of the highest of the @n scores of @row. */
 static int
 row_best (const int64_t * row, int n)
@@ -104,6 +129,15 @@ lspf_likely_places (const uint8_t * map, int w, int h, int stride,
     const uint8_t * lik, int bw, int bh, int kmax, int *px, int *py,
     uint64_t * work)
 {
+  return lspf_likely_places_with (NULL, map, w, h, stride, lik, bw, bh, kmax,
+      px, py, work);
+}
+
+int
+lspf_likely_places_with (const LspfDspOps * ops, const uint8_t * map,
+    int w, int h, int stride, const uint8_t * lik, int bw, int bh, int kmax,
+    int *px, int *py, uint64_t * work)
+{
   int s, nbx, nby, kx, ky, gx, gy, x, y, n = 0;
   size_t tw;
   uint64_t *sum;
@@ -120,26 +154,19 @@ lspf_likely_places (const uint8_t * map, int w, int h, int stride,
   sum = work;
   score = (int64_t *) (work + tw * (nby + 1));
 
-  /* Each block's likelihood (the pixels past the last whole block are
-   * left out), then the table of sums of all blocks above and left. */
-  for (x = 0; x < (int) (tw * (nby + 1)); x++)
+  /* Each block's likelihood, a band of blocks at a time (the pixels past
+   * the last whole block are left out), then the table of sums of all
+   * blocks above and left. */
+  for (x = 0; x < (int) tw; x++)
     sum[x] = 0;
-  for (y = 0; y < nby * s; y++) {
-    const uint8_t *row = map + (size_t) y * stride;
-    uint64_t *out = sum + (size_t) (y / s + 1) * tw + 1;
-    int b, i;
-    for (b = 0; b < nbx; b++) {
-      /* two sums, so that the lookups do not wait on one another */
-      const uint8_t *p = row + (size_t) b * s;
-      uint32_t a0 = 0, a1 = 0;
-      for (i = 0; i + 2 <= s; i += 2) {
-        a0 += lik[p[i]];
-        a1 += lik[p[i + 1]];
-      }
-      if (i < s)
-        a0 += lik[p[i]];
-      out[b] += a0 + a1;
-    }
+  for (y = 0; y < nby; y++) {
+    const uint8_t *band = map + (size_t) y * s * stride;
+    uint64_t *out = sum + (size_t) (y + 1) * tw;
+    out[0] = 0;
+    if (ops && ops->block_sums)
+      ops->block_sums (ops, band, stride, s, s, nbx, lik, out + 1);
+    else
+      lspf_block_sums_ref (band, stride, s, s, nbx, lik, out + 1);
   }
   for (y = 1; y <= nby; y++)
     for (x = 1; x <= nbx; x++)

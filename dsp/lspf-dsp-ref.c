@@ -140,6 +140,13 @@ ref_cell_features (const LspfDspOps * ops, const int *patch, int mw, int mh,
   lspf_cell_features_ref (patch, mw, mh, cell, flags, out);
 }
 
+static void
+ref_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
+    int rows, int s, int nb, const uint8_t * lik, uint64_t * out)
+{
+  lspf_block_sums_ref (map, stride, rows, s, nb, lik, out);
+}
+
 static const LspfDspOps ref_ops = {
   "none",
   ref_bin_map,
@@ -147,7 +154,8 @@ static const LspfDspOps ref_ops = {
   ref_scores,
   NULL,
   ref_grad_map,
-  ref_cell_features
+  ref_cell_features,
+  ref_block_sums
 };
 
 const LspfDspOps *

@@ -24,7 +24,7 @@
  */
 #include "lspf-dsp-simd.h"
 #include "lspf-dsp-pixel.h"
-#include "lspf-dsp-hsv-avx2.h"
+#include "lspf-dsp-avx2.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -700,6 +700,33 @@ simd_grad_map (const LspfDspOps * ops, const LspfFrame * f,
 }
 
 /* ------------------------------------------------------------------ */
+/* The places' block sums (lspf_block_sums_ref): AVX2 where the CPU has
+ * it, else the reference. */
+void
+simd_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
+    int rows, int s, int nb, const uint8_t * lik, uint64_t * out)
+{
+#if LSPF_HAVE_AVX2_HSV
+  Simd *st = get (ops);
+
+  if (st->avx2 && s > 0 && nb > 0) {
+    try {
+      grow (st->place_cols, (size_t) nb * s);
+    }
+    catch (...) {
+      lspf_block_sums_ref (map, stride, rows, s, nb, lik, out);
+      return;
+    }
+    if (lspf_block_sums_avx2 (map, stride, rows, s, nb, lik, out,
+            st->place_cols.data ()))
+      return;
+  }
+#else
+  (void) ops;
+#endif
+  lspf_block_sums_ref (map, stride, rows, s, nb, lik, out);
+}
+
 /* Cell features: lspf_cell_features_ref, the same sums in the same order */
 
 /* Columns of a patch row whose gradients are found at once. */
@@ -989,6 +1016,7 @@ lspf_dsp_simd_init (LspfDspOps * ops, const char **why)
   {
     const char *hsv = std::getenv ("LSPF_SIMD_HSV");
     bool avx2 = cpu_has_avx2 ();
+    st->avx2 = avx2;
     if (hsv && std::strcmp (hsv, "fused") == 0) {
       st->fused_hsv = true;
     } else if (hsv && std::strcmp (hsv, "opencv") == 0) {
@@ -1005,6 +1033,7 @@ lspf_dsp_simd_init (LspfDspOps * ops, const char **why)
   ops->scores = simd_scores;
   ops->grad_map = simd_grad_map;
   ops->cell_features = simd_cell_features;
+  ops->block_sums = simd_block_sums;
   ops->priv = st;
   return 0;
 }

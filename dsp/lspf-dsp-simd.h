@@ -41,6 +41,11 @@ struct Simd
   std::vector<uint8_t> yuv, rgb, hsv;
   bool fused_hsv = false;       /* HSV by Binner::run_rgb, not cvtColor */
   bool avx2_hsv = false;        /* ... and there by lspf_hsv_bins_avx2 */
+
+  /* the places' block sums: by lspf_block_sums_avx2 where the CPU has
+   * AVX2, into these column sums */
+  bool avx2 = false;
+  std::vector<uint16_t> place_cols;
   uint64_t generation = 0;      /* bumped by every bin_map */
   const uint8_t *last_map = nullptr;
   int last_map_stride = 0;

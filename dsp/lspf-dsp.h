@@ -334,9 +334,13 @@ double lspf_measure_score (LspfMeasure m, const LspfRefHist * ref,
  * @cell_features: (optional) the correlation filters' cell features, bit
  *   for bit as lspf_cell_features_ref() with the same arguments (@flags:
  *   LspfCellFlags); NULL: callers use lspf_cell_features_ref()
+ * @block_sums: (optional) the sums of the likely places' blocks, as
+ *   lspf_block_sums_ref() with the same arguments; NULL: callers use
+ *   lspf_block_sums_ref()
  *
  * One table of kernels.  An implementation may keep state in @priv.
- * Members added later (@grad_map, @cell_features) come after @priv, so
+ * Members added later (@grad_map, @cell_features, @block_sums) come after
+ * @priv, so
  * tables written
  * with positional initialisers before them stay valid (the new members
  * are NULL).
@@ -360,6 +364,9 @@ struct _LspfDspOps
       int map_stride, uint8_t * scratch);
   void (*cell_features) (const LspfDspOps * ops, const int *patch, int mw,
       int mh, int cell, int flags, double *out);
+  void (*block_sums) (const LspfDspOps * ops, const uint8_t * map,
+      int stride, int rows, int s, int nb, const uint8_t * lik,
+      uint64_t * out);
 };
 
 /* The reference kernels: portable C, the "none" DSP path. */
@@ -494,6 +501,13 @@ int lspf_places_grid (int w, int h, int bw, int bh, int *step, int *kx,
  * size. */
 size_t lspf_places_work_size (int w, int h, int bw, int bh);
 
+/* For each of @nb blocks of @s columns side by side from the first
+ * column of the first @rows rows of @map (@stride apart), the sum of
+ * @lik[v] (256 entries) over its pixels' values v, into @out[@nb]: a
+ * band of lspf_likely_places()'s blocks. */
+void lspf_block_sums_ref (const uint8_t * map, int stride, int rows, int s,
+    int nb, const uint8_t * lik, uint64_t * out);
+
 /**
  * lspf_likely_places:
  * @map: a @w x @h bin map, rows @stride apart
@@ -513,6 +527,12 @@ size_t lspf_places_work_size (int w, int h, int bw, int bh);
 int lspf_likely_places (const uint8_t * map, int w, int h, int stride,
     const uint8_t * lik, int bw, int bh, int kmax, int *px, int *py,
     uint64_t * work);
+
+/* lspf_likely_places(), its blocks summed by @ops's block_sums (the
+ * reference's where @ops is NULL or has none): the same places. */
+int lspf_likely_places_with (const LspfDspOps * ops, const uint8_t * map,
+    int w, int h, int stride, const uint8_t * lik, int bw, int bh, int kmax,
+    int *px, int *py, uint64_t * work);
 
 
 /* ---- choosing an implementation ---- */

@@ -12,8 +12,9 @@ if simd_opt.enabled() and not opencv_dep.found()
 endif
 have_simd = simd_opt.allowed() and opencv_dep.found()
 dsp_link = []
-# On x86 the simd path's bin map has an AVX2 form, used where the CPU has
-# AVX2: its file alone is compiled for AVX2 (lspf-dsp-hsv-avx2.c).
+# On x86 the simd path's bin map and the places' block sums have AVX2
+# forms, used where the CPU has AVX2: their files alone are compiled for
+# AVX2 (lspf-dsp-*-avx2.c).
 have_avx2_hsv = have_simd and host_machine.cpu_family() in ['x86', 'x86_64'] \
   and cc.has_argument('-mavx2')
 if have_simd
@@ -21,7 +22,8 @@ if have_simd
   dsp_deps += opencv_dep
 endif
 if have_avx2_hsv
-  dsp_link += static_library('lspf-dsp-avx2', 'lspf-dsp-hsv-avx2.c',
+  dsp_link += static_library('lspf-dsp-avx2',
+    ['lspf-dsp-hsv-avx2.c', 'lspf-dsp-places-avx2.c'],
     c_args : dsp_c_args + ['-mavx2'], pic : true)
 endif
 dsp_c_args += '-DLSPF_HAVE_SIMD=@0@'.format(have_simd ? 1 : 0)

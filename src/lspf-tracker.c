@@ -544,8 +544,8 @@ seed_places (LspfTracker * t, const LspfFrame * frame, int lost)
     t->places_cap = need;
   }
   lspf_colour_likelihood (t, lik);
-  np = lspf_likely_places (t->map, r->width, r->height, r->width, lik,
-      b.width, b.height, c->global_places, px, py, t->places);
+  np = lspf_likely_places_with (t->ops, t->map, r->width, r->height,
+      r->width, lik, b.width, b.height, c->global_places, px, py, t->places);
   for (i = 0; i < c->n_particles && np > 0; i++) {
     LspfParticle *p = &t->parts[i];
     int k;

@@ -983,6 +983,86 @@ test_real (void)
 }
 #endif
 
+/* The likely places' block sums (lspf_block_sums_ref), and the places
+ * found with them: random maps, strides, bands of 1 to 300 rows (past
+ * the 257 a 16-bit column sum holds), blocks of 1 to 70 columns, and
+ * tables full, of a colour map's 48 bins, empty, with only their last
+ * entry, or of 255 everywhere (the largest column sums). */
+static void
+test_block_sums (void)
+{
+  uint64_t rng = 777;
+  int bad = 0, checked = 0;
+  static const int band_rows[] = { 1, 2, 5, 16, 31, 257, 258, 300 };
+
+  for (int k = 0; k < 64; k++) {
+    int s = 1 + (int) (test_rand (&rng) % (k < 8 ? 4 : 70));
+    int nb = 1 + (int) (test_rand (&rng) % 40);
+    int kind = k % 6, vmax = k % 3 ? 256 : 48;
+    /* all 255: 257 rows fill 16 bits exactly, 258 do not fit */
+    int rows = kind == 5 ? (k < 32 ? 257 : 258) : band_rows[k % 8];
+    int stride = nb * s + (int) (test_rand (&rng) % 40);
+    uint8_t lik[256];
+    uint8_t *map = malloc ((size_t) stride * rows);
+    uint64_t *a = malloc (sizeof (uint64_t) * nb);
+    uint64_t *b = malloc (sizeof (uint64_t) * nb);
+
+    for (int v = 0; v < 256; v++) {
+      int r = (int) (test_rand (&rng) % 256);
+      lik[v] = (uint8_t) (kind == 0 ? r : kind == 1 ? (v < 48 ? r : 0)
+          : kind == 2 ? 0 : kind == 3 ? (v == 255 ? r | 1 : 0)
+          : kind == 4 ? (r % 3 ? r : 0) : 255);
+    }
+    for (size_t i = 0; i < (size_t) stride * rows; i++)
+      map[i] = (uint8_t) (test_rand (&rng) % vmax);
+    if (kind == 3)
+      map[test_rand (&rng) % ((size_t) stride * rows)] = 255;
+    lspf_block_sums_ref (map, stride, rows, s, nb, lik, a);
+    if (ops->block_sums)
+      ops->block_sums (ops, map, stride, rows, s, nb, lik, b);
+    else
+      lspf_block_sums_ref (map, stride, rows, s, nb, lik, b);
+    for (int i = 0; i < nb; i++)
+      if (a[i] != b[i])
+        MISMATCH (bad, "%s: block sums %d rows, %d x %d columns, table %d:"
+            " block %d: %llu vs %llu", ops->name, rows, nb, s, kind, i,
+            (unsigned long long) a[i], (unsigned long long) b[i]);
+    checked++;
+    free (map);
+    free (a);
+    free (b);
+  }
+
+  /* the places themselves, through the path's sums and the reference's */
+  for (int k = 0; k < 16; k++) {
+    int w = 16 + (int) (test_rand (&rng) % 700);
+    int h = 16 + (int) (test_rand (&rng) % 400);
+    int bw = 1 + (int) (test_rand (&rng) % w);
+    int bh = 1 + (int) (test_rand (&rng) % h);
+    size_t need = lspf_places_work_size (w, h, bw, bh);
+    uint8_t lik[256], *map = malloc ((size_t) w * h);
+    uint64_t *work = malloc ((need ? need : 1) * sizeof (uint64_t));
+    int pa[16], qa[16], pb[16], qb[16], na, nb;
+
+    for (int v = 0; v < 256; v++)
+      lik[v] = (uint8_t) (v < 48 ? test_rand (&rng) % 256 : 0);
+    for (size_t i = 0; i < (size_t) w * h; i++)
+      map[i] = (uint8_t) (test_rand (&rng) % 48);
+    na = lspf_likely_places (map, w, h, w, lik, bw, bh, 16, pa, qa, work);
+    nb = lspf_likely_places_with (ops, map, w, h, w, lik, bw, bh, 16, pb,
+        qb, work);
+    if (na != nb || memcmp (pa, pb, sizeof (int) * na)
+        || memcmp (qa, qb, sizeof (int) * na))
+      MISMATCH (bad, "%s: places of %dx%d boxes in %dx%d: %d vs %d found",
+          ops->name, bw, bh, w, h, na, nb);
+    checked++;
+    free (map);
+    free (work);
+  }
+  CHECK (bad == 0, "%d block sums or places differ (%d cases)", bad,
+      checked);
+}
+
 int
 main (int argc, char **argv)
 {
@@ -1017,6 +1097,7 @@ main (int argc, char **argv)
     test_histograms ();
     test_scores ();
     test_cells ();
+    test_block_sums ();
   } else if (strcmp (what, "colours") == 0) {
     test_all_colours ();
   } else if (strcmp (what, "real") == 0) {

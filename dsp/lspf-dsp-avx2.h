@@ -1,0 +1,44 @@
+/* gst-lspf: the simd path's AVX2 kernels (lspf-dsp-*-avx2.c)
+ *
+ * Private to dsp/.  Each file is the only code built with -mavx2 and is
+ * called only where the CPU has AVX2.
+ *
+ * SPDX-License-Identifier: LGPL-2.1-or-later
+ */
+#ifndef LSPF_DSP_AVX2_H
+#define LSPF_DSP_AVX2_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A binning's parameters (LspfBinning), with its first grey bin. */
+typedef struct
+{
+  int h_bins, s_bins, v_bins, s_min, v_min, grey_base;
+} LspfHsvBins;
+
+/* The bins (lspf_rgb_to_hsv, then lspf_hsv_to_bin) of the first pixels
+ * of the @w at @px, @scn (3 or 4) bytes each, R, G, B first or, with
+ * @bgr, B, G, R, into @out: as many as make whole groups of 32, whose
+ * number it returns (0 when @scn is neither).  Reads @scn bytes of each
+ * of those pixels and nothing past them (lspf-dsp-hsv-avx2.c). */
+int lspf_hsv_bins_avx2 (const LspfHsvBins * b, const uint8_t * px, int scn,
+    int bgr, uint8_t * out, int w);
+
+/* Rows a column sum of lspf_block_sums_avx2() holds in 16 bits. */
+#define LSPF_BLOCK_SUMS_AVX2_ROWS 257
+
+/* lspf_block_sums_ref() for @rows up to LSPF_BLOCK_SUMS_AVX2_ROWS, with
+ * @cols (@nb x @s values) as its column sums; returns 0, having done
+ * nothing, for more rows (lspf-dsp-places-avx2.c). */
+int lspf_block_sums_avx2 (const uint8_t * map, int stride, int rows, int s,
+    int nb, const uint8_t * lik, uint64_t * out, uint16_t * cols);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
