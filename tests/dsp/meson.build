@@ -57,8 +57,13 @@ endforeach
 # kernel: on 32-bit ARM its 128-bit one, on x86 with AVX2 its AVX2 one
 # (LSPF_SIMD_HSV overrides).  The other ways are checked too, so that
 # each machine tests all it can run.
-other_hsv = host_machine.cpu_family() == 'arm' ? ['opencv'] \
-  : ['fused', 'opencv']
+cpu = host_machine.cpu_family()
+other_hsv = ['fused']
+if cpu == 'arm'
+  other_hsv = ['opencv']
+elif cpu in ['x86', 'x86_64']
+  other_hsv = ['fused', 'opencv']
+endif
 foreach way : other_hsv
   foreach what : ['random', 'colours']
     test('simd-@0@-hsv-@1@'.format(way, what), test_dsp_paths,
