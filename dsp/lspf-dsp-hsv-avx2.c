@@ -4,9 +4,9 @@
  * stay in registers, 32 pixels at a time, and OpenCV's two division
  * tables are computed by float divisions (exact, see div_round) rather
  * than read: cvtColor and the binning pass after it take more than
- * twice the time (docs/benchmarks.md, "The bin map's HSV in AVX2").  The
- * arithmetic is lspf_rgb_to_hsv()'s and lspf_hsv_to_bin()'s, so the
- * bins are the same.
+ * twice the time (docs/benchmarks.md, "The bin map's HSV and the places'
+ * block sums in AVX2").  The arithmetic is lspf_rgb_to_hsv()'s and
+ * lspf_hsv_to_bin()'s, so the bins are the same.
  *
  * This file and lspf-dsp-places-avx2.c alone are compiled with -mavx2;
  * each holds only static inline helpers besides its entry point, so that

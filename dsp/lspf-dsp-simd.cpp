@@ -240,10 +240,11 @@ struct Binner
  * about half the instructions of the 128-bit form (whose two division
  * tables are read lane by lane); our own AVX2 form, where the CPU has
  * it, takes half the time of cvtColor and the binning pass after it
- * (docs/benchmarks.md, "The bin map's HSV in AVX2").  On arm64 OpenCV
- * dispatches to NEON; Debian's armhf OpenCV is built without NEON, so
- * there our own, NEON with -mfpu=neon, is the faster ("An HSV conversion
- * of our own for armhf").  Every way gives the same bins. */
+ * (docs/benchmarks.md, "The bin map's HSV and the places' block sums in
+ * AVX2").  On arm64 OpenCV dispatches to NEON; Debian's armhf OpenCV is
+ * built without NEON, so there our own, NEON with -mfpu=neon, is the
+ * faster ("An HSV conversion of our own for armhf").  Every way gives
+ * the same bins. */
 #if CV_SIMD128 && defined(__arm__)
 const bool FUSED_HSV_DEFAULT = true;
 #else
