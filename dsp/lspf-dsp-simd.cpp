@@ -26,6 +26,10 @@
 #include "lspf-dsp-pixel.h"
 #include "lspf-dsp-avx2.h"
 
+#if defined(__aarch64__)
+#include <arm_neon.h>
+#endif
+
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
@@ -701,16 +705,64 @@ simd_grad_map (const LspfDspOps * ops, const LspfFrame * f,
 }
 
 /* ------------------------------------------------------------------ */
+#if defined(__aarch64__)
+/* The places' block sums on arm64 (lspf_block_sums_ref's integers): 16
+ * pixels' lik[v] a step by 64-byte table lookups (TBL), one per 64
+ * entries up to the table's last nonzero one (one for a colour map of
+ * 48 bins): TBL gives 0 for an index past 63, and v - 64 k wraps past
+ * it below the table's range as above; then the band's columns summed
+ * in 16 bits (257 rows of 255 fit), then each block's. */
+bool
+block_sums_neon (const uint8_t * map, int stride, int rows, int s, int nb,
+    const uint8_t * lik, uint64_t * out, uint16_t * cols)
+{
+  uint8x16x4_t tab[4];
+  int w = nb * s, ntab = 0, x;
+
+  if (rows > 257)
+    return false;
+  for (int k = 0; k < 256; k++)
+    if (lik[k])
+      ntab = k / 64 + 1;
+  for (int k = 0; k < ntab; k++)
+    tab[k] = vld1q_u8_x4 (lik + 64 * k);
+  std::memset (cols, 0, sizeof (uint16_t) * w);
+  for (int y = 0; y < rows && ntab > 0; y++) {
+    const uint8_t *row = map + (size_t) y * stride;
+    for (x = 0; x + 16 <= w; x += 16) {
+      uint8x16_t v = vld1q_u8 (row + x);
+      uint8x16_t l = vqtbl4q_u8 (tab[0], v);
+      for (int k = 1; k < ntab; k++)
+        l = vorrq_u8 (l, vqtbl4q_u8 (tab[k], vsubq_u8 (v,
+                    vdupq_n_u8 ((uint8_t) (64 * k)))));
+      vst1q_u16 (cols + x, vaddw_u8 (vld1q_u16 (cols + x),
+              vget_low_u8 (l)));
+      vst1q_u16 (cols + x + 8, vaddw_high_u8 (vld1q_u16 (cols + x + 8), l));
+    }
+    for (; x < w; x++)
+      cols[x] = (uint16_t) (cols[x] + lik[row[x]]);
+  }
+  for (int b = 0; b < nb; b++) {
+    const uint16_t *c = cols + (size_t) b * s;
+    uint64_t a = 0;
+    for (x = 0; x < s; x++)
+      a += c[x];
+    out[b] = a;
+  }
+  return true;
+}
+#endif
+
 /* The places' block sums (lspf_block_sums_ref): AVX2 where the CPU has
- * it, else the reference. */
+ * it, NEON on arm64, else the reference. */
 void
 simd_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
     int rows, int s, int nb, const uint8_t * lik, uint64_t * out)
 {
-#if LSPF_HAVE_AVX2_HSV
+#if LSPF_HAVE_AVX2_HSV || defined(__aarch64__)
   Simd *st = get (ops);
 
-  if (st->avx2 && s > 0 && nb > 0) {
+  if (s > 0 && nb > 0) {
     try {
       grow (st->place_cols, (size_t) nb * s);
     }
@@ -718,9 +770,15 @@ simd_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
       lspf_block_sums_ref (map, stride, rows, s, nb, lik, out);
       return;
     }
-    if (lspf_block_sums_avx2 (map, stride, rows, s, nb, lik, out,
+#if LSPF_HAVE_AVX2_HSV
+    if (st->avx2 && lspf_block_sums_avx2 (map, stride, rows, s, nb, lik,
+            out, st->place_cols.data ()))
+      return;
+#else
+    if (block_sums_neon (map, stride, rows, s, nb, lik, out,
             st->place_cols.data ()))
       return;
+#endif
   }
 #else
   (void) ops;
