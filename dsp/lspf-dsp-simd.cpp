@@ -154,7 +154,7 @@ struct Binner
       int w, bool avx2) const
   {
     int i = 0;
-#if LSPF_HAVE_AVX2_HSV
+#if LSPF_HAVE_AVX2
     if (avx2) {
       const LspfHsvBins b = { h_bins, s_bins, v_bins, s_min, v_min,
         grey_base
@@ -255,11 +255,11 @@ const bool FUSED_HSV_DEFAULT = true;
 const bool FUSED_HSV_DEFAULT = false;
 #endif
 
-/* Whether this CPU runs lspf_hsv_bins_avx2. */
+/* Whether this CPU runs the AVX2 kernels (lspf-dsp-avx2.h). */
 inline bool
 cpu_has_avx2 ()
 {
-#if LSPF_HAVE_AVX2_HSV
+#if LSPF_HAVE_AVX2
   return __builtin_cpu_supports ("avx2");
 #else
   return false;
@@ -709,9 +709,9 @@ simd_grad_map (const LspfDspOps * ops, const LspfFrame * f,
 /* The places' block sums on arm64 (lspf_block_sums_ref's integers): 16
  * pixels' lik[v] a step by 64-byte table lookups (TBL), one per 64
  * entries up to the table's last nonzero one (one for a colour map of
- * 48 bins): TBL gives 0 for an index past 63, and v - 64 k wraps past
- * it below the table's range as above; then the band's columns summed
- * in 16 bits (257 rows of 255 fit), then each block's. */
+ * 48 bins): TBL gives 0 for an index past 63, and v - 64 k (mod 256) is
+ * past 63 for every v outside table k's entries; then the band's
+ * columns summed in 16 bits (257 rows of 255 fit), then each block's. */
 bool
 block_sums_neon (const uint8_t * map, int stride, int rows, int s, int nb,
     const uint8_t * lik, uint64_t * out, uint16_t * cols)
@@ -759,10 +759,15 @@ void
 simd_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
     int rows, int s, int nb, const uint8_t * lik, uint64_t * out)
 {
-#if LSPF_HAVE_AVX2_HSV || defined(__aarch64__)
+#if LSPF_HAVE_AVX2 || defined(__aarch64__)
   Simd *st = get (ops);
+#if LSPF_HAVE_AVX2
+  bool fast = st->avx2;
+#else
+  bool fast = true;
+#endif
 
-  if (s > 0 && nb > 0) {
+  if (fast && s > 0 && nb > 0) {
     try {
       grow (st->place_cols, (size_t) nb * s);
     }
@@ -770,9 +775,9 @@ simd_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
       lspf_block_sums_ref (map, stride, rows, s, nb, lik, out);
       return;
     }
-#if LSPF_HAVE_AVX2_HSV
-    if (st->avx2 && lspf_block_sums_avx2 (map, stride, rows, s, nb, lik,
-            out, st->place_cols.data ()))
+#if LSPF_HAVE_AVX2
+    if (lspf_block_sums_avx2 (map, stride, rows, s, nb, lik, out,
+            st->place_cols.data ()))
       return;
 #else
     if (block_sums_neon (map, stride, rows, s, nb, lik, out,

@@ -15,13 +15,13 @@ dsp_link = []
 # On x86 the simd path's bin map and the places' block sums have AVX2
 # forms, used where the CPU has AVX2: their files alone are compiled for
 # AVX2 (lspf-dsp-*-avx2.c).
-have_avx2_hsv = have_simd and host_machine.cpu_family() in ['x86', 'x86_64'] \
+have_avx2 = have_simd and host_machine.cpu_family() in ['x86', 'x86_64'] \
   and cc.has_argument('-mavx2')
 if have_simd
   dsp_sources += files('lspf-dsp-simd.cpp', 'lspf-dsp-simd-hist.cpp')
   dsp_deps += opencv_dep
 endif
-if have_avx2_hsv
+if have_avx2
   dsp_link += static_library('lspf-dsp-avx2',
     ['lspf-dsp-hsv-avx2.c', 'lspf-dsp-places-avx2.c'],
     c_args : dsp_c_args + ['-mavx2'], pic : true)
@@ -39,7 +39,7 @@ dsp_c_args += '-DLSPF_HAVE_OPENCL=@0@'.format(have_opencl ? 1 : 0)
 lspf_dsp_lib = static_library('lspf-dsp', dsp_sources,
   dependencies : dsp_deps,
   c_args : dsp_c_args,
-  cpp_args : '-DLSPF_HAVE_AVX2_HSV=@0@'.format(have_avx2_hsv ? 1 : 0),
+  cpp_args : '-DLSPF_HAVE_AVX2=@0@'.format(have_avx2 ? 1 : 0),
   link_whole : dsp_link,
   pic : true)
 
