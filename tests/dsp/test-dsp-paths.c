@@ -983,6 +983,45 @@ test_real (void)
 }
 #endif
 
+/* Histograms of maps of few bins (the edge map's 9, and 1 to 17): boxes
+ * 1 to 300 pixels wide over the region (a global search counts each
+ * directly), single boxes, and boxes 700 rows tall on a map of one value
+ * (a column's byte counter would wrap past 255 rows). */
+static void
+test_few_bins (void)
+{
+  uint64_t rng = 1234;
+  int bad = 0;
+  static const int bins[] = { 9, 1, 2, 16, 17, 9 };
+  LspfRect *boxes = malloc (sizeof (LspfRect) * 250);
+
+  for (int round = 0; round < 6; round++) {
+    int nb = bins[round], W = 320 + (int) (test_rand (&rng) % 400);
+    int H = round == 5 ? 720 : 200 + (int) (test_rand (&rng) % 200);
+    int stride = W + round;
+    LspfRect rg = { 0, 0, W, H };
+    uint8_t *map = malloc ((size_t) stride * H);
+
+    for (size_t i = 0; i < (size_t) stride * H; i++)
+      map[i] = (uint8_t) (round == 5 ? 3 : test_rand (&rng) % nb);
+    for (int k = 0; k < 250; k++) {
+      boxes[k].x = (int) (test_rand (&rng) % W) - 20;
+      boxes[k].y = (int) (test_rand (&rng) % H) - 20;
+      boxes[k].width = 1 + (int) (test_rand (&rng) % 300);
+      boxes[k].height = round == 5 ? 700 : 1 + (int) (test_rand (&rng) % 90);
+      if (round == 5)
+        boxes[k].y = (int) (test_rand (&rng) % 20);
+    }
+    bad += compare_hists (map, stride, &rg, boxes, 250, nb, "few bins");
+    for (int k = 0; k < 20; k++)
+      bad += compare_hists (map, stride, &rg, &boxes[k], 1, nb,
+          "few bins, single");
+    free (map);
+  }
+  free (boxes);
+  CHECK (bad == 0, "%d histograms of few bins differ", bad);
+}
+
 /* The likely places' block sums (lspf_block_sums_ref), and the places
  * found with them: random maps, strides, bands of 1 to 300 rows (past
  * the 257 a 16-bit column sum holds), blocks of 1 to 70 columns, and
@@ -1097,6 +1136,7 @@ main (int argc, char **argv)
     test_histograms ();
     test_scores ();
     test_cells ();
+    test_few_bins ();
     test_block_sums ();
   } else if (strcmp (what, "colours") == 0) {
     test_all_colours ();
