@@ -42,8 +42,8 @@ struct Simd
   bool fused_hsv = false;       /* HSV by Binner::run_rgb, not cvtColor */
   bool avx2_hsv = false;        /* ... and there by lspf_hsv_bins_avx2 */
 
-  /* the places' block sums: by lspf_block_sums_avx2 where the CPU has
-   * AVX2, into these column sums */
+  /* whether the CPU runs the AVX2 kernels (lspf-dsp-avx2.h), and the
+   * column sums of the places' block sums (AVX2 or NEON) */
   bool avx2 = false;
   std::vector<uint16_t> place_cols;
   uint64_t generation = 0;      /* bumped by every bin_map */

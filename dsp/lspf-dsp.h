@@ -340,10 +340,8 @@ double lspf_measure_score (LspfMeasure m, const LspfRefHist * ref,
  *
  * One table of kernels.  An implementation may keep state in @priv.
  * Members added later (@grad_map, @cell_features, @block_sums) come after
- * @priv, so
- * tables written
- * with positional initialisers before them stay valid (the new members
- * are NULL).
+ * @priv, so tables written with positional initialisers before them stay
+ * valid (the new members are NULL).
  */
 typedef struct _LspfDspOps LspfDspOps;
 struct _LspfDspOps
