@@ -20,50 +20,85 @@
 #include "lspf-dsp-avx2.h"
 #include "lspf-dsp-pixel.h"
 
-/* The shuffles that gather channel c of 16 pixels of @scn bytes each
- * from @scn 16-byte registers: pixel i's byte scn i + c lies in register
- * (scn i + c) / 16 at (scn i + c) % 16; lanes from another register take
- * index 0x80 (zero). */
-static inline __attribute__ ((always_inline)) void
-make_masks (const int scn, __m128i masks[3][4])
-{
-  int c, k, i;
+/* The shuffles that gather channel c of 16 pixels of 3 (4) bytes each
+ * from 3 (4) 16-byte registers k: pixel i's byte scn i + c lies in
+ * register (scn i + c) / 16 at (scn i + c) % 16, so MASKS[c][k][i] is
+ * scn i + c - 16 k where that is 0-15, and Z (0x80: a zero lane) where
+ * the byte is in another register.  Tables, not made a row at a time:
+ * a tracked frame's rows are short. */
+#define Z -128
+static const int8_t MASKS3[3][3][16] __attribute__ ((aligned (16))) = {
+  {
+    {0, 3, 6, 9, 12, 15, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, 2, 5, 8, 11, 14, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, 1, 4, 7, 10, 13},
+  },
+  {
+    {1, 4, 7, 10, 13, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, 0, 3, 6, 9, 12, 15, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, 2, 5, 8, 11, 14},
+  },
+  {
+    {2, 5, 8, 11, 14, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, 1, 4, 7, 10, 13, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, 0, 3, 6, 9, 12, 15},
+  },
+};
 
-  for (c = 0; c < 3; c++)
-    for (k = 0; k < scn; k++) {
-      signed char idx[16];
-      for (i = 0; i < 16; i++) {
-        int at = scn * i + c - 16 * k;
-        idx[i] = (signed char) (at >= 0 && at < 16 ? at : -128);
-      }
-      masks[c][k] = _mm_loadu_si128 ((const __m128i *) idx);
-    }
-}
+static const int8_t MASKS4[3][4][16] __attribute__ ((aligned (16))) = {
+  {
+    {0, 4, 8, 12, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, 0, 4, 8, 12, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, 0, 4, 8, 12, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, 0, 4, 8, 12},
+  },
+  {
+    {1, 5, 9, 13, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, 1, 5, 9, 13, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, 1, 5, 9, 13, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, 1, 5, 9, 13},
+  },
+  {
+    {2, 6, 10, 14, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, 2, 6, 10, 14, Z, Z, Z, Z, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, 2, 6, 10, 14, Z, Z, Z, Z},
+    {Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, 2, 6, 10, 14},
+  },
+};
+#undef Z
 
 static inline __attribute__ ((always_inline)) __m128i
-channel16 (const __m128i * in, const int scn, const __m128i * mask)
+channel16 (const __m128i * in, const int scn, const int8_t (*mask)[16])
 {
-  __m128i acc = _mm_shuffle_epi8 (in[0], mask[0]);
+  __m128i acc = _mm_shuffle_epi8 (in[0],
+      _mm_load_si128 ((const __m128i *) mask[0]));
   int k;
 
   for (k = 1; k < scn; k++)
-    acc = _mm_or_si128 (acc, _mm_shuffle_epi8 (in[k], mask[k]));
+    acc = _mm_or_si128 (acc, _mm_shuffle_epi8 (in[k],
+            _mm_load_si128 ((const __m128i *) mask[k])));
   return acc;
 }
 
 /* Channels 0, 1, 2 of 16 pixels at @px. */
 static inline __attribute__ ((always_inline)) void
-load16 (const uint8_t * px, const int scn, const __m128i masks[3][4],
-    __m128i * c0, __m128i * c1, __m128i * c2)
+load16 (const uint8_t * px, const int scn, __m128i * c0, __m128i * c1,
+    __m128i * c2)
 {
   __m128i in[4];
   int k;
 
   for (k = 0; k < scn; k++)
     in[k] = _mm_loadu_si128 ((const __m128i *) (px + 16 * k));
-  *c0 = channel16 (in, scn, masks[0]);
-  *c1 = channel16 (in, scn, masks[1]);
-  *c2 = channel16 (in, scn, masks[2]);
+  if (scn == 3) {
+    *c0 = channel16 (in, 3, MASKS3[0]);
+    *c1 = channel16 (in, 3, MASKS3[1]);
+    *c2 = channel16 (in, 3, MASKS3[2]);
+  } else {
+    *c0 = channel16 (in, 4, MASKS4[0]);
+    *c1 = channel16 (in, 4, MASKS4[1]);
+    *c2 = channel16 (in, 4, MASKS4[2]);
+  }
 }
 
 /* 16 int16 lanes of two registers of 8 int32 (in order), and 32 bytes of
@@ -175,17 +210,15 @@ static inline __attribute__ ((always_inline)) int
 bins_of (const LspfHsvBins * b, const uint8_t * px, const int scn,
     const int bgr, uint8_t * out, int w)
 {
-  __m128i masks[3][4];
   int i;
 
-  make_masks (scn, masks);
   for (i = 0; i + 32 <= w; i += 32) {
     __m256i lo, hi;
     __m128i c0, c1, c2;
 
-    load16 (px + (size_t) scn * i, scn, masks, &c0, &c1, &c2);
+    load16 (px + (size_t) scn * i, scn, &c0, &c1, &c2);
     lo = bgr ? bins_of16 (b, c2, c1, c0) : bins_of16 (b, c0, c1, c2);
-    load16 (px + (size_t) scn * (i + 16), scn, masks, &c0, &c1, &c2);
+    load16 (px + (size_t) scn * (i + 16), scn, &c0, &c1, &c2);
     hi = bgr ? bins_of16 (b, c2, c1, c0) : bins_of16 (b, c0, c1, c2);
     _mm256_storeu_si256 ((__m256i *) (out + i), pack16to8 (lo, hi));
   }
