@@ -3,7 +3,7 @@
  * ARM").
  *
  * Usage: frame-cost --raw FILE --size WxH --box x,y,w,h [--frames N]
- *                   [--path none|simd] [--paper]
+ *                   [--path none|simd] [--paper] [--set KEY=VALUE]...
  *   FILE holds raw I420 frames as GStreamer lays them out (rows padded
  *   to 4 bytes), e.g. from
  *     gst-launch-1.0 filesrc location=david.mpg ! decodebin ! videoconvert
@@ -12,7 +12,8 @@
  *   and lspf_tracker_update runs on frames 1..N with the kernels of the
  *   path (default simd), the defaults or, with --paper, the paper's
  *   tracker (LSPF_PAPER_SETTINGS: 1x1 colour only, no filters); 250
- *   particles.  Two runs that differ only in N
+ *   particles.  Each --set then sets a property (sample-rows=0).  Two
+ *   runs that differ only in N
  *   differ only by N2 - N1 updates: (count(N2) - count(N1)) / (N2 - N1)
  *   is the cost of one frame under any instruction counter (valgrind,
  *   qemu), without GStreamer or decoding in the count.
@@ -42,7 +43,8 @@ main (int argc, char **argv)
   LspfDspPath got;
   LspfTracker *tr;
   LspfResult res;
-  const char *why = NULL;
+  const char *why = NULL, *sets[32];
+  int n_sets = 0;
   long evals = 0;
 
   for (int i = 1; i < argc; i++) {
@@ -59,12 +61,15 @@ main (int argc, char **argv)
       path_name = argv[++i];
     else if (!strcmp (argv[i], "--paper"))
       paper = 1;
+    else if (!strcmp (argv[i], "--set") && i + 1 < argc && n_sets < 32)
+      sets[n_sets++] = argv[++i];
     else
       raw = NULL, w = 0, i = argc;
   }
   if (!raw || w <= 0 || h <= 0 || box.width <= 0 || box.height <= 0) {
     fprintf (stderr, "usage: %s --raw FILE --size WxH --box x,y,w,h "
-        "[--frames N] [--path none|simd] [--paper]\n", argv[0]);
+        "[--frames N] [--path none|simd] [--paper] [--set KEY=VALUE]...\n",
+        argv[0]);
     return 2;
   }
   p = lspf_dsp_path_from_name (path_name);
@@ -112,7 +117,27 @@ main (int argc, char **argv)
     lspf_config_paper (&cfg);
   else
     lspf_config_init (&cfg);
+  for (int i = 0; i < n_sets; i++) {
+    char key[64];
+    const char *eq = strchr (sets[i], '=');
+    const LspfParam *prm = NULL;
+    size_t kl = eq ? (size_t) (eq - sets[i]) : 0;
+
+    if (kl > 0 && kl < sizeof (key)) {
+      memcpy (key, sets[i], kl);
+      key[kl] = '\0';
+      prm = lspf_config_find_param (key);
+    }
+    if (!prm || lspf_config_set (&cfg, prm, eq + 1) != LSPF_OK) {
+      fprintf (stderr, "bad --set %s\n", sets[i]);
+      return 2;
+    }
+  }
   tr = lspf_tracker_new (&cfg, ops);
+  if (!tr) {
+    fprintf (stderr, "the settings are not valid\n");
+    return 2;
+  }
   for (int i = 0; i <= frames; i++) {
     const uint8_t *base = data + (size_t) i * frame_bytes;
     LspfFrame f;
