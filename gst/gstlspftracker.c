@@ -84,8 +84,8 @@
  * |[
  * gst-launch-1.0 v4l2src ! videoconvert ! lspftracker grid-cols=1 \
  *     grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 v-bins=8 s-min=26 \
- *     template-weight=0 scale-rate=0 global-places=0 ! videoconvert ! \
- *     autovideosink
+ *     template-weight=0 scale-rate=0 global-places=0 sample-rows=0 ! \
+ *     videoconvert ! autovideosink
  * ]| The paper's tracker (the "paper" preset).
  *
  * Since: 0.1

@@ -8,6 +8,8 @@
  *
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
+#include <limits.h>
+
 #include "lspf-tracker-priv.h"
 
 /* Maps of @bytes for colour and edges, and edge scratch for rows of
@@ -141,22 +143,90 @@ edges_under (LspfTracker * t, const LspfRect * cells, int n)
   }
 }
 
-/* Bins of @region of @frame into t->map, and edges into t->gmap: with
- * @edges_later only as boxes come to be read (the map is per pixel, so
- * a tile made late is what the whole map would hold there). */
+/* ceil (@a / @s) for any sign of @a, @s >= 1. */
+static int
+ceil_div (int64_t a, int s)
+{
+  return (int) (a >= 0 ? (a + s - 1) / s : -((-a) / s));
+}
+
+void
+lspf_set_map_step (LspfTracker * t, int height)
+{
+  int r = t->cfg.sample_rows;
+
+  t->map_step = r > 0 && height >= 2 * r ? height / r : 1;
+}
+
+/* Whether a frame's rows can be taken 1 in n by a view with n times its
+ * strides: no chroma row shared by two luma rows. */
+static int
+rows_apart (LspfFormat f)
+{
+  return f != LSPF_FORMAT_I420 && f != LSPF_FORMAT_YV12
+      && f != LSPF_FORMAT_NV12 && f != LSPF_FORMAT_NV21;
+}
+
+/* The colour bins of t->map_region's rows of @frame into t->map: in one
+ * call on a view of every map_step-th row where the format allows, a row
+ * at a time otherwise (the same bins either way: the map is per pixel). */
+static void
+colour_map (LspfTracker * t, const LspfFrame * frame)
+{
+  const LspfRect *m = &t->map_region;
+  int s = t->map_step, k, p;
+  LspfFrame view = *frame;
+
+  if (s == 1) {
+    t->ops->bin_map (t->ops, frame, &t->region, &t->cfg.binning, t->map,
+        m->width);
+    return;
+  }
+  if (rows_apart (frame->format)) {
+    for (p = 0; p < 3; p++)
+      if ((int64_t) frame->strides[p] * s > INT_MAX)
+        break;
+    if (p == 3) {
+      view.height = ceil_div (frame->height, s);
+      for (p = 0; p < 3; p++)
+        view.strides[p] *= s;
+      t->ops->bin_map (t->ops, &view, m, &t->cfg.binning, t->map, m->width);
+      return;
+    }
+  }
+  for (k = 0; k < m->height; k++) {
+    LspfRect row = { m->x, (m->y + k) * s, m->width, 1 };
+    t->ops->bin_map (t->ops, frame, &row, &t->cfg.binning,
+        t->map + (size_t) k * m->width, m->width);
+  }
+}
+
+/* Bins of @region of @frame into t->map (its rows 1 in t->map_step), and
+ * edges into t->gmap: with @edges_later only as boxes come to be read
+ * (the map is per pixel, so a tile made late is what the whole map would
+ * hold there). */
 int
 lspf_make_map (LspfTracker * t, const LspfFrame * frame,
     const LspfRect * region, int edges_later)
 {
   int ret = ensure_map (t, (size_t) region->width * region->height,
       region->width);
+  int s, r0;
 
   if (ret != LSPF_OK)
     return ret;
+  if (t->map_step < 1)
+    t->map_step = 1;
+  s = t->map_step;
   t->region = *region;
+  r0 = ceil_div (region->y, s);
+  t->map_region.x = region->x;
+  t->map_region.y = r0;
+  t->map_region.width = region->width;
+  t->map_region.height = ceil_div ((int64_t) region->y + region->height, s)
+      - r0;
   t->edges_frame = NULL;
-  t->ops->bin_map (t->ops, frame, region, &t->cfg.binning, t->map,
-      region->width);
+  colour_map (t, frame);
   if (!t->g_bins || (edges_later && defer_edges (t, frame) == LSPF_OK))
     return LSPF_OK;
   edge_map (t, frame, region, t->gmap, region->width);
@@ -173,12 +243,12 @@ void
 lspf_colour_likelihood (LspfTracker * t, uint8_t * lik)
 {
   const LspfRefHist *m = model_set (t, 0, LSPF_SET_FIRST);
-  double area = (double) t->region.width * t->region.height;
+  const LspfRect *r = &t->map_region;
+  double area = (double) r->width * r->height;
   uint32_t counts[256];
   int b, k;
 
-  lspf_map_counts (t->map, t->region.width, t->region.height,
-      t->region.width, counts);
+  lspf_map_counts (t->map, r->width, r->height, r->width, counts);
   for (b = 0; b < 256; b++) {
     double pt = 0.0, pf = area > 0.0 ? counts[b] / area : 0.0;
     for (k = 0; b < t->n_bins && k < t->n_cells; k++)
@@ -244,6 +314,7 @@ typedef struct
 {
   LspfTracker *t;
   const uint8_t *map;
+  const LspfRect *region;       /* the map's, in its rows' numbers */
   const LspfRect *cells;
   int n, nb;
   uint32_t *hists, *totals;
@@ -257,7 +328,7 @@ hist_part (void *data, int part, int parts, const LspfDspOps * ops)
 
   part_range (j->n, part, parts, &a, &b);
   if (b > a)
-    ops->histograms (ops, j->map, j->t->region.width, &j->t->region,
+    ops->histograms (ops, j->map, j->region->width, j->region,
         j->cells + a, b - a, j->nb, j->hists + (size_t) a * j->nb,
         j->totals + a);
 }
@@ -269,9 +340,10 @@ static void
 cell_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base,
     int g)
 {
-  int k = t->n_cells, nb = g ? t->g_bins : t->n_bins;
+  int k = t->n_cells, nb = g ? t->g_bins : t->n_bins, s = t->map_step, i;
   size_t off = (size_t) base * k;
-  HistJob j = { t, g ? t->gmap : t->map, t->cells + off, n * k, nb,
+  HistJob j = { t, g ? t->gmap : t->map, g ? &t->region : &t->map_region,
+    t->cells + off, n * k, nb,
     feat_hists (t, g, off), t->totals + feat_slot (t, g, off)
   };
 
@@ -280,6 +352,19 @@ cell_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base,
     split_cells (t, boxes, n, t->cells + off);
   else
     edges_under (t, j.cells, j.n);
+  if (g == 0 && s > 1) {
+    /* The map's rows a cell holds: those of the frame's rows 1 in s
+     * that fall in it. */
+    for (i = 0; i < j.n; i++) {
+      const LspfRect *c = &j.cells[i];
+      LspfRect *o = &t->mcells[off + i];
+      o->x = c->x;
+      o->width = c->width;
+      o->y = ceil_div (c->y, s);
+      o->height = ceil_div ((int64_t) c->y + c->height, s) - o->y;
+    }
+    j.cells = t->mcells + off;
+  }
   if (t->workers && j.n >= PARALLEL_MIN_BOXES)
     lspf_workers_run (t->workers, t->ops, hist_part, &j);
   else
@@ -577,6 +662,7 @@ lspf_model_target (LspfTracker * t, const LspfFrame * frame,
   t->n_cells = t->gx * t->gy;
   if (!rect_clip (&around, frame->width, frame->height, &region))
     region = *box;
+  lspf_set_map_step (t, 0);
   ret = lspf_make_map (t, frame, &region, 0);
   if (ret != LSPF_OK)
     return ret;

@@ -74,6 +74,7 @@ struct _LspfTracker
   int cell_cap;
   LspfRect *boxes;
   LspfRect *cells;              /* cell c of box i at c * n + i */
+  LspfRect *mcells;             /* the colour cells in the map's rows */
   /* Per cell box, colour first then edges: hists holds cell_cap * n_cap
    * colour histograms of hist_bins, then as many edge histograms of
    * LSPF_MAX_ORIENT + 1; totals and cell_scores two halves likewise. */
@@ -86,6 +87,11 @@ struct _LspfTracker
   uint64_t *places;              /* lspf_likely_places()'s work */
   size_t places_cap;
   LspfRect region;
+  /* The colour map holds the frame's rows y with y % map_step == 0 in
+   * region (sample-rows): map_region is region in those rows' numbers
+   * (y / map_step), map_region.height the map's rows. */
+  int map_step;
+  LspfRect map_region;
   /* An edge map made by tiles under the boxes read (lspf_make_map()'s
    * edges_later): edges_frame is the frame while tiles are owed, and
    * tiles[] says which are made.  gmap_top: the highest bin gmap may
@@ -227,6 +233,10 @@ box_at (const LspfTracker * t, double cx, double cy, double scale)
 }
 
 /* lspf-score.c */
+/* Sets t->map_step, the colour map's rows' step, for boxes @height tall
+ * (sample-rows): the maps a frame makes all take the same rows. */
+void lspf_set_map_step (LspfTracker * t, int height);
+
 int lspf_make_map (LspfTracker * t, const LspfFrame * frame,
     const LspfRect * region, int edges_later);
 void lspf_colour_likelihood (LspfTracker * t, uint8_t * lik);

@@ -26,6 +26,7 @@ free_buffers (LspfTracker * t)
   free (t->prev);
   free (t->boxes);
   free (t->cells);
+  free (t->mcells);
   free (t->cell_scores);
   free (t->hists);
   free (t->totals);
@@ -35,7 +36,7 @@ free_buffers (LspfTracker * t)
   free (t->dscores);
   free (t->idx);
   t->parts = t->prev = NULL;
-  t->boxes = t->cells = NULL;
+  t->boxes = t->cells = t->mcells = NULL;
   t->cell_scores = NULL;
   t->hists = t->totals = NULL;
   t->scores = t->weights = t->work = t->dscores = NULL;
@@ -68,6 +69,7 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   tmp.prev = calloc (n, sizeof (LspfParticle));
   tmp.boxes = calloc (n, sizeof (LspfRect));
   tmp.cells = calloc (nc, sizeof (LspfRect));
+  tmp.mcells = calloc (nc, sizeof (LspfRect));
   tmp.cell_scores = calloc (2 * nc, sizeof (double));
   tmp.hists = calloc (nc * (n_bins + LSPF_MAX_ORIENT + 1), sizeof (uint32_t));
   tmp.totals = calloc (2 * nc, sizeof (uint32_t));
@@ -79,7 +81,8 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   tmp.dscores = calloc (n, sizeof (double));
   tmp.idx = calloc (n, sizeof (int));
   tmp.xref = calloc (LSPF_XREF_SETS * (size_t) cells, sizeof (LspfRefHist));
-  ok = tmp.parts && tmp.prev && tmp.boxes && tmp.cells && tmp.cell_scores
+  ok = tmp.parts && tmp.prev && tmp.boxes && tmp.cells && tmp.mcells
+      && tmp.cell_scores
       && tmp.hists && tmp.totals && tmp.ref && tmp.gref && tmp.xref
       && tmp.scores
       && tmp.weights && tmp.work && tmp.dscores && tmp.idx;
@@ -118,6 +121,7 @@ ensure_buffers (LspfTracker * t, int n, int cells, int n_bins)
   t->prev = tmp.prev;
   t->boxes = tmp.boxes;
   t->cells = tmp.cells;
+  t->mcells = tmp.mcells;
   t->cell_scores = tmp.cell_scores;
   t->hists = tmp.hists;
   t->totals = tmp.totals;
@@ -524,15 +528,17 @@ static void
 seed_places (LspfTracker * t, const LspfFrame * frame, int lost)
 {
   const LspfConfig *c = &t->cfg;
-  const LspfRect *r = &t->region;
+  /* the colour map's rows are the frame's 1 in t->map_step */
+  const LspfRect *r = &t->map_region;
   LspfRect b = box_at (t, t->ex, t->ey, t->es);
   int px[LSPF_MAX_PLACES], py[LSPF_MAX_PLACES], np, i, g = 0;
+  int s = t->map_step, bh = b.height / s > 0 ? b.height / s : 1;
   uint8_t lik[256];
   size_t need;
 
   if (c->global_places <= 0)
     return;
-  need = lspf_places_work_size (r->width, r->height, b.width, b.height);
+  need = lspf_places_work_size (r->width, r->height, b.width, bh);
   if (need == 0)
     return;
   if (need > t->places_cap) {
@@ -545,7 +551,7 @@ seed_places (LspfTracker * t, const LspfFrame * frame, int lost)
   }
   lspf_colour_likelihood (t, lik);
   np = lspf_likely_places_with (t->ops, t->map, r->width, r->height,
-      r->width, lik, b.width, b.height, c->global_places, px, py, t->places);
+      r->width, lik, b.width, bh, c->global_places, px, py, t->places);
   for (i = 0; i < c->n_particles && np > 0; i++) {
     LspfParticle *p = &t->parts[i];
     int k;
@@ -558,7 +564,7 @@ seed_places (LspfTracker * t, const LspfFrame * frame, int lost)
     k = (k / 2) % np;
     p->x = (float) clampd (r->x + px[k] + b.width * 0.5
         + c->sigma_pos * lspf_rng_gauss (&t->rng), 0.0, frame->width - 1.0);
-    p->y = (float) clampd (r->y + py[k] + b.height * 0.5
+    p->y = (float) clampd ((double) (r->y + py[k]) * s + b.height * 0.5
         + c->sigma_pos * lspf_rng_gauss (&t->rng), 0.0, frame->height - 1.0);
     p->scale = (float) t->es;
     t->boxes[i] = box_at (t, p->x, p->y, p->scale);
@@ -586,6 +592,9 @@ step_predict (LspfTracker * t, LspfStep * u)
    * go (lspf_ensure_mapped).  Maps are per pixel, so every box scores as
    * if the wide maps had been made at once; most frames never need them. */
   covered_region (t, frame, u->global, &region);
+  /* Only a whole-frame search, whose maps grow with the frame, not the
+   * target, takes the frame's rows 1 in n (sample-rows). */
+  lspf_set_map_step (t, u->global ? box_at (t, t->ex, t->ey, t->es).height : 0);
   /* Widening the clipped union is widening the union, then clipping:
    * the union always meets the frame (centres stay inside it). */
   widen (&region, c->local_search ? (int64_t) c->ls_step * c->ls_max_iter

@@ -91,6 +91,7 @@ typedef struct
   int lost_search_interval;
   int grid_cols;
   int grid_rows;
+  int sample_rows;
   double grad_weight;
   int grad_bins;
   int grad_min;
@@ -123,7 +124,7 @@ void lspf_config_init (LspfConfig * cfg);
  * gives it as a gst-launch line. */
 #define LSPF_PAPER_SETTINGS "grid-cols=1 grid-rows=1 edge-weight=0 " \
     "h-bins=8 s-bins=8 v-bins=8 s-min=26 template-weight=0 scale-rate=0 " \
-    "global-places=0"
+    "global-places=0 sample-rows=0"
 
 /* Fills @cfg with the defaults, then LSPF_PAPER_SETTINGS. */
 void lspf_config_paper (LspfConfig * cfg);

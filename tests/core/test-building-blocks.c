@@ -432,7 +432,8 @@ test_settings (void)
   }
 
   /* The paper's tracker: one 8x8x8 HSV histogram (saturation threshold
-   * 0.1 of 255: 26), no edges, no filters, a uniform global search;
+   * 0.1 of 255: 26), no edges, no filters, a uniform global search on
+   * every row;
    * everything else the defaults. */
   lspf_config_paper (&c);
   CHECK (lspf_config_validate (&c, &why) == LSPF_OK, "paper: %s", why);
@@ -440,7 +441,7 @@ test_settings (void)
       && c.binning.h_bins == 8 && c.binning.s_bins == 8
       && c.binning.v_bins == 8 && c.binning.s_min == 26
       && c.template_weight == 0.0 && c.scale_rate == 0.0
-      && c.global_places == 0, "paper's model");
+      && c.global_places == 0 && c.sample_rows == 0, "paper's model");
   c.grid_cols = d.grid_cols;
   c.grid_rows = d.grid_rows;
   c.grad_weight = d.grad_weight;
@@ -448,6 +449,7 @@ test_settings (void)
   c.template_weight = d.template_weight;
   c.scale_rate = d.scale_rate;
   c.global_places = d.global_places;
+  c.sample_rows = d.sample_rows;
   CHECK (memcmp (&c, &d, sizeof (c)) == 0, "paper: the rest at defaults");
   CHECK (d.n_particles == 250 && d.measure == LSPF_MEASURE_BHATTACHARYYA
       && d.local_search && d.resampling == LSPF_RESAMPLE_RESIDUAL,

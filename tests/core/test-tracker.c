@@ -467,6 +467,125 @@ test_global_places (void)
       late_uniform);
 }
 
+/* Packed RGB to I420 (BT.601 limited range, chroma of each 2x2 block's
+ * top-left pixel): the frame a camera would give. */
+static void
+rgb_to_i420 (const uint8_t * rgb, int w, int h, uint8_t * yuv, LspfFrame * f)
+{
+  uint8_t *yp = yuv, *up = yuv + (size_t) w * h;
+  uint8_t *vp = up + (size_t) (w / 2) * (h / 2);
+  int x, y;
+
+  for (y = 0; y < h; y++)
+    for (x = 0; x < w; x++) {
+      const uint8_t *p = rgb + ((size_t) y * w + x) * 3;
+      yp[(size_t) y * w + x] = (uint8_t) (((66 * p[0] + 129 * p[1] + 25
+                  * p[2] + 128) >> 8) + 16);
+      if (!(x & 1) && !(y & 1)) {
+        size_t c = (size_t) (y / 2) * (w / 2) + x / 2;
+        up[c] = (uint8_t) (((-38 * p[0] - 74 * p[1] + 112 * p[2] + 128)
+                >> 8) + 128);
+        vp[c] = (uint8_t) (((112 * p[0] - 94 * p[1] - 18 * p[2] + 128)
+                >> 8) + 128);
+      }
+    }
+  memset (f, 0, sizeof (*f));
+  f->format = LSPF_FORMAT_I420;
+  f->width = w;
+  f->height = h;
+  f->planes[0] = yp;
+  f->planes[1] = up;
+  f->planes[2] = vp;
+  f->strides[0] = w;
+  f->strides[1] = f->strides[2] = w / 2;
+}
+
+/* sample-rows: a tall target (about 100 rows, so 1 in 3 or 2 of the
+ * frame's rows at 32) that vanishes and comes back far away, in packed
+ * RGB (a view of the rows) and I420 (a row at a time), against every row
+ * counted.  Up to the first whole-frame search the two track bit for
+ * bit; the searches count 1 in 3 rows, say lost where every row does
+ * while the target is away, and find it no later than a frame after. */
+static void
+test_sample_rows (void)
+{
+  static uint8_t back[BW * BH * 3], rgb[BW * BH * 3];
+  static uint8_t yuv[BW * BH * 3 / 2];
+  int fmt, seed, n_absent = 0;
+
+  synth_background (back, BW, BH, BW * 3, 7);
+  for (fmt = 0; fmt < 2; fmt++)
+    for (seed = 1; seed <= 3; seed++) {
+      LspfConfig c;
+      LspfTracker *t[2];
+      LspfRect init = { 100, 100, 24, 100 };
+      LspfResult r[2];
+      LspfFrame f;
+      int i, k, found[2] = { -1, -1 }, lost = 0, absent = 0, same = 1;
+
+      lspf_config_init (&c);
+      c.seed = seed;
+      for (k = 0; k < 2; k++) {
+        c.sample_rows = k ? 32 : 0;
+        t[k] = lspf_tracker_new (&c, NULL);
+      }
+      for (i = 0; i < 40; i++) {
+        memcpy (rgb, back, sizeof (back));
+        if (i < 10)
+          synth_target (rgb, BW, BH, BW * 3, 100 + 4 * i, 100 + 2 * i, 24, 100);
+        else if (i >= 20)
+          synth_target (rgb, BW, BH, BW * 3, 700, 300, 24, 100);
+        if (fmt)
+          rgb_to_i420 (rgb, BW, BH, yuv, &f);
+        else
+          f = rgb_frame (rgb, BW, BH);
+        for (k = 0; k < 2; k++) {
+          if (i == 0)
+            CHECK (lspf_tracker_set_target (t[k], &f, &init, &r[k])
+                == LSPF_OK, "set");
+          else
+            CHECK (lspf_tracker_update (t[k], &f, &r[k]) == LSPF_OK,
+                "update %d", i);
+        }
+        if (i < 10 || !r[0].global)
+          same &= !r[0].global &&!r[1].global &&r[0].state == r[1].state
+              && r[0].confidence == r[1].confidence
+              && !memcmp (&r[0].box, &r[1].box, sizeof (LspfRect));
+        if (!same && i < 10)
+          CHECK (0, "format %d seed %d frame %d: tracked frames differ", fmt,
+              seed, i);
+        if (r[1].global)
+          CHECK (t[1]->map_step >= 2 && t[1]->map_step <= 3
+              && t[1]->map_region.height == (BH + t[1]->map_step - 1)
+              / t[1]->map_step, "format %d seed %d frame %d: rows 1 in %d, "
+              "%d of them", fmt, seed, i, t[1]->map_step,
+              t[1]->map_region.height);
+        else
+          CHECK (t[1]->map_step == 1, "frame %d tracked: rows 1 in %d", i,
+              t[1]->map_step);
+        if (i >= 10 && i < 20 && r[0].state == LSPF_STATE_LOST) {
+          absent++;
+          lost += r[1].state == LSPF_STATE_LOST;
+        }
+        for (k = 0; k < 2; k++)
+          if (i >= 20 && found[k] < 0 && r[k].state == LSPF_STATE_TRACKING
+              && hypot (r[k].box.x - 700, r[k].box.y - 300) <= 6.0)
+            found[k] = i;
+      }
+      CHECK (lost == absent, "format %d seed %d: lost on %d of %d absent "
+          "frames", fmt, seed, lost, absent);
+      CHECK (found[0] >= 20 && found[1] >= 20 && found[1] <= found[0] + 1,
+          "format %d seed %d: found at frame %d, every row at %d", fmt, seed,
+          found[1], found[0]);
+      n_absent += absent;
+      for (k = 0; k < 2; k++)
+        lspf_tracker_free (t[k]);
+    }
+  /* the searches ran: most absent frames are lost with every row */
+  CHECK (n_absent >= 30, "lost with every row on %d of 60 absent frames",
+      n_absent);
+}
+
 /* The confidence's parts in LspfResult, as the target leaves and comes
  * back: the colour confidence in [0,1], the judge's PSR where it
  * answered, and under Bolme's failure level 7 the state lost (its cap);
@@ -1241,6 +1360,7 @@ main (void)
   test_lost_and_found ();
   test_lost_search_interval ();
   test_global_places ();
+  test_sample_rows ();
   test_confidence_parts ();
   test_look_alike ();
   test_wall_template ();

@@ -899,6 +899,22 @@ test_real (void)
       convert_frame (&src, fmt, &t);
       bad += compare_bin_map (&t.f, &all, &bn, "real");
       bad += compare_bin_map (&t.f, &part, &bn, "real part");
+      {
+        /* as a whole-frame search on 1 in 3 rows takes them
+         * (sample-rows): one row, or a view of every third row where
+         * no chroma row is shared */
+        LspfRect row = { 101, 77, 131, 1 };
+        LspfFrame v = t.f;
+        bad += compare_bin_map (&t.f, &row, &bn, "real row");
+        if (fmt != LSPF_FORMAT_I420 && fmt != LSPF_FORMAT_YV12
+            && fmt != LSPF_FORMAT_NV12 && fmt != LSPF_FORMAT_NV21) {
+          LspfRect vr = { 0, 5, v.width, (v.height + 2) / 3 - 5 };
+          v.height = (v.height + 2) / 3;
+          for (int p = 0; p < 3; p++)
+            v.strides[p] *= 3;
+          bad += compare_bin_map (&v, &vr, &bn, "real rows 1 in 3");
+        }
+      }
       bad += compare_grad_map (&t.f, &all, 8, 16, "real");
       bad += compare_grad_map (&t.f, &part, 8, 16, "real part");
       tframe_free (&t);

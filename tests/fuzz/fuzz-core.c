@@ -226,6 +226,8 @@ config_make (LspfConfig * cfg, FuzzReader * r, int big, int tiny)
     more = fuzz_u8 (r);
     if (more & 1)
       cfg->lost_search_interval = fuzz_int (r, 1, 8);
+    if (more & 2)
+      cfg->sample_rows = fuzz_int (r, 0, 40);
   }
   /* Rarely the most particles there may be (then with tiny frames). */
   if ((which >> 27) == 0x1f)

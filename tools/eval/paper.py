@@ -9,7 +9,7 @@ the element's defaults.
 
 PAPER_SETTINGS = ("grid-cols=1 grid-rows=1 edge-weight=0 h-bins=8 s-bins=8 "
                   "v-bins=8 s-min=26 template-weight=0 scale-rate=0 "
-                  "global-places=0")
+                  "global-places=0 sample-rows=0")
 
 MEASURES = ('bhattacharyya', 'chi-square', 'correlation', 'intersection')
 

@@ -424,6 +424,7 @@ GST_START_TEST (test_properties)
     {"background-weight", 0.5, 4.5}, {"background-level", 0.4, 1.1},
     {"distractors", 0, 9}, {"global-places", 0, 65},
     {"lost-search-interval", 3, 0}, {"lost-search-interval", 3, 1001},
+    {"sample-rows", 16, -1}, {"sample-rows", 16, 4097},
     {"box-color", 0xff0000ff, NAN}, {"lost-color", 0xffffff00, NAN},
     {"line-thickness", 3, 0}, {"line-thickness", 3, 101},
     {"max-targets", 4, 0}, {"max-targets", 4, 65},
