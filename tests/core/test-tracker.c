@@ -504,8 +504,9 @@ rgb_to_i420 (const uint8_t * rgb, int w, int h, uint8_t * yuv, LspfFrame * f)
  * frame's rows at 32) that vanishes and comes back far away, in packed
  * RGB (a view of the rows) and I420 (a row at a time), against every row
  * counted.  Up to the first whole-frame search the two track bit for
- * bit; the searches count 1 in 3 rows, say lost where every row does
- * while the target is away, and find it no later than a frame after. */
+ * bit; the searches count 1 in 2 or 3 rows, say lost where every row
+ * does while the target is away, and find it no later than a frame
+ * after. */
 static void
 test_sample_rows (void)
 {
@@ -521,7 +522,7 @@ test_sample_rows (void)
       LspfRect init = { 100, 100, 24, 100 };
       LspfResult r[2];
       LspfFrame f;
-      int i, k, found[2] = { -1, -1 }, lost = 0, absent = 0, same = 1;
+      int i, k, found[2] = { -1, -1 }, lost = 0, absent = 0;
 
       lspf_config_init (&c);
       c.seed = seed;
@@ -547,13 +548,12 @@ test_sample_rows (void)
             CHECK (lspf_tracker_update (t[k], &f, &r[k]) == LSPF_OK,
                 "update %d", i);
         }
-        if (i < 10 || !r[0].global)
-          same &= !r[0].global &&!r[1].global &&r[0].state == r[1].state
+        if (i < 10)
+          CHECK (!r[0].global && !r[1].global && r[0].state == r[1].state
               && r[0].confidence == r[1].confidence
-              && !memcmp (&r[0].box, &r[1].box, sizeof (LspfRect));
-        if (!same && i < 10)
-          CHECK (0, "format %d seed %d frame %d: tracked frames differ", fmt,
-              seed, i);
+              && !memcmp (&r[0].box, &r[1].box, sizeof (LspfRect)),
+              "format %d seed %d frame %d: tracked frames differ", fmt, seed,
+              i);
         if (r[1].global)
           CHECK (t[1]->map_step >= 2 && t[1]->map_step <= 3
               && t[1]->map_region.height == (BH + t[1]->map_step - 1)
