@@ -27,7 +27,8 @@ how many sequences rose and fell.
 --hold-lost scores each lost frame with the last box tracked before it:
 what the same run would score had the core held its box while lost.
 
-KEY=VALUE arguments go to lspf-core-eval (its --help lists them).
+KEY=VALUE arguments go to lspf-core-eval (its --help lists them);
+with upscale=F the core's boxes are scored at the sequences' own size.
 Sequences outside the two halves are scored as one group, "all".
 """
 
@@ -42,9 +43,19 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from eval import coredump, metrics, report, sequences  # noqa: E402
 
 
+def upscale_of(keys):
+    """The factor of an upscale=F among @keys (1 without one)."""
+    f = [float(k.split('=', 1)[1]) for k in keys if k.startswith('upscale=')]
+    return f[-1] if f and f[-1] > 0 else 1.0
+
+
 def run_one(binary, keys, path, seed, hold=False):
     rows = list(coredump.frames(coredump.run(binary, keys, path, seed)))
-    boxes = [box for _, _, box, _ in rows]
+    # upscale=F: the core's boxes are on frames F times the sequence's
+    # size; the ground truth is at its own size
+    f = upscale_of(keys)
+    boxes = [tuple(v / f for v in box) if f != 1.0 else box
+             for _, _, box, _ in rows]
     lost = [state != coredump.TRACKING for _, state, _, _ in rows]
     if hold:
         boxes = coredump.hold_lost(boxes, lost)
