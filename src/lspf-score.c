@@ -175,7 +175,6 @@ colour_map (LspfTracker * t, const LspfFrame * frame)
 {
   const LspfRect *m = &t->map_region;
   int s = t->map_step, k, p;
-  LspfFrame view = *frame;
 
   if (s == 1) {
     t->ops->bin_map (t->ops, frame, &t->region, &t->cfg.binning, t->map,
@@ -187,6 +186,7 @@ colour_map (LspfTracker * t, const LspfFrame * frame)
       if ((int64_t) frame->strides[p] * s > INT_MAX)
         break;
     if (p == 3) {
+      LspfFrame view = *frame;
       view.height = ceil_div (frame->height, s);
       for (p = 0; p < 3; p++)
         view.strides[p] *= s;
@@ -211,13 +211,10 @@ lspf_make_map (LspfTracker * t, const LspfFrame * frame,
 {
   int ret = ensure_map (t, (size_t) region->width * region->height,
       region->width);
-  int s, r0;
+  int s = t->map_step, r0;
 
   if (ret != LSPF_OK)
     return ret;
-  if (t->map_step < 1)
-    t->map_step = 1;
-  s = t->map_step;
   t->region = *region;
   r0 = ceil_div (region->y, s);
   t->map_region.x = region->x;
@@ -662,7 +659,7 @@ lspf_model_target (LspfTracker * t, const LspfFrame * frame,
   t->n_cells = t->gx * t->gy;
   if (!rect_clip (&around, frame->width, frame->height, &region))
     region = *box;
-  lspf_set_map_step (t, 0);
+  t->map_step = 1;               /* the models count every row */
   ret = lspf_make_map (t, frame, &region, 0);
   if (ret != LSPF_OK)
     return ret;

@@ -194,6 +194,7 @@ lspf_tracker_new (const LspfConfig * cfg, const LspfDspOps * ops)
     return NULL;
   t->cfg = *cfg;
   t->ops = ops ? ops : lspf_dsp_ref_ops ();
+  t->map_step = 1;
   t->n_bins = lspf_binning_n_bins (&cfg->binning);
   lspf_rng_seed (&t->rng, cfg->seed);
   t->gx = cfg->grid_cols;

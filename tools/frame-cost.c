@@ -117,22 +117,11 @@ main (int argc, char **argv)
     lspf_config_paper (&cfg);
   else
     lspf_config_init (&cfg);
-  for (int i = 0; i < n_sets; i++) {
-    char key[64];
-    const char *eq = strchr (sets[i], '=');
-    const LspfParam *prm = NULL;
-    size_t kl = eq ? (size_t) (eq - sets[i]) : 0;
-
-    if (kl > 0 && kl < sizeof (key)) {
-      memcpy (key, sets[i], kl);
-      key[kl] = '\0';
-      prm = lspf_config_find_param (key);
-    }
-    if (!prm || lspf_config_set (&cfg, prm, eq + 1) != LSPF_OK) {
-      fprintf (stderr, "bad --set %s\n", sets[i]);
+  for (int i = 0; i < n_sets; i++)
+    if (lspf_config_apply (&cfg, sets[i], &why) != LSPF_OK) {
+      fprintf (stderr, "bad --set %s: %s\n", sets[i], why ? why : "?");
       return 2;
     }
-  }
   tr = lspf_tracker_new (&cfg, ops);
   if (!tr) {
     fprintf (stderr, "the settings are not valid\n");
