@@ -16,9 +16,21 @@ cvtracker MOSSE) at 320x240, once each a round in a turning order, by
 the streaming thread's CPU time, and prints each ratio's median and range
 over the rounds, each taken within its round.
 
+With --lost ROUNDS it times the frames of a lost target in large frames
+(issue 14's 1920x1080 and 3840x2160 goals, the defaults with dsp=auto):
+at each of --lost-sizes, the sequence's first frames upscaled, the
+target selected on frame 0 (its box scaled with the frame, and at its
+size in the sequence: a small target in a large frame), then the
+frames of --lost-seq at that size, where the target is absent.  A frame
+after one the element reported `lost` is a whole-frame search; their
+median CPU time (the streaming thread's) is reported a round, with
+cvtracker MOSSE on the same frames for reference.  --frames N sets the
+absent frames (default 40).
+
 Usage: /usr/bin/python3 tools/benchmark.py [--build DIR] [--frames N]
        [--big-frames N] [--no-core] [--out FILE | --write-docs]
-       [--goals ROUNDS]
+       [--goals ROUNDS] [--lost ROUNDS [--lost-sizes WxH,...]
+       [--lost-seq DIR]]
 """
 import argparse
 import os
@@ -119,6 +131,99 @@ def time_element(frames, w, h, element, cpu=False):
     return times[1:], in_use
 
 
+def time_states(frames, w, h, element):
+    """(CPU ms, previous frame's state) for each frame of @element but
+    the first, the state from lspftracker's messages (None for other
+    elements, or where no message came)."""
+    p = Gst.parse_launch(
+        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
+        f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
+        "fakesink sync=false")
+    t = p.get_by_name("t")
+    cpu, start, states = {}, {}, {}
+
+    def on_sink(pad, info):
+        start[info.get_buffer().pts] = time.thread_time_ns()
+        return Gst.PadProbeReturn.OK
+
+    def on_src(pad, info):
+        pts = info.get_buffer().pts
+        if pts in start:
+            cpu[pts] = (time.thread_time_ns() - start.pop(pts)) / 1e6
+        return Gst.PadProbeReturn.OK
+
+    t.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
+    t.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
+    p.set_state(Gst.State.PLAYING)
+    push_frames(p.get_by_name("src"), frames)
+    bus = p.get_bus()
+    while True:
+        msg = bus.timed_pop(Gst.CLOCK_TIME_NONE)
+        if msg.type in (Gst.MessageType.EOS, Gst.MessageType.ERROR):
+            break
+        st = msg.get_structure()
+        if (msg.type == Gst.MessageType.ELEMENT and st is not None
+                and st.get_name() == "lspftracker"):
+            states[st.get_value("timestamp")] = st.get_string("state")
+    p.set_state(Gst.State.NULL)
+    if msg.type == Gst.MessageType.ERROR:
+        raise RuntimeError(f"{element}: {msg.parse_error()[0].message}")
+    # the timestamps push_frames() gave
+    pts = [k * Gst.SECOND // 30 for k in range(len(frames))]
+    return [(cpu[pts[k]], states.get(pts[k - 1]))
+            for k in range(1, len(frames)) if pts[k] in cpu]
+
+
+def run_lost(seq, video, box, sizes, other, rounds, n_init, n_absent):
+    """Issue 14's large-frame goals on a lost target's frames: see the
+    module's comment.  Returns {(size, target): [median ms a round]}."""
+    name = os.path.basename(os.path.normpath(other))
+    absent_video = os.path.join(other, name + ".mpg")
+    if not os.path.exists(absent_video):
+        print(f"SKIP: no sequence at {other}")
+        return {}
+    _, w0, h0 = decode(video, max_frames=1)
+    ms = {}
+    print(f"\n## a lost target's frames: {n_init} frames of "
+          f"{os.path.basename(seq)}, then {n_absent} of {name} (the target "
+          f"absent), {rounds} rounds, CPU ms a frame")
+    for size in sizes:
+        W, H = (int(v) for v in size.split("x"))
+        init, _, _ = decode(video, W, H, n_init)
+        absent, _, _ = decode(absent_video, W, H, n_absent)
+        frames = init + absent
+        sx, sy = W / w0, H / h0
+        x, y, bw, bh = box
+        cx, cy = (x + bw / 2) * sx, (y + bh / 2) * sy
+        targets = [("box scaled", (int(x * sx), int(y * sy),
+                                   int(bw * sx), int(bh * sy))),
+                   ("box at its size", (int(cx - bw / 2), int(cy - bh / 2),
+                                        bw, bh))]
+        els = [(f"lspf, {lbl} {b[2]}x{b[3]}",
+                f"lspftracker {box_props(b)} dsp=auto", True)
+               for lbl, b in targets]
+        if Gst.ElementFactory.find("cvtracker") is not None:
+            els += [(f"MOSSE, {lbl}", cv_element("MOSSE", b), False)
+                    for lbl, b in targets]
+        for k in range(rounds):
+            line = []
+            for label, el, lspf in els[k % len(els):] + els[:k % len(els)]:
+                res = time_states(frames, W, H, el)
+                sel = [c for c, st in res if st == "lost"] if lspf else \
+                    [c for c, _ in res]
+                med = statistics.median(sel) if sel else float("nan")
+                ms.setdefault((size, label), []).append(med)
+                line.append(f"{label} {med:.2f} ({len(sel)} frames)")
+            print(f"{size} round {k + 1}: " + ", ".join(line))
+        del init, absent, frames
+    for (size, label), v in ms.items():
+        med = statistics.median(v)
+        print(f"{size} {label:32s}: median {med:.2f} ms, {min(v):.2f}-"
+              f"{max(v):.2f}; {100 * med / (1000 / 30):.0f} % of a core "
+              "at 30 fps")
+    return ms
+
+
 def enum_values(prop):
     """The value nicks of one of lspftracker's enum properties."""
     f = Gst.ElementFactory.make("lspftracker")
@@ -132,13 +237,17 @@ def dsp_values():
     return enum_values("dsp")
 
 
+def box_props(box):
+    """lspftracker's properties that select the target @box."""
+    x, y, bw, bh = box
+    return (f"object-initial-x={x} object-initial-y={y} "
+            f"object-initial-width={bw} object-initial-height={bh}")
+
+
 def init_props(box, scale):
     """lspftracker's properties for the target @box, the particles and
     their spread at @scale times the paper's sizes."""
-    x, y, bw, bh = box
-    return (f"object-initial-x={x} object-initial-y={y} "
-            f"object-initial-width={bw} object-initial-height={bh} "
-            f"num-particles=250 spread={8 * scale:.1f} "
+    return (f"{box_props(box)} num-particles=250 spread={8 * scale:.1f} "
             f"search-step={max(1, round(2 * scale))}")
 
 
@@ -273,6 +382,13 @@ def main():
                      help="write the results as a Markdown page to FILE")
     out.add_argument("--write-docs", action="store_true",
                      help="rewrite docs/benchmarks.md with the results")
+    ap.add_argument("--lost", type=int, metavar="ROUNDS", default=0,
+                    help="only a lost target's frames at --lost-sizes, "
+                    "over ROUNDS rounds (CPU time)")
+    ap.add_argument("--lost-sizes", default="1920x1080,3840x2160")
+    ap.add_argument("--lost-seq", default=os.path.join(
+        os.path.dirname(SEQ), "car"),
+        help="the frames where the target is absent")
     args = ap.parse_args()
     if args.write_docs:
         args.out = os.path.join(ROOT, "docs", "benchmarks.md")
@@ -288,6 +404,13 @@ def main():
         x1, y1, x2, y2 = [float(v) for v in
                           f.read().replace(",", " ").split()[:4]]
     cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
+
+    if args.lost:
+        run_lost(args.seq, video, (int(x1), int(y1), int(x2 - x1),
+                                   int(y2 - y1)),
+                 args.lost_sizes.split(","), args.lost_seq, args.lost,
+                 10, args.frames or 40)
+        return 0
 
     if args.goals:
         frames, w, h = decode(video, max_frames=args.frames)
