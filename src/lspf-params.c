@@ -194,14 +194,14 @@ static const LspfParam params[] = {
     INT_ROW ("sample-rows", sample_rows, 0, 4096, 32),
     .nick = "Sample rows",
     .blurb = "Rows of the target's box a whole-frame search counts its "
-        "colours on, at least (0: every row)",
+        "colours and edges on, at least (0: every row)",
     .doc = "A whole-frame search (the target lost, or after a flush) for a "
         "target at least twice this tall converts and counts the colours "
-        "of 1 in s of the frame's rows only, s the box's height over "
-        "this, so that its cost falls with the target's size in a large "
-        "frame; every box takes the same rows of the frame.  Tracked "
-        "frames, edges and the target's models count every row.  0 "
-        "counts every row, as the paper does (docs/benchmarks.md).",
+        "and edges of 1 in s of the frame's rows only, s the box's height "
+        "over this, so that its cost falls with the target's size in a "
+        "large frame; every box takes the same rows of the frame.  Tracked "
+        "frames and the target's models count every row.  0 counts every "
+        "row, as the paper does (docs/benchmarks.md).",
     .invalid = "sample rows out of range",
     .since = "0.2",
   },

@@ -60,14 +60,36 @@ edge_map (LspfTracker * t, const LspfFrame * frame, const LspfRect * rect,
         out, stride, t->scratch);
 }
 
+/* The edge map of @rows, a rectangle in the maps' rows (the frame's rows
+ * y / s with y % s == 0, s = t->map_step), into @out, rows @stride
+ * apart: a row at a time where s > 1, each row's gradients from its own
+ * frame neighbours, so that the map holds what every row's map holds on
+ * those rows. */
+static void
+edge_rows (LspfTracker * t, const LspfFrame * frame, const LspfRect * rows,
+    uint8_t * out, int stride)
+{
+  int s = t->map_step, k;
+
+  if (s == 1) {
+    edge_map (t, frame, rows, out, stride);
+    return;
+  }
+  for (k = 0; k < rows->height; k++) {
+    LspfRect row = { rows->x, (rows->y + k) * s, rows->width, 1 };
+    edge_map (t, frame, &row, out + (size_t) k * stride, stride);
+  }
+}
+
 /* Side of the edge map's tiles made on demand. */
 #define EDGE_TILE 16
 
-/* Owes the edge map of the current region by tiles (edges_under()). */
+/* Owes the edge map of the current region by tiles (edges_under()), in
+ * the maps' rows. */
 static int
 defer_edges (LspfTracker * t, const LspfFrame * frame)
 {
-  const LspfRect *r = &t->region;
+  const LspfRect *r = &t->map_region;
   int tx = (r->width + EDGE_TILE - 1) / EDGE_TILE;
   int ty = (r->height + EDGE_TILE - 1) / EDGE_TILE;
   size_t n = (size_t) tx * ty;
@@ -95,12 +117,12 @@ defer_edges (LspfTracker * t, const LspfFrame * frame)
   return LSPF_OK;
 }
 
-/* Makes the owed edge map's tiles under the @n boxes @cells: those
- * marked, then each row's runs of them at once. */
+/* Makes the owed edge map's tiles under the @n boxes @cells (in the
+ * maps' rows): those marked, then each row's runs of them at once. */
 static void
 edges_under (LspfTracker * t, const LspfRect * cells, int n)
 {
-  const LspfRect *r = &t->region;
+  const LspfRect *r = &t->map_region;
   int i, tx, ty;
 
   if (!t->edges_frame)
@@ -136,7 +158,7 @@ edges_under (LspfTracker * t, const LspfRect * cells, int n)
       run.width = (end * EDGE_TILE < r->width ? end * EDGE_TILE : r->width)
           - x;
       run.height = y + EDGE_TILE < r->height ? EDGE_TILE : r->height - y;
-      edge_map (t, t->edges_frame, &run,
+      edge_rows (t, t->edges_frame, &run,
           t->gmap + (size_t) y * r->width + x, r->width);
       tx = end - 1;
     }
@@ -201,10 +223,10 @@ colour_map (LspfTracker * t, const LspfFrame * frame)
   }
 }
 
-/* Bins of @region of @frame into t->map (its rows 1 in t->map_step), and
- * edges into t->gmap: with @edges_later only as boxes come to be read
- * (the map is per pixel, so a tile made late is what the whole map would
- * hold there). */
+/* Bins of @region of @frame into t->map and edges into t->gmap, both on
+ * its rows 1 in t->map_step: the edges with @edges_later only as boxes
+ * come to be read (the map is per pixel, so a tile made late is what the
+ * whole map would hold there). */
 int
 lspf_make_map (LspfTracker * t, const LspfFrame * frame,
     const LspfRect * region, int edges_later)
@@ -226,7 +248,7 @@ lspf_make_map (LspfTracker * t, const LspfFrame * frame,
   colour_map (t, frame);
   if (!t->g_bins || (edges_later && defer_edges (t, frame) == LSPF_OK))
     return LSPF_OK;
-  edge_map (t, frame, region, t->gmap, region->width);
+  edge_rows (t, frame, &t->map_region, t->gmap, region->width);
   return LSPF_OK;
 }
 
@@ -339,28 +361,27 @@ cell_histograms (LspfTracker * t, const LspfRect * boxes, int n, int base,
 {
   int k = t->n_cells, nb = g ? t->g_bins : t->n_bins, s = t->map_step, i;
   size_t off = (size_t) base * k;
-  HistJob j = { t, g ? t->gmap : t->map, g ? &t->region : &t->map_region,
-    t->cells + off, n * k, nb,
+  HistJob j = { t, g ? t->gmap : t->map, &t->map_region,
+    (s > 1 ? t->mcells : t->cells) + off, n * k, nb,
     feat_hists (t, g, off), t->totals + feat_slot (t, g, off)
   };
 
-  /* The edge call (g = 1) reuses the cells its colour call split. */
-  if (g == 0)
-    split_cells (t, boxes, n, t->cells + off);
-  else
+  /* The edge call (g = 1) reuses the cells its colour call split and
+   * put in the maps' rows. */
+  if (g == 1) {
     edges_under (t, j.cells, j.n);
-  if (g == 0 && s > 1) {
-    /* The map's rows a cell holds: those of the frame's rows 1 in s
+  } else {
+    split_cells (t, boxes, n, t->cells + off);
+    /* The maps' rows a cell holds: those of the frame's rows 1 in s
      * that fall in it. */
-    for (i = 0; i < j.n; i++) {
-      const LspfRect *c = &j.cells[i];
+    for (i = 0; s > 1 && i < j.n; i++) {
+      const LspfRect *c = &t->cells[off + i];
       LspfRect *o = &t->mcells[off + i];
       o->x = c->x;
       o->width = c->width;
       o->y = ceil_div (c->y, s);
       o->height = ceil_div ((int64_t) c->y + c->height, s) - o->y;
     }
-    j.cells = t->mcells + off;
   }
   if (t->workers && j.n >= PARALLEL_MIN_BOXES)
     lspf_workers_run (t->workers, t->ops, hist_part, &j);

@@ -74,7 +74,7 @@ struct _LspfTracker
   int cell_cap;
   LspfRect *boxes;
   LspfRect *cells;              /* cell c of box i at c * n + i */
-  LspfRect *mcells;             /* the colour cells in the map's rows */
+  LspfRect *mcells;             /* the cells in the maps' rows */
   /* Per cell box, colour first then edges: hists holds cell_cap * n_cap
    * colour histograms of hist_bins, then as many edge histograms of
    * LSPF_MAX_ORIENT + 1; totals and cell_scores two halves likewise. */
@@ -87,9 +87,9 @@ struct _LspfTracker
   uint64_t *places;              /* lspf_likely_places()'s work */
   size_t places_cap;
   LspfRect region;
-  /* The colour map holds the frame's rows y with y % map_step == 0 in
-   * region (sample-rows): map_region is region in those rows' numbers
-   * (y / map_step), map_region.height the map's rows. */
+  /* The maps hold the frame's rows y with y % map_step == 0 in region
+   * (sample-rows): map_region is region in those rows' numbers
+   * (y / map_step), map_region.height the maps' rows. */
   int map_step;
   LspfRect map_region;
   /* An edge map made by tiles under the boxes read (lspf_make_map()'s

@@ -1141,7 +1141,9 @@ test_formats (void)
 /* A global search's edge map, made by tiles under the boxes read
  * (lspf_make_map()'s edges_later), equals the whole map under them, on
  * both paths, for boxes across tile and frame edges, in a region at the
- * frame's origin and in one off it; and it is not made whole. */
+ * frame's origin and in one off it, on every row and on 1 in 3 rows (a
+ * search for boxes of 100 rows, sample-rows 32: the map's rows are those
+ * frame rows); and it is not made whole. */
 static void
 test_edges_later (void)
 {
@@ -1158,47 +1160,69 @@ test_edges_later (void)
   synth_background (rgb, FW, FH, FW * 3, 99);
   synth_target (rgb, FW, FH, FW * 3, sel.x, sel.y, TW, TH);
   for (int o = 0; o < 2; o++)
-    for (int k = 0; k < 2; k++) {
-      const LspfRect *r = &regions[k];
-      LspfConfig c;
-      LspfTracker *t;
-      long bad = 0, unmade = 0;
+    for (int k = 0; k < 2; k++)
+      for (int h = 0; h <= 100; h += 100) {
+        const LspfRect *r = &regions[k], *m;
+        LspfConfig c;
+        LspfTracker *t;
+        long bad = 0, unmade = 0;
+        int s;
 
-      lspf_config_init (&c);
-      t = lspf_tracker_new (&c, tables[o]);
-      CHECK (lspf_tracker_set_target (t, &f, &sel, NULL) == LSPF_OK,
-          "no target");
-      for (int i = 0; i < N; i++) {
-        boxes[i].x = r->x - 20 + (int) (synth_rand (&seed) % (r->width + 20));
-        boxes[i].y = r->y - 20 + (int) (synth_rand (&seed) % (r->height + 20));
-        boxes[i].width = 1 + (int) (synth_rand (&seed) % 40);
-        boxes[i].height = 1 + (int) (synth_rand (&seed) % 40);
-      }
-      /* over the region's last, partial tiles and past the frame */
-      boxes[0].x = r->x + r->width - 5;
-      boxes[0].y = r->y + r->height - 7;
-      CHECK (lspf_make_map (t, &f, r, 1) == LSPF_OK, "no map");
-      lspf_box_histograms (t, boxes, N, 0);
-      memcpy (lazy, t->gmap, (size_t) r->width * r->height);
-      CHECK (lspf_make_map (t, &f, r, 0) == LSPF_OK, "no map");
-      for (int y = 0; y < r->height; y++)
-        for (int x = 0; x < r->width; x++) {
-          int fx = r->x + x, fy = r->y + y, under = 0;
-          size_t at = (size_t) y * r->width + x;
-          for (int i = 0; i < N && !under; i++)
-            under = fx >= boxes[i].x && fx < boxes[i].x + boxes[i].width
-                && fy >= boxes[i].y && fy < boxes[i].y + boxes[i].height;
-          if (under)
-            bad += lazy[at] != t->gmap[at];
-          else
-            unmade += lazy[at] != t->gmap[at];
+        lspf_config_init (&c);
+        t = lspf_tracker_new (&c, tables[o]);
+        CHECK (lspf_tracker_set_target (t, &f, &sel, NULL) == LSPF_OK,
+            "no target");
+        for (int i = 0; i < N; i++) {
+          boxes[i].x = r->x - 20 + (int) (synth_rand (&seed)
+              % (r->width + 20));
+          boxes[i].y = r->y - 20 + (int) (synth_rand (&seed)
+              % (r->height + 20));
+          boxes[i].width = 1 + (int) (synth_rand (&seed) % 40);
+          boxes[i].height = 1 + (int) (synth_rand (&seed) % 40);
         }
-      CHECK (bad == 0, "%s, region %d: %ld edge pixels under boxes differ",
-          o ? "simd" : "none", k, bad);
-      CHECK (unmade > 0, "%s, region %d: the edge map was made whole",
-          o ? "simd" : "none", k);
-      lspf_tracker_free (t);
-    }
+        /* over the region's last, partial tiles and past the frame */
+        boxes[0].x = r->x + r->width - 5;
+        boxes[0].y = r->y + r->height - 7;
+        lspf_set_map_step (t, h);
+        s = t->map_step;
+        CHECK (s == (h ? 3 : 1), "boxes of %d rows: rows 1 in %d", h, s);
+        CHECK (lspf_make_map (t, &f, r, 1) == LSPF_OK, "no map");
+        lspf_box_histograms (t, boxes, N, 0);
+        m = &t->map_region;
+        memcpy (lazy, t->gmap, (size_t) m->width * m->height);
+        CHECK (lspf_make_map (t, &f, r, 0) == LSPF_OK, "no map");
+        for (int y = 0; y < m->height; y++)
+          for (int x = 0; x < m->width; x++) {
+            int fx = m->x + x, fy = (m->y + y) * s, under = 0;
+            size_t at = (size_t) y * m->width + x;
+            for (int i = 0; i < N && !under; i++)
+              under = fx >= boxes[i].x && fx < boxes[i].x + boxes[i].width
+                  && fy >= boxes[i].y && fy < boxes[i].y + boxes[i].height;
+            if (under)
+              bad += lazy[at] != t->gmap[at];
+            else
+              unmade += lazy[at] != t->gmap[at];
+          }
+        CHECK (bad == 0, "%s, region %d, rows 1 in %d: %ld edge pixels "
+            "under boxes differ", o ? "simd" : "none", k, s, bad);
+        CHECK (unmade > 0, "%s, region %d, rows 1 in %d: the edge map was "
+            "made whole", o ? "simd" : "none", k, s);
+        if (s > 1) {
+          /* its rows are the every-row map's rows y % s == 0 */
+          LspfRect mr = *m;
+          memcpy (lazy, t->gmap, (size_t) mr.width * mr.height);
+          lspf_set_map_step (t, 0);
+          CHECK (lspf_make_map (t, &f, r, 0) == LSPF_OK, "no map");
+          bad = 0;
+          for (int y = 0; y < mr.height; y++)
+            bad += memcmp (lazy + (size_t) y * mr.width, t->gmap
+                + (size_t) ((mr.y + y) * s - r->y) * r->width, mr.width)
+                != 0;
+          CHECK (bad == 0, "%s, region %d: %ld of the map's rows 1 in %d "
+              "differ from the frame's", o ? "simd" : "none", k, bad, s);
+        }
+        lspf_tracker_free (t);
+      }
   lspf_dsp_free (simd);
 }
 
