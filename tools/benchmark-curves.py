@@ -37,7 +37,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from eval import machine  # noqa: E402
 from eval.paper import PAPER_SETTINGS as PAPER  # noqa: E402
-from benchmark import decode, push_frames, timing_probes  # noqa: E402
+from benchmark import (decode, push_frames, timing_probes,  # noqa: E402
+                       tracker_states)
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
@@ -63,18 +64,7 @@ def time_element_once(frames, w, h, element):
     push_frames(p.get_by_name("src"), frames)
     # lspftracker's messages on the way: the share of frames lost, whose
     # whole-frame search is the part that grows with the frame
-    bus, states = p.get_bus(), []
-    while True:
-        msg = bus.timed_pop(Gst.CLOCK_TIME_NONE)
-        if msg.type in (Gst.MessageType.EOS, Gst.MessageType.ERROR):
-            break
-        st = msg.get_structure()
-        if (msg.type == Gst.MessageType.ELEMENT and st is not None
-                and st.get_name() == "lspftracker"):
-            states.append(st.get_string("state"))
-    p.set_state(Gst.State.NULL)
-    if msg.type == Gst.MessageType.ERROR:
-        raise RuntimeError(f"{element}: {msg.parse_error()[0].message}")
+    states = [st for _, st in tracker_states(p, element)]
     lost = (100.0 * states.count("lost") / len(states) if states
             else float("nan"))
     times = times[1:]

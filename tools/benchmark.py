@@ -131,6 +131,26 @@ def time_element(frames, w, h, element, cpu=False):
     return times[1:], in_use
 
 
+def tracker_states(p, element):
+    """Runs the playing pipeline @p (@element's) to its end, then stops
+    it: the (timestamp, state) of lspftracker's messages on the way, in
+    order.  Raises on an error message."""
+    bus, states = p.get_bus(), []
+    while True:
+        msg = bus.timed_pop(Gst.CLOCK_TIME_NONE)
+        if msg.type in (Gst.MessageType.EOS, Gst.MessageType.ERROR):
+            break
+        st = msg.get_structure()
+        if (msg.type == Gst.MessageType.ELEMENT and st is not None
+                and st.get_name() == "lspftracker"):
+            states.append((st.get_value("timestamp"),
+                           st.get_string("state")))
+    p.set_state(Gst.State.NULL)
+    if msg.type == Gst.MessageType.ERROR:
+        raise RuntimeError(f"{element}: {msg.parse_error()[0].message}")
+    return states
+
+
 def time_states(frames, w, h, element):
     """(CPU ms, previous frame's state) for each frame of @element but
     the first, the state from lspftracker's messages (None for other
@@ -140,7 +160,7 @@ def time_states(frames, w, h, element):
         f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
         "fakesink sync=false")
     t = p.get_by_name("t")
-    cpu, start, states = {}, {}, {}
+    cpu, start = {}, {}
 
     def on_sink(pad, info):
         start[info.get_buffer().pts] = time.thread_time_ns()
@@ -156,18 +176,7 @@ def time_states(frames, w, h, element):
     t.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
     p.set_state(Gst.State.PLAYING)
     push_frames(p.get_by_name("src"), frames)
-    bus = p.get_bus()
-    while True:
-        msg = bus.timed_pop(Gst.CLOCK_TIME_NONE)
-        if msg.type in (Gst.MessageType.EOS, Gst.MessageType.ERROR):
-            break
-        st = msg.get_structure()
-        if (msg.type == Gst.MessageType.ELEMENT and st is not None
-                and st.get_name() == "lspftracker"):
-            states[st.get_value("timestamp")] = st.get_string("state")
-    p.set_state(Gst.State.NULL)
-    if msg.type == Gst.MessageType.ERROR:
-        raise RuntimeError(f"{element}: {msg.parse_error()[0].message}")
+    states = dict(tracker_states(p, element))
     # the timestamps push_frames() gave
     pts = [k * Gst.SECOND // 30 for k in range(len(frames))]
     return [(cpu[pts[k]], states.get(pts[k - 1]))
