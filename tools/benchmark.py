@@ -22,15 +22,16 @@ at each of --lost-sizes, the sequence's first frames upscaled, the
 target selected on frame 0 (its box scaled with the frame, and at its
 size in the sequence: a small target in a large frame), then the
 frames of --lost-seq at that size, where the target is absent.  A frame
-after one the element reported `lost` is a whole-frame search; their
-median CPU time (the streaming thread's) is reported a round, with
-cvtracker MOSSE on the same frames for reference.  --frames N sets the
-absent frames (default 40).
+after one the element reported `lost` is a whole-frame search (or held,
+with lost-search-interval); their median and mean CPU time (the
+streaming thread's) are reported a round, with cvtracker MOSSE on the
+same frames for reference, and over the rounds the median of each.
+--frames N sets the absent frames (default 40).
 
 Usage: /usr/bin/python3 tools/benchmark.py [--build DIR] [--frames N]
        [--big-frames N] [--no-core] [--out FILE | --write-docs]
        [--goals ROUNDS] [--lost ROUNDS [--lost-sizes WxH,...]
-       [--lost-seq DIR]]
+       [--lost-seq DIR] [--lost-props 'KEY=VALUE ...']]
 """
 import argparse
 import os
@@ -183,9 +184,11 @@ def time_states(frames, w, h, element):
             for k in range(1, len(frames)) if pts[k] in cpu]
 
 
-def run_lost(seq, video, box, sizes, other, rounds, n_init, n_absent):
+def run_lost(seq, video, box, sizes, other, rounds, n_init, n_absent,
+             props=""):
     """Issue 14's large-frame goals on a lost target's frames: see the
-    module's comment.  Returns {(size, target): [median ms a round]}."""
+    module's comment; @props: more of lspftracker's properties.  Returns
+    {(size, target): [(median, mean ms) a round]}."""
     name = os.path.basename(os.path.normpath(other))
     absent_video = os.path.join(other, name + ".mpg")
     if not os.path.exists(absent_video):
@@ -209,7 +212,7 @@ def run_lost(seq, video, box, sizes, other, rounds, n_init, n_absent):
                    ("box at its size", (int(cx - bw / 2), int(cy - bh / 2),
                                         bw, bh))]
         els = [(f"lspf, {lbl} {b[2]}x{b[3]}",
-                f"lspftracker {box_props(b)} dsp=auto", True)
+                f"lspftracker {box_props(b)} dsp=auto {props}", True)
                for lbl, b in targets]
         if Gst.ElementFactory.find("cvtracker") is not None:
             els += [(f"MOSSE, {lbl}", cv_element("MOSSE", b), False)
@@ -221,15 +224,21 @@ def run_lost(seq, video, box, sizes, other, rounds, n_init, n_absent):
                 sel = [c for c, st in res if st == "lost"] if lspf else \
                     [c for c, _ in res]
                 med = statistics.median(sel) if sel else float("nan")
-                ms.setdefault((size, label), []).append(med)
-                line.append(f"{label} {med:.2f} ({len(sel)} frames)")
+                mean = statistics.mean(sel) if sel else float("nan")
+                ms.setdefault((size, label), []).append((med, mean))
+                line.append(f"{label} {med:.2f} ({len(sel)} frames, mean "
+                            f"{mean:.2f})")
             print(f"{size} round {k + 1}: " + ", ".join(line))
         del init, absent, frames
+    # the median says what a search costs; the mean, over every frame
+    # after a loss (lost-search-interval may hold some), a core's share
     for (size, label), v in ms.items():
-        med = statistics.median(v)
-        print(f"{size} {label:32s}: median {med:.2f} ms, {min(v):.2f}-"
-              f"{max(v):.2f}; {100 * med / (1000 / 30):.0f} % of a core "
-              "at 30 fps")
+        med = statistics.median(m for m, _ in v)
+        mean = statistics.median(m for _, m in v)
+        print(f"{size} {label:32s}: median {med:.2f} ms, "
+              f"{min(m for m, _ in v):.2f}-{max(m for m, _ in v):.2f}; "
+              f"mean {mean:.2f} ms, {100 * mean / (1000 / 30):.0f} % of a "
+              "core at 30 fps")
     return ms
 
 
@@ -398,6 +407,8 @@ def main():
     ap.add_argument("--lost-seq", default=os.path.join(
         os.path.dirname(SEQ), "car"),
         help="the frames where the target is absent")
+    ap.add_argument("--lost-props", default="", metavar="'KEY=VALUE ...'",
+                    help="more lspftracker properties for --lost")
     args = ap.parse_args()
     if args.write_docs:
         args.out = os.path.join(ROOT, "docs", "benchmarks.md")
@@ -418,7 +429,7 @@ def main():
         run_lost(args.seq, video, (int(x1), int(y1), int(x2 - x1),
                                    int(y2 - y1)),
                  args.lost_sizes.split(","), args.lost_seq, args.lost,
-                 10, args.frames or 40)
+                 10, args.frames or 40, args.lost_props)
         return 0
 
     if args.goals:

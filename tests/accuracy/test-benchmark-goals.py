@@ -76,7 +76,7 @@ def check_lost(a):
     bad = 0
     for target in ("box scaled", "box at its size"):
         m = re.search(r"lspf, " + target + r" \d+x\d+ ([0-9.]+) "
-                      r"\((\d+) frames\)", r.stdout)
+                      r"\((\d+) frames, mean [0-9.]+\)", r.stdout)
         if not m or int(m.group(2)) < 1:
             print(f"FAIL: --lost: no whole-frame search timed for {target}")
             bad += 1
