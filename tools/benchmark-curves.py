@@ -37,8 +37,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 from eval import machine  # noqa: E402
 from eval.paper import PAPER_SETTINGS as PAPER  # noqa: E402
-from benchmark import (decode, push_frames, timing_probes,  # noqa: E402
-                       tracker_states)
+from benchmark import (decode, push_frames, rgb_pipeline,  # noqa: E402
+                       timing_probes, tracker_states)
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 SIZES = "320x240,640x480,1280x720,1920x1080,3840x2160"
@@ -55,10 +55,7 @@ def time_element(frames, w, h, element, repeat):
 
 def time_element_once(frames, w, h, element):
     """Median wall and CPU ms per frame (first frame left out), % lost."""
-    p = Gst.parse_launch(
-        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
-        f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
-        "fakesink sync=false")
+    p = rgb_pipeline(w, h, f"{element} name=t")
     times = timing_probes(p.get_by_name("t"), cpu=True)
     p.set_state(Gst.State.PLAYING)
     push_frames(p.get_by_name("src"), frames)

@@ -27,7 +27,8 @@ from gi.repository import Gst  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from benchmark import decode, push_frames, timing_probes  # noqa: E402
+from benchmark import (decode, push_frames, rgb_pipeline,  # noqa: E402
+                       timing_probes)
 
 SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 
@@ -52,10 +53,8 @@ def boxes(k, first, w, h):
 
 
 def run(frames, w, h, k, first, dsp, same):
-    p = Gst.parse_launch(
-        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
-        f"width={w},height={h},framerate=30/1 ! lspftracker name=t "
-        f"max-targets={k} draw-rect=false dsp={dsp} ! fakesink sync=false")
+    p = rgb_pipeline(w, h, f"lspftracker name=t max-targets={k} "
+                     f"draw-rect=false dsp={dsp}")
     t = p.get_by_name("t")
     src = p.get_by_name("src")
     bus = p.get_bus()

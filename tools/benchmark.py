@@ -75,10 +75,11 @@ def decode(path, width=0, height=0, max_frames=0):
     return frames, st.get_value("width"), st.get_value("height")
 
 
-def timing_probes(element, cpu=False):
+def timing_probes(element, cpu=False, pts=None):
     """Times each buffer from @element's sink pad to its src pad: returns
     the list the milliseconds are appended to; with @cpu, (wall ms, CPU ms
-    of the streaming thread) pairs (both probes run in that thread)."""
+    of the streaming thread) pairs (both probes run in that thread).  Each
+    timed buffer's timestamp goes to the list @pts, when given."""
     start, times = {}, []
 
     def now():
@@ -94,11 +95,22 @@ def timing_probes(element, cpu=False):
             t1 = now()
             wall, th = (t1[0] - t0[0]) / 1e6, (t1[1] - t0[1]) / 1e6
             times.append((wall, th) if cpu else wall)
+            if pts is not None:
+                pts.append(info.get_buffer().pts)
         return Gst.PadProbeReturn.OK
 
     element.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
     element.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
     return times
+
+
+def rgb_pipeline(w, h, element):
+    """`appsrc name=src ! @element ! fakesink` for @w x @h RGB frames at 30
+    fps, as push_frames() stamps them."""
+    return Gst.parse_launch(
+        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
+        f"width={w},height={h},framerate=30/1 ! {element} ! "
+        "fakesink sync=false")
 
 
 def push_frames(src, frames, fps=30):
@@ -114,10 +126,7 @@ def push_frames(src, frames, fps=30):
 def time_element(frames, w, h, element, cpu=False):
     """Per-frame processing times (ms) of @element, first frame excluded;
     with @cpu, (wall ms, CPU ms) pairs."""
-    p = Gst.parse_launch(
-        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
-        f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
-        "fakesink sync=false")
+    p = rgb_pipeline(w, h, f"{element} name=t")
     t = p.get_by_name("t")
     src = p.get_by_name("src")
     times = timing_probes(t, cpu)
@@ -156,28 +165,13 @@ def time_states(frames, w, h, element):
     """(CPU ms, previous frame's state) for each frame of @element but
     the first, the state from lspftracker's messages (None for other
     elements, or where no message came)."""
-    p = Gst.parse_launch(
-        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
-        f"width={w},height={h},framerate=30/1 ! {element} name=t ! "
-        "fakesink sync=false")
-    t = p.get_by_name("t")
-    cpu, start = {}, {}
-
-    def on_sink(pad, info):
-        start[info.get_buffer().pts] = time.thread_time_ns()
-        return Gst.PadProbeReturn.OK
-
-    def on_src(pad, info):
-        pts = info.get_buffer().pts
-        if pts in start:
-            cpu[pts] = (time.thread_time_ns() - start.pop(pts)) / 1e6
-        return Gst.PadProbeReturn.OK
-
-    t.get_static_pad("sink").add_probe(Gst.PadProbeType.BUFFER, on_sink)
-    t.get_static_pad("src").add_probe(Gst.PadProbeType.BUFFER, on_src)
+    p = rgb_pipeline(w, h, f"{element} name=t")
+    timed = []
+    times = timing_probes(p.get_by_name("t"), cpu=True, pts=timed)
     p.set_state(Gst.State.PLAYING)
     push_frames(p.get_by_name("src"), frames)
     states = dict(tracker_states(p, element))
+    cpu = {t: c for t, (_, c) in zip(timed, times)}
     # the timestamps push_frames() gave
     pts = [k * Gst.SECOND // 30 for k in range(len(frames))]
     return [(cpu[pts[k]], states.get(pts[k - 1]))

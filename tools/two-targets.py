@@ -25,7 +25,7 @@ from gi.repository import Gst  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from benchmark import decode, push_frames  # noqa: E402
+from benchmark import decode, push_frames, rgb_pipeline  # noqa: E402
 
 SEQS = os.path.join(ROOT, "..", "shared", "data", "sequences")
 
@@ -55,11 +55,8 @@ def iou(a, b):
 
 def track(frames, w, h, boxes, seed):
     """Boxes per frame for each of @boxes' targets, tracked at once."""
-    p = Gst.parse_launch(
-        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
-        f"width={w},height={h},framerate=30/1 ! lspftracker name=t "
-        f"max-targets={len(boxes)} draw-rect=false seed={seed} ! "
-        "fakesink sync=false")
+    p = rgb_pipeline(w, h, f"lspftracker name=t max-targets={len(boxes)} "
+                     f"draw-rect=false seed={seed}")
     t = p.get_by_name("t")
     src = p.get_by_name("src")
     bus = p.get_bus()
