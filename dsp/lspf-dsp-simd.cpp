@@ -240,8 +240,9 @@ struct Binner
 /* Whether the bin map converts to HSV itself (Binner::run_rgb) rather
  * than through cvtColor: by default with the AVX2 form where the CPU has
  * it, unless LSPF_SIMD_HSV says "fused" (the 128-bit form alone) or
- * "opencv" (the tests run each way a machine can).  On x86 OpenCV dispatches its conversion to AVX2 at run time,
- * about half the instructions of the 128-bit form (whose two division
+ * "opencv" (the tests run each way a machine can).  On x86 OpenCV
+ * dispatches its conversion to AVX2 at run time, about half the
+ * instructions of the 128-bit form (whose two division
  * tables are read lane by lane); our own AVX2 form, where the CPU has
  * it, takes half the time of cvtColor and the binning pass after it
  * (docs/benchmarks.md, "The bin map's HSV and the places' block sums in

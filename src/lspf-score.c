@@ -60,6 +60,15 @@ edge_map (LspfTracker * t, const LspfFrame * frame, const LspfRect * rect,
         out, stride, t->scratch);
 }
 
+/* Row @k of @rows, a rectangle in the maps' rows (the frame's rows 1 in
+ * @s), as the frame's one-row rectangle. */
+static LspfRect
+frame_row (const LspfRect * rows, int k, int s)
+{
+  LspfRect row = { rows->x, (rows->y + k) * s, rows->width, 1 };
+  return row;
+}
+
 /* The edge map of @rows, a rectangle in the maps' rows (the frame's rows
  * y / s with y % s == 0, s = t->map_step), into @out, rows @stride
  * apart: a row at a time where s > 1, each row's gradients from its own
@@ -76,7 +85,7 @@ edge_rows (LspfTracker * t, const LspfFrame * frame, const LspfRect * rows,
     return;
   }
   for (k = 0; k < rows->height; k++) {
-    LspfRect row = { rows->x, (rows->y + k) * s, rows->width, 1 };
+    LspfRect row = frame_row (rows, k, s);
     edge_map (t, frame, &row, out + (size_t) k * stride, stride);
   }
 }
@@ -217,7 +226,7 @@ colour_map (LspfTracker * t, const LspfFrame * frame)
     }
   }
   for (k = 0; k < m->height; k++) {
-    LspfRect row = { m->x, (m->y + k) * s, m->width, 1 };
+    LspfRect row = frame_row (m, k, s);
     t->ops->bin_map (t->ops, frame, &row, &t->cfg.binning,
         t->map + (size_t) k * m->width, m->width);
   }
