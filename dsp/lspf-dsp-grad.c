@@ -9,11 +9,10 @@
  */
 #include "lspf-dsp.h"
 
-/* Luma of the pixels x0 .. x0+w-1 of row y into @out (BT.601 limited
- * range, as the YUV formats carry it; from RGB by the integer formula
- * (66 R + 129 G + 25 B + 128) >> 8, + 16). */
-static void
-luma_row (const LspfFrame * f, int y, int x0, int w, uint8_t * out)
+/* BT.601 limited range, as the YUV formats carry it; from RGB by an
+ * integer formula, so every path can equal it. */
+void
+lspf_luma_row_ref (const LspfFrame * f, int y, int x0, int w, uint8_t * out)
 {
   const uint8_t *row = f->planes[0] + (size_t) y * f->strides[0];
   int i, bpp, ro, go, bo;
@@ -102,14 +101,14 @@ lspf_grad_map_ref (const LspfFrame * f, const LspfRect * region,
   rows[1] = scratch + bw;
   rows[2] = scratch + 2 * bw;
   /* Rows y-1, y, y+1 in a ring: each luma row is computed once. */
-  luma_row (f, y0 > 0 ? y0 - 1 : 0, bx0, bw, rows[0]);
-  luma_row (f, y0, bx0, bw, rows[1]);
+  lspf_luma_row_ref (f, y0 > 0 ? y0 - 1 : 0, bx0, bw, rows[0]);
+  lspf_luma_row_ref (f, y0, bx0, bw, rows[1]);
   for (j = 0; j < h; j++) {
     int y = y0 + j, yb = y + 1 < f->height ? y + 1 : y;
     uint8_t *out = map + (size_t) j * map_stride;
     const uint8_t *up, *mid, *down;
 
-    luma_row (f, yb, bx0, bw, rows[2]);
+    lspf_luma_row_ref (f, yb, bx0, bw, rows[2]);
     up = rows[0];
     mid = rows[1];
     down = rows[2];

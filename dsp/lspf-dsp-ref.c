@@ -147,6 +147,13 @@ ref_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
   lspf_block_sums_ref (map, stride, rows, s, nb, lik, out);
 }
 
+static void
+ref_luma_row (const LspfDspOps * ops, const LspfFrame * f, int y, int x0,
+    int w, uint8_t * out)
+{
+  lspf_luma_row_ref (f, y, x0, w, out);
+}
+
 static const LspfDspOps ref_ops = {
   "none",
   ref_bin_map,
@@ -155,7 +162,8 @@ static const LspfDspOps ref_ops = {
   NULL,
   ref_grad_map,
   ref_cell_features,
-  ref_block_sums
+  ref_block_sums,
+  ref_luma_row
 };
 
 const LspfDspOps *

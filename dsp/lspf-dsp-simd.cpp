@@ -528,9 +528,9 @@ simd_bin_map (const LspfDspOps * ops, const LspfFrame * f,
 /* Side of the (dx, dy) table: dx, dy in [-255, 255]. */
 const int GRAD_SIDE = 511;
 
-/* Luma of the pixels x0 .. x0+w-1 of row y, as the reference's
- * luma_row: (66 R + 129 G + 25 B + 128) >> 8, + 16 is exact in 16 bits
- * (at most 220 * 255 + 128 < 2^16), the Y bytes copied otherwise. */
+/* Luma of the pixels x0 .. x0+w-1 of row y, as lspf_luma_row_ref: (66 R
+ * + 129 G + 25 B + 128) >> 8, + 16 is exact in 16 bits (at most 220 *
+ * 255 + 128 < 2^16), the Y bytes copied otherwise. */
 void
 luma_row (const LspfFrame * f, int y, int x0, int w, uint8_t * out)
 {
@@ -586,6 +586,13 @@ luma_row (const LspfFrame * f, int y, int x0, int w, uint8_t * out)
   } else {
     std::memcpy (out, row + x0, w);
   }
+}
+
+static void
+simd_luma_row (const LspfDspOps *, const LspfFrame * f, int y, int x0, int w,
+    uint8_t * out)
+{
+  luma_row (f, y, x0, w, out);
 }
 
 /* The table of lspf_grad_to_bin over [-255, 255]^2, built once per
@@ -1099,6 +1106,7 @@ lspf_dsp_simd_init (LspfDspOps * ops, const char **why)
   ops->grad_map = simd_grad_map;
   ops->cell_features = simd_cell_features;
   ops->block_sums = simd_block_sums;
+  ops->luma_row = simd_luma_row;
   ops->priv = st;
   return 0;
 }

@@ -337,9 +337,12 @@ double lspf_measure_score (LspfMeasure m, const LspfRefHist * ref,
  * @block_sums: (optional) the sums of the likely places' blocks, as
  *   lspf_block_sums_ref() with the same arguments; NULL: callers use
  *   lspf_block_sums_ref()
+ * @luma_row: (optional) a row's luma, byte for byte as lspf_luma_row_ref()
+ *   with the same arguments; NULL: callers use lspf_luma_row_ref()
  *
  * One table of kernels.  An implementation may keep state in @priv.
- * Members added later (@grad_map, @cell_features, @block_sums) come after
+ * Members added later (@grad_map, @cell_features, @block_sums, @luma_row)
+ * come after
  * @priv, so tables written with positional initialisers before them stay
  * valid (the new members are NULL).
  */
@@ -365,6 +368,8 @@ struct _LspfDspOps
   void (*block_sums) (const LspfDspOps * ops, const uint8_t * map,
       int stride, int rows, int s, int nb, const uint8_t * lik,
       uint64_t * out);
+  void (*luma_row) (const LspfDspOps * ops, const LspfFrame * frame, int y,
+      int x0, int w, uint8_t * out);
 };
 
 /* The reference kernels: portable C, the "none" DSP path. */
@@ -401,6 +406,16 @@ uint8_t lspf_grad_to_bin (int dx, int dy, int n_orient, int g_min);
 void lspf_grad_map_ref (const LspfFrame * frame, const LspfRect * region,
     int n_orient, int g_min, uint8_t * map, int map_stride,
     uint8_t * scratch);
+
+/**
+ * lspf_luma_row_ref:
+ *
+ * The luma of pixels @x0 .. @x0 + @w - 1 of row @y of @frame into @out,
+ * as lspf_grad_map_ref() reads it: Y of YUV formats; (66 R + 129 G + 25 B
+ * + 128) >> 8, + 16 from RGB.  The pixels must lie inside the frame.
+ */
+void lspf_luma_row_ref (const LspfFrame * frame, int y, int x0, int w,
+    uint8_t * out);
 
 
 /* ---- gradient-orientation cells, the correlation filters' features ---- */

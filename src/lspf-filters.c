@@ -77,8 +77,8 @@ start_template (LspfTracker * t, const LspfFrame * frame,
 void
 lspf_filters_frame (LspfTracker * t)
 {
-  lspf_luma_cache_forget (&t->luma_tf);
-  lspf_luma_cache_forget (&t->luma_sf);
+  lspf_luma_cache_forget (&t->luma_tf, t->ops);
+  lspf_luma_cache_forget (&t->luma_sf, t->ops);
 }
 
 int

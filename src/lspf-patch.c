@@ -378,9 +378,10 @@ rgb_luma (const uint8_t * p, int ro, int go, int bo)
 }
 
 void
-lspf_luma_cache_forget (LspfLumaCache * c)
+lspf_luma_cache_forget (LspfLumaCache * c, const LspfDspOps * ops)
 {
   c->frame = NULL;
+  c->ops = ops;
 }
 
 void
@@ -394,8 +395,7 @@ lspf_luma_cache_clear (LspfLumaCache * c)
 /* Makes @c hold @f's rows (none found yet) unless it does: 0, or -1 where
  * memory is short (then the sampler reads the frame itself). */
 static int
-luma_cache_take (LspfLumaCache * c, const LspfFrame * f, int bpp, int ro,
-    int go, int bo)
+luma_cache_take (LspfLumaCache * c, const LspfFrame * f)
 {
   size_t need = (size_t) f->width * f->height, rows = 2 * (size_t) f->height;
 
@@ -419,45 +419,40 @@ luma_cache_take (LspfLumaCache * c, const LspfFrame * f, int bpp, int ro,
   c->frame = f;
   c->w = f->width;
   c->h = f->height;
-  c->bpp = bpp;
-  c->ro = ro;
-  c->go = go;
-  c->bo = bo;
   return 0;
 }
 
+/* Columns [@x0, @x1) of row @y into @row: the path's kernel, the same
+ * bytes as rgb_luma (). */
 static void
-luma_cache_fill (LspfLumaCache * c, const uint8_t * src, uint8_t * row,
-    int x0, int x1)
+luma_cache_fill (LspfLumaCache * c, int y, uint8_t * row, int x0, int x1)
 {
-  const int bpp = c->bpp, ro = c->ro, go = c->go, bo = c->bo;
-  int x;
-
-  for (x = x0; x < x1; x++)
-    row[x] = (uint8_t) rgb_luma (src + (size_t) x * bpp, ro, go, bo);
+  if (c->ops && c->ops->luma_row)
+    c->ops->luma_row (c->ops, c->frame, y, x0, x1 - x0, row + x0);
+  else
+    lspf_luma_row_ref (c->frame, y, x0, x1 - x0, row + x0);
 }
 
 /* Row @y of the luma with at least columns [@x0, @x1) found. */
 static const uint8_t *
 luma_cache_row (LspfLumaCache * c, int y, int x0, int x1)
 {
-  const uint8_t *src = c->frame->planes[0] + (size_t) y * c->frame->strides[0];
   uint8_t *row = c->plane + (size_t) y * c->w;
   int *sp = c->span + 2 * (size_t) y;
 
   if (sp[0] >= sp[1]) {
-    luma_cache_fill (c, src, row, x0, x1);
+    luma_cache_fill (c, y, row, x0, x1);
     sp[0] = x0;
     sp[1] = x1;
     return row;
   }
   /* One span a row: what lies between is found too. */
   if (x0 < sp[0]) {
-    luma_cache_fill (c, src, row, x0, sp[0]);
+    luma_cache_fill (c, y, row, x0, sp[0]);
     sp[0] = x0;
   }
   if (x1 > sp[1]) {
-    luma_cache_fill (c, src, row, sp[1], x1);
+    luma_cache_fill (c, y, row, sp[1], x1);
     sp[1] = x1;
   }
   return row;
@@ -518,8 +513,7 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     bpp = f->format == LSPF_FORMAT_YUY2
         || f->format == LSPF_FORMAT_UYVY ? 2 : 1;
     off = f->format == LSPF_FORMAT_UYVY ? 1 : 0;
-  } else if (s->cache && luma_cache_take (s->cache, f, bpp, s->ro, s->go,
-          s->bo) == 0) {
+  } else if (s->cache && luma_cache_take (s->cache, f) == 0) {
     /* The rows' luma from the cache, a byte a pixel. */
     s->cached = 1;
     s->rgb = 0;

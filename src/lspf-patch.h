@@ -71,11 +71,14 @@ typedef struct
   int *span;                    /* per row: columns [lo, hi) found */
   size_t span_cap;
   const LspfFrame *frame;       /* what it holds rows of; NULL: none */
-  int w, h, bpp, ro, go, bo;
+  int w, h;
+  const LspfDspOps *ops;        /* whose luma_row converts the rows */
 } LspfLumaCache;
 
-/* The next frame read through @c is new, even at the same address. */
-void lspf_luma_cache_forget (LspfLumaCache * c);
+/* The next frame read through @c is new, even at the same address; its
+ * rows are converted by @ops' luma_row (lspf_luma_row_ref() where @ops is
+ * NULL or has none: the same bytes). */
+void lspf_luma_cache_forget (LspfLumaCache * c, const LspfDspOps * ops);
 
 void lspf_luma_cache_clear (LspfLumaCache * c);
 

@@ -364,7 +364,8 @@ rgb_frame (uint8_t * rgb, int w, int h)
  * patches it gives reading the frame itself: for regions in and out of
  * the frame, read in turn (the rows' spans growing either way), in RGB
  * and BGRx, and after the frame's pixels change at the same address and
- * the cache is told. */
+ * the cache is told; its rows converted by the reference and by the simd
+ * path's kernel (where built). */
 static void
 test_luma_cache (void)
 {
@@ -376,13 +377,20 @@ test_luma_cache (void)
   static uint8_t px[W * H * 4];
   static int a[MW * MH], b[MW * MH];
   LspfLumaCache cache;
+  LspfDspPath got;
+  LspfDspOps *simd = lspf_dsp_new (LSPF_DSP_PATH_SIMD, &got, NULL);
+  const LspfDspOps *paths[2] = { NULL,
+    got == LSPF_DSP_PATH_SIMD ? simd : NULL
+  };
   uint64_t st = 17;
   int fmt, round, r, i, bad = 0;
 
   memset (&cache, 0, sizeof (cache));
-  for (fmt = 0; fmt < 2; fmt++) {
+  for (fmt = 0; fmt < 4; fmt++) {
     LspfFrame f = rgb_frame (px, W, H);
-    if (fmt) {
+    if (fmt >= 2 && !paths[1])
+      break;
+    if (fmt & 1) {
       f.format = LSPF_FORMAT_BGRX;
       f.strides[0] = 4 * W;
     }
@@ -390,7 +398,7 @@ test_luma_cache (void)
       /* new pixels where the last ones were */
       for (i = 0; i < W * H * 4; i++)
         px[i] = (uint8_t) (test_rand (&st) >> 24);
-      lspf_luma_cache_forget (&cache);
+      lspf_luma_cache_forget (&cache, paths[fmt / 2]);
       for (r = 0; r < (int) (sizeof (regions) / sizeof (regions[0])); r++) {
         const double *g = regions[r];
         LspfLumaSampler plain, kept;
@@ -419,6 +427,7 @@ test_luma_cache (void)
     }
   }
   lspf_luma_cache_clear (&cache);
+  lspf_dsp_free (simd);
   CHECK (bad == 0, "%d patches differ through the cache", bad);
 }
 

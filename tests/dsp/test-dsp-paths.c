@@ -1,8 +1,9 @@
 /* gst-lspf: every DSP path against the reference ("none") kernels
  *
  * Usage: test-dsp-paths PATH [random|colours|real]
- * PATH (simd, opencl) must give the reference's bytes for the bin map
- * and the edge-orientation map, its counts for the histograms, its cell
+ * PATH (simd, opencl) must give the reference's bytes for the bin map,
+ * the edge-orientation map and the luma rows, its counts for the
+ * histograms, its cell
  * features bit for bit, and its
  * scores (bit for bit when the path computes in double; within 1e-6
  * otherwise) on random frames of
@@ -250,6 +251,48 @@ test_random_grad (void)
     }
   CHECK (bad == 0, "%d edge map bytes differ on random frames (%d regions)",
       bad, checked);
+}
+
+/* A row's luma (lspf_luma_row_ref) in every format: random frames of odd
+ * sizes and row padding, rows and spans at random, from one pixel to the
+ * whole row, each ending at the frame's edge in turn; the byte past the
+ * span untouched. */
+static void
+test_luma_rows (void)
+{
+  uint64_t rng = 9191;
+  int bad = 0, checked = 0;
+
+  for (int fmt = 0; fmt < LSPF_FORMAT_COUNT; fmt++)
+    for (size_t s = 0; s < sizeof (sizes) / sizeof (sizes[0]); s++) {
+      TFrame t;
+      int w = sizes[s][0], h = sizes[s][1];
+      uint8_t *a = malloc ((size_t) w + 1), *b = malloc ((size_t) w + 1);
+
+      tframe_alloc (&t, fmt, w, h, (int) (test_rand (&rng) % 14), &rng);
+      for (int k = 0; k < 24; k++) {
+        int y = (int) (test_rand (&rng) % h);
+        int n = k == 0 ? w : 1 + (int) (test_rand (&rng) % w);
+        int x0 = k % 3 == 1 ? w - n : (int) (test_rand (&rng) % (w - n + 1));
+        memset (a, 0xee, (size_t) w + 1);
+        memset (b, 0xee, (size_t) w + 1);
+        lspf_luma_row_ref (&t.f, y, x0, n, a);
+        if (ops->luma_row)
+          ops->luma_row (ops, &t.f, y, x0, n, b);
+        else
+          lspf_luma_row_ref (&t.f, y, x0, n, b);
+        for (int i = 0; i <= n; i++)
+          if (a[i] != b[i])
+            MISMATCH (bad, "%s: luma fmt %d %dx%d row %d, %d from %d, byte "
+                "%d: %d vs %d", ops->name, fmt, w, h, y, n, x0, i, a[i], b[i]);
+        checked++;
+      }
+      free (a);
+      free (b);
+      tframe_free (&t);
+    }
+  CHECK (bad == 0, "%d luma bytes differ on random frames (%d rows)", bad,
+      checked);
 }
 
 /* Every (dx, dy) in [-255, 255]^2 once, on a Y plane: a lattice of
@@ -1149,6 +1192,7 @@ main (int argc, char **argv)
   if (strcmp (what, "random") == 0) {
     test_random_frames ();
     test_random_grad ();
+    test_luma_rows ();
     test_histograms ();
     test_scores ();
     test_cells ();
