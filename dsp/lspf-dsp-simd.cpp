@@ -801,8 +801,10 @@ simd_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
 
 /* Cell features: lspf_cell_features_ref, the same sums in the same order */
 
-/* Columns of a patch row whose gradients are found at once. */
+/* Columns of a patch row whose gradients are found at once, and the
+ * pixels of a band of rows found at once (cell_band). */
 const int CELL_CHUNK = 256;
+const int BAND_PIXELS = 4 * CELL_CHUNK;
 
 /* Orientation sector and magnitude of the gradients of pixels i0 .. i1-1
  * of row @row (@up, @down: the rows above and below, edges repeated), as
@@ -819,94 +821,167 @@ const int CELL_CHUNK = 256;
  * magnitude is sqrt of the same exact double dx^2 + dy^2, and sqrt is
  * correctly rounded in vector form as in scalar form.  Rows with larger
  * differences take the reference's scalar steps from there on. */
+#if CV_SIMD128 && CV_SIMD128_64F
+/* The vector step of the gradients: sector and magnitude of 8 pixels. */
+struct Grad8
+{
+  cv::v_int16x8 k1, k3, k5, k7, z16, spare, half;
+  cv::v_uint16x8 lim;
+  cv::v_int32x4 four;
+
+  static cv::v_int16x8 pair (int lo, int hi)
+  {
+    return cv::v_reinterpret_as_s16 (cv::v_setall_u32 ((uint32_t) (uint16_t)
+            hi << 16 | (uint16_t) lo));
+  }
+
+  explicit Grad8 (bool sgn)
+  {
+    k1 = pair (15137, -6270);
+    k3 = pair (6270, -15137);
+    k5 = pair (-6270, -15137);
+    k7 = pair (-15137, -6270);
+    z16 = cv::v_setzero_s16 ();
+    spare = cv::v_setall_s16 (sgn ? LSPF_CELL_SIGNED_ORIENT : LSPF_CELL_ORIENT);
+    /* added to the sector of a gradient turned round */
+    half = cv::v_setall_s16 (sgn ? LSPF_CELL_ORIENT : 0);
+    lim = cv::v_setall_u16 (1 << 14);
+    four = cv::v_setall_s32 (4);
+  }
+
+  /* pixels k .. k+7 into @bins[0..7] and @mags[0..7] (their row
+   * neighbours k - 1 and k + 8 are read); false, having written nothing,
+   * where a difference is past the bound */
+  inline bool operator () (const int *up, const int *row, const int *down,
+      int k, int16_t * bins, double *mags) const
+  {
+    /* saturating packs: a difference past 16 bits fails the bound */
+    cv::v_int16x8 dx = cv::v_pack (cv::v_load (row + k + 1) -
+        cv::v_load (row + k - 1), cv::v_load (row + k + 5) -
+        cv::v_load (row + k + 3));
+    cv::v_int16x8 dy = cv::v_pack (cv::v_load (down + k) - cv::v_load (up +
+            k), cv::v_load (down + k + 4) - cv::v_load (up + k + 4));
+    if (cv::v_check_any ((cv::v_abs (dx) | cv::v_abs (dy)) >= lim))
+      return false;
+    /* unsigned orientation: the half plane dy > 0, or dy = 0, dx >= 0 */
+    cv::v_int16x8 flip = (dy < z16) | ((dy == z16) & (dx < z16));
+    cv::v_int16x8 ax = (dx ^ flip) - flip, ay = (dy ^ flip) - flip;
+    cv::v_int16x8 p0, p1;
+    cv::v_zip (ay, ax, p0, p1);
+    /* 4 + the sign masks of the four dot products: their count >= 0 */
+    cv::v_int32x4 c0 = four + (cv::v_dotprod (p0, k1) >> 31)
+        + (cv::v_dotprod (p0, k3) >> 31) + (cv::v_dotprod (p0, k5) >> 31)
+        + (cv::v_dotprod (p0, k7) >> 31);
+    cv::v_int32x4 c1 = four + (cv::v_dotprod (p1, k1) >> 31)
+        + (cv::v_dotprod (p1, k3) >> 31) + (cv::v_dotprod (p1, k5) >> 31)
+        + (cv::v_dotprod (p1, k7) >> 31);
+    cv::v_int16x8 n = cv::v_pack (c0, c1) - ((ay >= ax) + (ax <= z16)
+        + (ax + ay <= z16)) + (flip & half);
+    cv::v_store (bins, cv::v_select ((dx == z16) & (dy == z16), spare, n));
+    /* dx^2 + dy^2 in double from the 14-bit differences: OpenCV's NEON
+     * int32 -> double conversion goes through float, exact only below
+     * 2^24, which the differences are and their squares not */
+    cv::v_int32x4 x[2], y[2];
+    cv::v_expand (dx, x[0], x[1]);
+    cv::v_expand (dy, y[0], y[1]);
+    for (int h = 0; h < 2; h++) {
+      cv::v_float64x2 xl = cv::v_cvt_f64 (x[h]);
+      cv::v_float64x2 xh = cv::v_cvt_f64_high (x[h]);
+      cv::v_float64x2 yl = cv::v_cvt_f64 (y[h]);
+      cv::v_float64x2 yh = cv::v_cvt_f64_high (y[h]);
+      cv::v_store (mags + 4 * h, cv::v_sqrt (xl * xl + yl * yl));
+      cv::v_store (mags + 4 * h + 2, cv::v_sqrt (xh * xh + yh * yh));
+    }
+    return true;
+  }
+};
+#endif
+
+/* Pixel @k of a row of @mw (its edges repeated) as the reference finds
+ * it, into @bin and @mag. */
+static inline void
+cell_pixel (const int *up, const int *row, const int *down, int mw, int k,
+    bool sgn, int16_t * bin, double *mag)
+{
+  int il = k > 0 ? k - 1 : k, ir = k + 1 < mw ? k + 1 : k;
+  int dx = row[ir] - row[il], dy = down[k] - up[k];
+
+  *bin = (int16_t) (sgn ? lspf_cell_bin_signed (dx, dy) :
+      lspf_cell_bin (dx, dy));
+  *mag = std::sqrt ((double) dx * dx + (double) dy * dy);
+}
+
 void
 cell_row (const int *up, const int *row, const int *down, int mw, int i0,
     int i1, bool sgn, int16_t * bins, double *mags)
 {
   int i = i0;
 
-  auto one = [&](int k) {
-    int il = k > 0 ? k - 1 : k, ir = k + 1 < mw ? k + 1 : k;
-    int dx = row[ir] - row[il], dy = down[k] - up[k];
-    bins[k - i0] = (int16_t) (sgn ? lspf_cell_bin_signed (dx, dy) :
-        lspf_cell_bin (dx, dy));
-    mags[k - i0] = std::sqrt ((double) dx * dx + (double) dy * dy);
-  };
   for (; i < i1 && (i == 0 || i + 1 >= mw); i++)
-    one (i);
+    cell_pixel (up, row, down, mw, i, sgn, bins + (i - i0), mags + (i - i0));
 #if CV_SIMD128 && CV_SIMD128_64F
   {
-    auto pair = [](int lo, int hi) {
-      return cv::v_reinterpret_as_s16 (cv::v_setall_u32 ((uint32_t) (uint16_t)
-              hi << 16 | (uint16_t) lo));
-    };
-    const cv::v_int16x8 k1 = pair (15137, -6270), k3 = pair (6270, -15137);
-    const cv::v_int16x8 k5 = pair (-6270, -15137), k7 = pair (-15137, -6270);
-    const cv::v_int16x8 z16 = cv::v_setzero_s16 ();
-    const cv::v_int16x8 spare = cv::v_setall_s16 (sgn ?
-        LSPF_CELL_SIGNED_ORIENT : LSPF_CELL_ORIENT);
-    /* added to the sector of a gradient turned round */
-    const cv::v_int16x8 half = cv::v_setall_s16 (sgn ? LSPF_CELL_ORIENT : 0);
-    const cv::v_uint16x8 lim = cv::v_setall_u16 (1 << 14);
-    const cv::v_int32x4 four = cv::v_setall_s32 (4);
-    /* pixels k .. k+7; false where a difference is past the bound */
-    auto eight = [&](int k) -> bool {
-      /* saturating packs: a difference past 16 bits fails the bound */
-      cv::v_int16x8 dx = cv::v_pack (cv::v_load (row + k + 1) -
-          cv::v_load (row + k - 1), cv::v_load (row + k + 5) -
-          cv::v_load (row + k + 3));
-      cv::v_int16x8 dy = cv::v_pack (cv::v_load (down + k) - cv::v_load (up +
-              k), cv::v_load (down + k + 4) - cv::v_load (up + k + 4));
-      if (cv::v_check_any ((cv::v_abs (dx) | cv::v_abs (dy)) >= lim))
-        return false;
-      /* unsigned orientation: the half plane dy > 0, or dy = 0, dx >= 0 */
-      cv::v_int16x8 flip = (dy < z16) | ((dy == z16) & (dx < z16));
-      cv::v_int16x8 ax = (dx ^ flip) - flip, ay = (dy ^ flip) - flip;
-      cv::v_int16x8 p0, p1;
-      cv::v_zip (ay, ax, p0, p1);
-      /* 4 + the sign masks of the four dot products: their count >= 0 */
-      cv::v_int32x4 c0 = four + (cv::v_dotprod (p0, k1) >> 31)
-          + (cv::v_dotprod (p0, k3) >> 31) + (cv::v_dotprod (p0, k5) >> 31)
-          + (cv::v_dotprod (p0, k7) >> 31);
-      cv::v_int32x4 c1 = four + (cv::v_dotprod (p1, k1) >> 31)
-          + (cv::v_dotprod (p1, k3) >> 31) + (cv::v_dotprod (p1, k5) >> 31)
-          + (cv::v_dotprod (p1, k7) >> 31);
-      cv::v_int16x8 n = cv::v_pack (c0, c1) - ((ay >= ax) + (ax <= z16)
-          + (ax + ay <= z16)) + (flip & half);
-      cv::v_store (bins + (k - i0), cv::v_select ((dx == z16) & (dy == z16),
-              spare, n));
-      /* dx^2 + dy^2 in double from the 14-bit differences: OpenCV's
-       * NEON int32 -> double conversion goes through float, exact only
-       * below 2^24, which the differences are and their squares not */
-      cv::v_int32x4 x[2], y[2];
-      cv::v_expand (dx, x[0], x[1]);
-      cv::v_expand (dy, y[0], y[1]);
-      double *m = mags + (k - i0);
-      for (int h = 0; h < 2; h++) {
-        cv::v_float64x2 xl = cv::v_cvt_f64 (x[h]);
-        cv::v_float64x2 xh = cv::v_cvt_f64_high (x[h]);
-        cv::v_float64x2 yl = cv::v_cvt_f64 (y[h]);
-        cv::v_float64x2 yh = cv::v_cvt_f64_high (y[h]);
-        cv::v_store (m + 4 * h, cv::v_sqrt (xl * xl + yl * yl));
-        cv::v_store (m + 4 * h + 2, cv::v_sqrt (xh * xh + yh * yh));
-      }
-      return true;
+    const Grad8 eight (sgn);
+    auto step = [&](int k) {
+      return eight (up, row, down, k, bins + (k - i0), mags + (k - i0));
     };
     bool ok = true;
     for (; ok && i + 8 <= i1 && i + 9 <= mw; i += 8)
-      ok = eight (i);
+      ok = step (i);
     if (!ok)
       i -= 8;                   /* that step wrote nothing */
     /* the last pixels before the row's edge pixel (or the chunk's end):
      * one more step ending there, over some pixels again (the same
      * values) */
     int end = std::min (i1, mw - 1), last = end - 8;
-    if (ok && i < end && last >= std::max (i0, 1) && last < i && eight (last))
+    if (ok && i < end && last >= std::max (i0, 1) && last < i && step (last))
       i = end;
   }
 #endif
   for (; i < i1; i++)
-    one (i);
+    cell_pixel (up, row, down, mw, i, sgn, bins + (i - i0), mags + (i - i0));
+}
+
+/* The gradients of @rows whole rows of @mw at @row (rows with a row
+ * above and below them in the patch: @row - @mw and @row + @rows @mw are
+ * read) into @bins and @mags, row after row: one vector pass over the
+ * rows as one span, then each row's two edge pixels as cell_row finds
+ * them.  False where a difference is past the vector step's bound (the
+ * caller then takes cell_row a row at a time). */
+static bool
+cell_band (const int *row, int mw, int rows, bool sgn, int16_t * bins,
+    double *mags)
+{
+#if CV_SIMD128 && CV_SIMD128_64F
+  const Grad8 eight (sgn);
+  const int n = mw * rows;
+  const int *up = row - mw, *down = row + mw;
+  int k;
+
+  if (mw < 2 || n < 8)
+    return false;
+  for (k = 0; k + 8 <= n; k += 8)
+    if (!eight (up, row, down, k, bins + k, mags + k))
+      return false;
+  if (k < n && !eight (up, row, down, n - 8, bins + n - 8, mags + n - 8))
+    return false;
+  /* the edge pixels, whose neighbours in the span are another row's */
+  for (int r = 0; r < rows; r++) {
+    size_t o = (size_t) r * mw;
+    cell_pixel (up + o, row + o, down + o, mw, 0, sgn, bins + o, mags + o);
+    cell_pixel (up + o, row + o, down + o, mw, mw - 1, sgn,
+        bins + o + mw - 1, mags + o + mw - 1);
+  }
+  return true;
+#else
+  (void) row;
+  (void) mw;
+  (void) rows;
+  (void) sgn;
+  (void) bins;
+  (void) mags;
+  return false;
+#endif
 }
 
 /* lspf_cell_finish for @ncell neighbouring cells of a band, two at a
@@ -957,9 +1032,10 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
   }
   const int cw = mw / cell, ch = mh / cell, nc = cw * ch;
   const int chunk = CELL_CHUNK / cell * cell;
-  const int no = lspf_cell_orientations (flags);
-  int16_t bins[CELL_CHUNK];
-  double mags[CELL_CHUNK];
+  /* a band's rows at once where a chunk is a whole row */
+  const bool whole = cw * cell == mw && mw <= chunk && cell * mw <= BAND_PIXELS;
+  int16_t bins[BAND_PIXELS];
+  double mags[BAND_PIXELS];
   /* the chunk's cells' sums: each gets its pixels in the reference's
    * order (rows down, then columns), row after row of the band */
   double v[CELL_CHUNK][LSPF_CELL_MAX_CHANNELS];
@@ -968,29 +1044,57 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
   for (int cy = 0; cy < ch; cy++) {
     for (int i0 = 0; i0 < cw * cell; i0 += chunk) {
       int i1 = std::min (i0 + chunk, cw * cell), ncell = (i1 - i0) / cell;
-      /* only the orientations in use: the bins never reach the rest */
-      for (int c = 0; c < ncell; c++) {
-        for (int k = 0; k < no; k++)
-          v[c][k] = 0.0;
-        lsum[c] = 0;
-      }
-      for (int j = cy * cell; j < (cy + 1) * cell; j++) {
+      /* whole rows of channels at once: the bins reach only those in use,
+       * and the rest are never read */
+      std::memset (v, 0, sizeof (v[0]) * ncell);
+      std::memset (lsum, 0, sizeof (lsum[0]) * ncell);
+      const int j0 = cy * cell;
+      /* the patch's first and last rows repeat themselves above and
+       * below: those bands a row at a time */
+      const bool band = whole && j0 > 0 && j0 + cell < mh
+          && cell_band (p + (size_t) j0 * mw, mw, cell, sgn, bins, mags);
+      for (int j = j0; j < j0 + cell; j++) {
         int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
         const int *row = p + (size_t) j * mw;
-        cell_row (p + (size_t) ju * mw, row, p + (size_t) jd * mw, mw, i0,
-            i1, sgn, bins, mags);
+        const int16_t *rb = bins;
+        const double *rm = mags;
+        if (band) {
+          rb += (size_t) (j - j0) * mw;
+          rm += (size_t) (j - j0) * mw;
+        } else {
+          cell_row (p + (size_t) ju * mw, row, p + (size_t) jd * mw, mw, i0,
+              i1, sgn, bins, mags);
+        }
+        if (cell == 4) {
+          /* the filters' cells, unrolled: the same additions in order */
+          for (int c = 0; c < ncell; c++) {
+            double *vc = v[c];
+            const int16_t *b = rb + 4 * c;
+            const double *m = rm + 4 * c;
+            vc[b[0]] += m[0];
+            vc[b[1]] += m[1];
+            vc[b[2]] += m[2];
+            vc[b[3]] += m[3];
+          }
+          if (grey)             /* the mean is read only with grey */
+            for (int c = 0; c < ncell; c++) {
+              const int *q = row + i0 + 4 * c;
+              lsum[c] += (int64_t) q[0] + q[1] + q[2] + q[3];
+            }
+          continue;
+        }
         for (int c = 0; c < ncell; c++) {
           double *vc = v[c];
           if (grey) {           /* the mean is read only with grey */
             int64_t ls = 0;
             for (int k = c * cell; k < (c + 1) * cell; k++) {
-              vc[bins[k]] += mags[k];
+              vc[rb[k]] += rm[k];
               ls += row[i0 + k];
             }
             lsum[c] += ls;
           } else {
             for (int k = c * cell; k < (c + 1) * cell; k++)
-              vc[bins[k]] += mags[k];
+              vc[rb[k]] += rm[k];
           }
         }
       }
