@@ -618,7 +618,7 @@ void
 lspf_sampler_patch (LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
 {
-  int xa[PATCH_COLS], xb[PATCH_COLS];
+  int xa[PATCH_COLS], xb[PATCH_COLS], xo[PATCH_COLS];
   uint32_t d[PATCH_COLS + 1];
   size_t st = (size_t) s->w + 1;
   int i0, i, j;
@@ -649,6 +649,9 @@ lspf_sampler_patch (LspfLumaSampler * s, double left, double top,
       for (i = 0; i < nc; i++) {
         xa[i] -= lo;
         xb[i] -= lo;
+        /* the byte in a row of each column's one cell, for the rows
+         * read from the frame */
+        xo[i] = s->cols[lo + xa[i]];
       }
     for (j = 0; j < mh; j++) {
       int y0 = clampi (cell_of (s, top + ph * j / mh, 1), 0, s->h - 1);
@@ -662,14 +665,13 @@ lspf_sampler_patch (LspfLumaSampler * s, double left, double top,
         /* A patch finer than the region: each pixel is one cell's, read
          * from the frame (what the table's differences give back). */
         const uint8_t *src = region_row (s, y0);
-        const int *cols = s->cols + lo;
         if (s->rgb)
           for (i = 0; i < nc; i++)
-            o[i] = rgb_luma (src + cols[xa[i]], s->ro, s->go, s->bo)
+            o[i] = rgb_luma (src + xo[i], s->ro, s->go, s->bo)
                 << LSPF_LUMA_FRAC;
         else
           for (i = 0; i < nc; i++)
-            o[i] = (int) src[cols[xa[i]]] << LSPF_LUMA_FRAC;
+            o[i] = (int) src[xo[i]] << LSPF_LUMA_FRAC;
         continue;
       }
       if (!s->built)
