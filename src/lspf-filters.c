@@ -74,11 +74,23 @@ start_template (LspfTracker * t, const LspfFrame * frame,
       t->th * t->es, t->cfg.template_signed);
 }
 
+/* The cache the scale filter reads the frame's luma through.  Without
+ * threads, the template's: their windows overlap, so most of the rows it
+ * reads are found already.  With threads it samples beside the judge
+ * (run_pair) and needs its own. */
+static LspfLumaCache *
+scale_luma (LspfTracker * t)
+{
+  return have_threads (t) ? &t->luma_sf : &t->luma_tf;
+}
+
 void
 lspf_filters_frame (LspfTracker * t)
 {
   lspf_luma_cache_forget (&t->luma_tf, t->ops);
   lspf_luma_cache_forget (&t->luma_sf, t->ops);
+  if (t->sf)
+    lspf_scale_share_luma (t->sf, scale_luma (t));
 }
 
 int
@@ -100,7 +112,7 @@ lspf_filters_init (LspfTracker * t, const LspfFrame * frame)
   if (t->cfg.scale_rate > 0.0) {
     if (!t->sf && !(t->sf = lspf_scale_new ()))
       return LSPF_ERROR_NO_MEMORY;
-    lspf_scale_share_luma (t->sf, &t->luma_sf);
+    lspf_scale_share_luma (t->sf, scale_luma (t));
     ret = lspf_scale_init (t->sf, t->ops, frame, t->ex, t->ey, t->tw, t->th,
         t->es);
     if (ret != LSPF_OK)
