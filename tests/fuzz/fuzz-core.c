@@ -439,6 +439,28 @@ fuzz_kernels (const LspfFrame * f, FuzzReader * r)
     free (fb);
   }
 
+  {
+    /* One row's luma across the region: every table as the reference,
+     * nothing written past it. */
+    int y = region.y + fuzz_u16 (r) % region.height;
+    uint8_t *la = malloc ((size_t) region.width + 1);
+    uint8_t *lb = malloc ((size_t) region.width + 1);
+
+    CHECK (la && lb);
+    lspf_luma_row_ref (f, y, region.x, region.width, la);
+    for (p = 0; p < LSPF_DSP_PATH_COUNT; p++) {
+      const LspfDspOps *o = other_ops[p];
+
+      if (!o || !o->luma_row)
+        continue;
+      lb[region.width] = 0xee;
+      o->luma_row (o, f, y, region.x, region.width, lb);
+      CHECK (memcmp (la, lb, region.width) == 0 && lb[region.width] == 0xee);
+    }
+    free (la);
+    free (lb);
+  }
+
   free (map);
   free (map2);
 }
