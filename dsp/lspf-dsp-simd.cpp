@@ -806,23 +806,21 @@ simd_block_sums (const LspfDspOps * ops, const uint8_t * map, int stride,
 const int CELL_CHUNK = 256;
 const int BAND_PIXELS = 4 * CELL_CHUNK;
 
-/* Orientation sector and magnitude of the gradients of pixels i0 .. i1-1
- * of row @row (@up, @down: the rows above and below, edges repeated), as
- * the reference finds them.  The reference's three bisection steps find
- * the largest k with cos14[k] dy - sin14[k] dx >= 0 (the sign of an exact
- * cross product: true for the sectors' lower edges below the gradient's
- * angle, a prefix of k), so the sector is the count of those tests that
- * hold, k = 1..7.  With |dx|, |dy| < 2^14 (a resampled 8-bit luma has 12
- * bits) they are exact in 16-bit lanes: k = 2, 4, 6 compare dy - dx, dx
- * and dx + dy with 0 (their sin14 and cos14 are 0 or +-11585), the others
- * are 16 x 16 -> 32-bit dot products of (dy, dx) with (cos14, -sin14).
- * With @sgn, a gradient turned round for that adds LSPF_CELL_ORIENT
- * (lspf_cell_bin_signed).  A zero gradient goes to the spare bin.  The
- * magnitude is sqrt of the same exact double dx^2 + dy^2, and sqrt is
- * correctly rounded in vector form as in scalar form.  Rows with larger
- * differences take the reference's scalar steps from there on. */
+/* The gradients' orientation sectors and magnitudes as the reference
+ * finds them, 8 pixels at a time.  The reference's three bisection steps
+ * find the largest k with cos14[k] dy - sin14[k] dx >= 0 (the sign of an
+ * exact cross product: true for the sectors' lower edges below the
+ * gradient's angle, a prefix of k), so the sector is the count of those
+ * tests that hold, k = 1..7.  With |dx|, |dy| < 2^14 (a resampled 8-bit
+ * luma has 12 bits) they are exact in 16-bit lanes: k = 2, 4, 6 compare
+ * dy - dx, dx and dx + dy with 0 (their sin14 and cos14 are 0 or
+ * +-11585), the others are 16 x 16 -> 32-bit dot products of (dy, dx)
+ * with (cos14, -sin14).  With @sgn, a gradient turned round for that
+ * adds LSPF_CELL_ORIENT (lspf_cell_bin_signed).  A zero gradient goes to
+ * the spare bin.  The magnitude is sqrt of the same exact double dx^2 +
+ * dy^2, and sqrt is correctly rounded in vector form as in scalar
+ * form. */
 #if CV_SIMD128 && CV_SIMD128_64F
-/* The vector step of the gradients: sector and magnitude of 8 pixels. */
 struct Grad8
 {
   cv::v_int16x8 k1, k3, k5, k7, z16, spare, half;
@@ -911,6 +909,10 @@ cell_pixel (const int *up, const int *row, const int *down, int mw, int k,
   *mag = std::sqrt ((double) dx * dx + (double) dy * dy);
 }
 
+/* Pixels i0 .. i1-1 of row @row (@up, @down: the rows above and below,
+ * edges repeated) into @bins and @mags.  Rows with larger differences
+ * than the vector step's bound take the reference's scalar steps from
+ * there on. */
 void
 cell_row (const int *up, const int *row, const int *down, int mw, int i0,
     int i1, bool sgn, int16_t * bins, double *mags)
