@@ -87,8 +87,8 @@ scale_luma (LspfTracker * t)
 void
 lspf_filters_frame (LspfTracker * t)
 {
-  lspf_luma_cache_forget (&t->luma_tf, t->ops);
-  lspf_luma_cache_forget (&t->luma_sf, t->ops);
+  lspf_luma_cache_forget (&t->luma_tf);
+  lspf_luma_cache_forget (&t->luma_sf);
   if (t->sf)
     lspf_scale_share_luma (t->sf, scale_luma (t));
 }

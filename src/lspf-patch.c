@@ -378,10 +378,9 @@ rgb_luma (const uint8_t * p, int ro, int go, int bo)
 }
 
 void
-lspf_luma_cache_forget (LspfLumaCache * c, const LspfDspOps * ops)
+lspf_luma_cache_forget (LspfLumaCache * c)
 {
   c->frame = NULL;
-  c->ops = ops;
 }
 
 void
@@ -422,37 +421,39 @@ luma_cache_take (LspfLumaCache * c, const LspfFrame * f)
   return 0;
 }
 
-/* Columns [@x0, @x1) of row @y into @row: the path's kernel, the same
+/* Columns [@x0, @x1) of row @y into @row by @ops' kernel: the same
  * bytes as rgb_luma (). */
 static void
-luma_cache_fill (LspfLumaCache * c, int y, uint8_t * row, int x0, int x1)
+luma_cache_fill (LspfLumaCache * c, const LspfDspOps * ops, int y,
+    uint8_t * row, int x0, int x1)
 {
-  if (c->ops && c->ops->luma_row)
-    c->ops->luma_row (c->ops, c->frame, y, x0, x1 - x0, row + x0);
+  if (ops && ops->luma_row)
+    ops->luma_row (ops, c->frame, y, x0, x1 - x0, row + x0);
   else
     lspf_luma_row_ref (c->frame, y, x0, x1 - x0, row + x0);
 }
 
 /* Row @y of the luma with at least columns [@x0, @x1) found. */
 static const uint8_t *
-luma_cache_row (LspfLumaCache * c, int y, int x0, int x1)
+luma_cache_row (LspfLumaCache * c, const LspfDspOps * ops, int y, int x0,
+    int x1)
 {
   uint8_t *row = c->plane + (size_t) y * c->w;
   int *sp = c->span + 2 * (size_t) y;
 
   if (sp[0] >= sp[1]) {
-    luma_cache_fill (c, y, row, x0, x1);
+    luma_cache_fill (c, ops, y, row, x0, x1);
     sp[0] = x0;
     sp[1] = x1;
     return row;
   }
   /* One span a row: what lies between is found too. */
   if (x0 < sp[0]) {
-    luma_cache_fill (c, y, row, x0, sp[0]);
+    luma_cache_fill (c, ops, y, row, x0, sp[0]);
     sp[0] = x0;
   }
   if (x1 > sp[1]) {
-    luma_cache_fill (c, y, row, sp[1], x1);
+    luma_cache_fill (c, ops, y, row, sp[1], x1);
     sp[1] = x1;
   }
   return row;
@@ -472,8 +473,8 @@ clampi (int v, int lo, int hi)
 #define MAX_REGION_CELLS (1 << 20)
 
 int
-lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
-    double y0, double x1, double y1, int step)
+lspf_sampler_prepare (LspfLumaSampler * s, const LspfDspOps * ops,
+    const LspfFrame * f, double x0, double y0, double x1, double y1, int step)
 {
   size_t need;
   int i, bpp = 1, off = 0;
@@ -525,6 +526,7 @@ lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * f, double x0,
     s->cols[i] = x * bpp + off;
   }
   s->frame = f;
+  s->ops = ops;
   s->built = 0;
   return LSPF_OK;
 }
@@ -538,7 +540,8 @@ region_row (const LspfLumaSampler * s, int j)
   int y = (int) (yy < 0 ? 0 : (yy >= f->height ? f->height - 1 : yy));
 
   if (s->cached)
-    return luma_cache_row (s->cache, y, s->cols[0], s->cols[s->w - 1] + 1);
+    return luma_cache_row (s->cache, s->ops, y, s->cols[0],
+        s->cols[s->w - 1] + 1);
   return f->planes[0] + (size_t) y * f->strides[0];
 }
 

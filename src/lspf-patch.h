@@ -72,13 +72,10 @@ typedef struct
   size_t span_cap;
   const LspfFrame *frame;       /* what it holds rows of; NULL: none */
   int w, h;
-  const LspfDspOps *ops;        /* whose luma_row converts the rows */
 } LspfLumaCache;
 
-/* The next frame read through @c is new, even at the same address; its
- * rows are converted by @ops' luma_row (lspf_luma_row_ref() where @ops is
- * NULL or has none: the same bytes). */
-void lspf_luma_cache_forget (LspfLumaCache * c, const LspfDspOps * ops);
+/* The next frame read through @c is new, even at the same address. */
+void lspf_luma_cache_forget (LspfLumaCache * c);
 
 void lspf_luma_cache_clear (LspfLumaCache * c);
 
@@ -100,14 +97,18 @@ typedef struct
   LspfLumaCache *cache;         /* where RGB frames' luma is kept, or NULL
                                  * (its owner's, set once) */
   int cached;                   /* this region's rows come from it */
+  const LspfDspOps *ops;        /* whose luma_row fills the cache's rows */
 } LspfLumaSampler;
 
 /* Covers the frame rectangle [@x0, @x1) x [@y0, @y1) (may stick out of
  * the frame: edge pixels repeat) read every @step pixels.  @frame is read
- * by the patches that follow and must outlive them.  LSPF_OK or
- * LSPF_ERROR_NO_MEMORY. */
-int lspf_sampler_prepare (LspfLumaSampler * s, const LspfFrame * frame,
-    double x0, double y0, double x1, double y1, int step);
+ * by the patches that follow and must outlive them.  Rows the cache lacks
+ * are converted by @ops' luma_row, the calling thread's table
+ * (lspf_luma_row_ref() where @ops is NULL or has none: the same bytes).
+ * LSPF_OK or LSPF_ERROR_NO_MEMORY. */
+int lspf_sampler_prepare (LspfLumaSampler * s, const LspfDspOps * ops,
+    const LspfFrame * frame, double x0, double y0, double x1, double y1,
+    int step);
 
 /* The @pw x @ph frame rectangle at (@left, @top) resampled to @mw x @mh
  * area means in @out (fixed point, LSPF_LUMA_FRAC bits). */

@@ -150,7 +150,7 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
   s->fresh = 0;
   /* Read every step-th pixel, a step no larger than a model pixel of the
    * smallest sample: the cost follows the model's size. */
-  if (lspf_sampler_prepare (&s->sampler, f, cx - s->tw * big * 0.5,
+  if (lspf_sampler_prepare (&s->sampler, ops, f, cx - s->tw * big * 0.5,
           cy - s->th * big * 0.5, cx + s->tw * big * 0.5,
           cy + s->th * big * 0.5, (int) floor (fx < fy ? fx : fy)) != LSPF_OK)
     return LSPF_ERROR_NO_MEMORY;

@@ -204,8 +204,8 @@ features (LspfTemplate * f, const LspfDspOps * ops, const LspfFrame * frame,
 
   f->cs = side / GRID;
   f->sampled = 0;
-  ret = lspf_sampler_prepare (&f->sampler, frame, left, top, left + side,
-      top + side, (int) floor (side / SIDE));
+  ret = lspf_sampler_prepare (&f->sampler, ops, frame, left, top,
+      left + side, top + side, (int) floor (side / SIDE));
   if (ret != LSPF_OK)
     return ret;
   lspf_sampler_patch (&f->sampler, left, top, side, side, SIDE, SIDE,

@@ -270,8 +270,8 @@ test_sampler (void)
     int *out = malloc (sizeof (int) * cases[c].mw * cases[c].mh), wrong = 0;
 
     memset (&s, 0, sizeof (s));
-    CHECK (out && lspf_sampler_prepare (&s, &f, cases[c].x0, cases[c].y0,
-            cases[c].x1, cases[c].y1, cases[c].step) == LSPF_OK,
+    CHECK (out && lspf_sampler_prepare (&s, NULL, &f, cases[c].x0,
+            cases[c].y0, cases[c].x1, cases[c].y1, cases[c].step) == LSPF_OK,
         "case %d: prepared", c);
     lspf_sampler_patch (&s, cases[c].left, cases[c].top, cases[c].pw,
         cases[c].ph, cases[c].mw, cases[c].mh, out);
@@ -398,7 +398,7 @@ test_luma_cache (void)
       /* new pixels where the last ones were */
       for (i = 0; i < W * H * 4; i++)
         px[i] = (uint8_t) (test_rand (&st) >> 24);
-      lspf_luma_cache_forget (&cache, paths[fmt / 2]);
+      lspf_luma_cache_forget (&cache);
       for (r = 0; r < (int) (sizeof (regions) / sizeof (regions[0])); r++) {
         const double *g = regions[r];
         LspfLumaSampler plain, kept;
@@ -406,10 +406,10 @@ test_luma_cache (void)
         memset (&plain, 0, sizeof (plain));
         memset (&kept, 0, sizeof (kept));
         kept.cache = &cache;
-        CHECK (lspf_sampler_prepare (&plain, &f, g[0], g[1], g[2], g[3],
-                (int) g[4]) == LSPF_OK
-            && lspf_sampler_prepare (&kept, &f, g[0], g[1], g[2], g[3],
-                (int) g[4]) == LSPF_OK, "region %d prepared", r);
+        CHECK (lspf_sampler_prepare (&plain, NULL, &f, g[0], g[1], g[2],
+                g[3], (int) g[4]) == LSPF_OK
+            && lspf_sampler_prepare (&kept, paths[fmt / 2], &f, g[0], g[1],
+                g[2], g[3], (int) g[4]) == LSPF_OK, "region %d prepared", r);
         CHECK (kept.cached, "region %d read through the cache", r);
         /* finer than the region (pixels read), then coarser (the table) */
         for (k = 0; k < 2; k++) {
