@@ -28,6 +28,15 @@ typedef struct
 int lspf_hsv_bins_avx2 (const LspfHsvBins * b, const uint8_t * px, int scn,
     int bgr, uint8_t * out, int w);
 
+/* The cell features' gradient sectors and magnitudes of pixels 0 .. @n-1
+ * of a span of patch rows (@up, @down: the span a row above and below;
+ * @sgn: signed sectors), as the simd path's 8-pixel step finds them, 16
+ * at a time into @bins and @mags: whole groups of 16 up to the first
+ * with a difference past that step's bound.  Returns how many pixels
+ * were done; reads @row[-1 .. @n] (lspf-dsp-cells-avx2.c). */
+int lspf_cell_grads_avx2 (const int *up, const int *row, const int *down,
+    int n, int sgn, int16_t * bins, double *mags);
+
 /* Rows a column sum of lspf_block_sums_avx2() holds in 16 bits. */
 #define LSPF_BLOCK_SUMS_AVX2_ROWS 257
 

@@ -8,7 +8,7 @@
  * block sums in AVX2").  The arithmetic is lspf_rgb_to_hsv()'s and
  * lspf_hsv_to_bin()'s, so the bins are the same.
  *
- * This file and lspf-dsp-places-avx2.c alone are compiled with -mavx2;
+ * The lspf-dsp-*-avx2.c files alone are compiled with -mavx2;
  * each holds only static inline helpers besides its entry point, so that
  * no AVX2 code can stand in for a function of another file; they are
  * called only where the CPU has AVX2.

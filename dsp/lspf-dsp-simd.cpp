@@ -951,18 +951,26 @@ cell_row (const int *up, const int *row, const int *down, int mw, int i0,
  * them.  False where a difference is past the vector step's bound (the
  * caller then takes cell_row a row at a time). */
 static bool
-cell_band (const int *row, int mw, int rows, bool sgn, int16_t * bins,
-    double *mags)
+cell_band (const int *row, int mw, int rows, bool sgn, bool avx2,
+    int16_t * bins, double *mags)
 {
 #if CV_SIMD128 && CV_SIMD128_64F
   const Grad8 eight (sgn);
   const int n = mw * rows;
   const int *up = row - mw, *down = row + mw;
-  int k;
+  int k = 0;
 
   if (mw < 2 || n < 8)
     return false;
-  for (k = 0; k + 8 <= n; k += 8)
+#if LSPF_HAVE_AVX2
+  /* 16 at a time first; a group it stops at is past the bound */
+  if (avx2 && (k = lspf_cell_grads_avx2 (up, row, down, n, sgn, bins,
+              mags)) + 16 <= n)
+    return false;
+#else
+  (void) avx2;
+#endif
+  for (; k + 8 <= n; k += 8)
     if (!eight (up, row, down, k, bins + k, mags + k))
       return false;
   if (k < n && !eight (up, row, down, n - 8, bins + n - 8, mags + n - 8))
@@ -980,6 +988,7 @@ cell_band (const int *row, int mw, int rows, bool sgn, int16_t * bins,
   (void) mw;
   (void) rows;
   (void) sgn;
+  (void) avx2;
   (void) bins;
   (void) mags;
   return false;
@@ -1020,11 +1029,12 @@ finish_cells (const double (*v)[LSPF_CELL_MAX_CHANNELS], const int64_t * lsum,
 }
 
 void
-simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
+simd_cell_features (const LspfDspOps * ops, const int *p, int mw, int mh,
     int cell, int flags, double *out)
 {
   const bool grey = (flags & LSPF_CELL_GREY) != 0;
   const bool sgn = (flags & LSPF_CELL_SIGNED) != 0;
+  const bool avx2 = get (ops)->avx2_cells;
 
   if (cell < 1 || mw < cell || mh < cell)
     return;
@@ -1054,7 +1064,8 @@ simd_cell_features (const LspfDspOps *, const int *p, int mw, int mh,
       /* the patch's first and last rows repeat themselves above and
        * below: those bands a row at a time */
       const bool band = whole && j0 > 0 && j0 + cell < mh
-          && cell_band (p + (size_t) j0 * mw, mw, cell, sgn, bins, mags);
+          && cell_band (p + (size_t) j0 * mw, mw, cell, sgn, avx2, bins,
+          mags);
       for (int j = j0; j < j0 + cell; j++) {
         int ju = j > 0 ? j - 1 : j, jd = j + 1 < mh ? j + 1 : j;
         const int *row = p + (size_t) j * mw;
@@ -1193,8 +1204,12 @@ lspf_dsp_simd_init (LspfDspOps * ops, const char **why)
   }
   {
     const char *hsv = std::getenv ("LSPF_SIMD_HSV");
+    const char *cells = std::getenv ("LSPF_SIMD_CELLS");
     bool avx2 = cpu_has_avx2 ();
     st->avx2 = avx2;
+    /* LSPF_SIMD_CELLS=128: the cells' gradients by the 128-bit step
+     * alone, as where there is no AVX2 (the tests run both) */
+    st->avx2_cells = avx2 && !(cells && std::strcmp (cells, "128") == 0);
     if (hsv && std::strcmp (hsv, "fused") == 0) {
       st->fused_hsv = true;
     } else if (hsv && std::strcmp (hsv, "opencv") == 0) {

@@ -45,6 +45,7 @@ struct Simd
   /* whether the CPU runs the AVX2 kernels (lspf-dsp-avx2.h), and the
    * column sums of the places' block sums (AVX2 or NEON) */
   bool avx2 = false;
+  bool avx2_cells = false;      /* the cells' gradients 16 at a time */
   std::vector<uint16_t> place_cols;
   uint64_t generation = 0;      /* bumped by every bin_map */
   const uint8_t *last_map = nullptr;

@@ -23,7 +23,8 @@ if have_simd
 endif
 if have_avx2
   dsp_link += static_library('lspf-dsp-avx2',
-    ['lspf-dsp-hsv-avx2.c', 'lspf-dsp-places-avx2.c'],
+    ['lspf-dsp-hsv-avx2.c', 'lspf-dsp-places-avx2.c',
+      'lspf-dsp-cells-avx2.c'],
     c_args : dsp_c_args + ['-mavx2'], pic : true)
 endif
 dsp_c_args += '-DLSPF_HAVE_SIMD=@0@'.format(have_simd ? 1 : 0)
