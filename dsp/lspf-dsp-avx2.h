@@ -10,6 +10,8 @@
 
 #include <stdint.h>
 
+#include "lspf-dsp.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -27,6 +29,26 @@ typedef struct
  * of those pixels and nothing past them (lspf-dsp-hsv-avx2.c). */
 int lspf_hsv_bins_avx2 (const LspfHsvBins * b, const uint8_t * px, int scn,
     int bgr, uint8_t * out, int w);
+
+/* How a row of YUV pixels lies in memory (lspf_yuv_bins_avx2()). */
+typedef enum
+{
+  LSPF_YUV_ROW_PLANAR,          /* Y; U, V rows of a sample a pixel pair */
+  LSPF_YUV_ROW_NV12,            /* Y; UV pairs */
+  LSPF_YUV_ROW_NV21,            /* Y; VU pairs */
+  LSPF_YUV_ROW_YUY2,            /* YUYV macropixels */
+  LSPF_YUV_ROW_UYVY             /* UYVY macropixels */
+} LspfYuvRow;
+
+/* The bins (yuv_to_rgb_inl by @c, lspf_rgb_to_hsv, lspf_hsv_to_bin) of
+ * @w pixels from an even pixel of a row of layout @kind into @out: @p
+ * its lumas (4:2:2: its macropixels), @u its chroma row (planar: the U
+ * row; semi-planar: the pairs; 4:2:2: unused), @v the V row (planar
+ * only), each at the first pixel's sample.  Reads the bytes of those
+ * pixels and their chroma samples only (lspf-dsp-hsv-avx2.c). */
+void lspf_yuv_bins_avx2 (const LspfHsvBins * b, const LspfYuvCoeffs * c,
+    LspfYuvRow kind, const uint8_t * p, const uint8_t * u, const uint8_t * v,
+    uint8_t * out, int w);
 
 /* The cell features' gradient sectors and magnitudes of pixels 0 .. @n-1
  * of a span of patch rows (@up, @down: the span a row above and below;

@@ -16,6 +16,7 @@
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
 #include <immintrin.h>
+#include <string.h>
 
 #include "lspf-dsp-avx2.h"
 #include "lspf-dsp-pixel.h"
@@ -223,6 +224,212 @@ bins_of (const LspfHsvBins * b, const uint8_t * px, const int scn,
     _mm256_storeu_si256 ((__m256i *) (out + i), pack16to8 (lo, hi));
   }
   return i;
+}
+
+/* ---------------------------------------------------------------------- */
+/* YUV rows: the conversion to RGB in registers too                         */
+
+#define Z -128
+/* the even and the odd bytes of a register, in its low 8 */
+static const int8_t EVEN[16] __attribute__ ((aligned (16))) = {
+  0, 2, 4, 6, 8, 10, 12, 14, Z, Z, Z, Z, Z, Z, Z, Z
+};
+static const int8_t ODD[16] __attribute__ ((aligned (16))) = {
+  1, 3, 5, 7, 9, 11, 13, 15, Z, Z, Z, Z, Z, Z, Z, Z
+};
+/* bytes c, c + 4, c + 8, c + 12 of a register into lanes 0-3 (@lo) or
+ * 4-7 (@hi): a 4:2:2 macropixel's chroma byte c of 4 macropixels */
+static const int8_t QUAD[4][2][16] __attribute__ ((aligned (16))) = {
+  {{0, 4, 8, 12, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+      {Z, Z, Z, Z, 0, 4, 8, 12, Z, Z, Z, Z, Z, Z, Z, Z}},
+  {{1, 5, 9, 13, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+      {Z, Z, Z, Z, 1, 5, 9, 13, Z, Z, Z, Z, Z, Z, Z, Z}},
+  {{2, 6, 10, 14, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+      {Z, Z, Z, Z, 2, 6, 10, 14, Z, Z, Z, Z, Z, Z, Z, Z}},
+  {{3, 7, 11, 15, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z, Z},
+      {Z, Z, Z, Z, 3, 7, 11, 15, Z, Z, Z, Z, Z, Z, Z, Z}},
+};
+#undef Z
+
+static inline __m128i
+shuf (__m128i a, const int8_t * mask)
+{
+  return _mm_shuffle_epi8 (a, _mm_load_si128 ((const __m128i *) mask));
+}
+
+/* Y, U, V of 16 pixels from an even pixel: 16 lumas, and the 8 chroma
+ * samples of their pairs in the low halves of @u, @v.  @kind's layouts
+ * (lspf_yuv_bins_avx2()); reads the bytes of those pixels only. */
+static inline __attribute__ ((always_inline)) void
+load_yuv16 (const int kind, const uint8_t * p, const uint8_t * u,
+    const uint8_t * v, __m128i * y, __m128i * cu, __m128i * cv)
+{
+  __m128i a, b;
+
+  switch (kind) {
+    case LSPF_YUV_ROW_PLANAR:
+      *y = _mm_loadu_si128 ((const __m128i *) p);
+      *cu = _mm_loadl_epi64 ((const __m128i *) u);
+      *cv = _mm_loadl_epi64 ((const __m128i *) v);
+      break;
+    case LSPF_YUV_ROW_NV12:
+    case LSPF_YUV_ROW_NV21:
+      *y = _mm_loadu_si128 ((const __m128i *) p);
+      a = _mm_loadu_si128 ((const __m128i *) u);
+      *cu = shuf (a, kind == LSPF_YUV_ROW_NV12 ? EVEN : ODD);
+      *cv = shuf (a, kind == LSPF_YUV_ROW_NV12 ? ODD : EVEN);
+      break;
+    default:{
+      /* 4:2:2: YUYV or UYVY macropixels, 8 of them */
+      const int yuy2 = kind == LSPF_YUV_ROW_YUY2;
+      const int uo = yuy2 ? 1 : 0, vo = yuy2 ? 3 : 2;
+      a = _mm_loadu_si128 ((const __m128i *) p);
+      b = _mm_loadu_si128 ((const __m128i *) (p + 16));
+      *y = _mm_unpacklo_epi64 (shuf (a, yuy2 ? EVEN : ODD),
+          shuf (b, yuy2 ? EVEN : ODD));
+      *cu = _mm_or_si128 (shuf (a, QUAD[uo][0]), shuf (b, QUAD[uo][1]));
+      *cv = _mm_or_si128 (shuf (a, QUAD[vo][0]), shuf (b, QUAD[vo][1]));
+      break;
+    }
+  }
+}
+
+/* One of R, G, B of 16 pixels, as bytes: (Y' + @t) >> 20 saturated to
+ * 0..255 (yuv_descale: a negative sum gives 0, as the shift floors and
+ * the packs saturate; every sum fits 32 bits, |Y'| + |t| < 2^30), from
+ * Y' of pixels 0-7 (@y0) and 8-15 (@y1) and the 8 pairs' chroma term
+ * @t, each taken by both pixels of its pair. */
+static inline __m128i
+rgb_channel16 (__m256i y0, __m256i y1, __m256i t)
+{
+  const __m256i lo = _mm256_setr_epi32 (0, 0, 1, 1, 2, 2, 3, 3);
+  const __m256i hi = _mm256_setr_epi32 (4, 4, 5, 5, 6, 6, 7, 7);
+  __m256i a = _mm256_srai_epi32 (_mm256_add_epi32 (y0,
+          _mm256_permutevar8x32_epi32 (t, lo)), YUV_SHIFT);
+  __m256i b = _mm256_srai_epi32 (_mm256_add_epi32 (y1,
+          _mm256_permutevar8x32_epi32 (t, hi)), YUV_SHIFT);
+  __m256i w = pack32to16 (a, b);
+
+  return _mm_packus_epi16 (_mm256_castsi256_si128 (w),
+      _mm256_extracti128_si256 (w, 1));
+}
+
+/* The bins of 16 pixels, as int16 lanes, from their Y, U, V: yuv_to_rgb_inl
+ * (with @c), then bins_of16. */
+static inline __attribute__ ((always_inline)) __m256i
+yuv_bins_of16 (const LspfHsvBins * b, const LspfYuvCoeffs * c, __m128i y,
+    __m128i cu, __m128i cv)
+{
+  const __m256i k128 = _mm256_set1_epi32 (128);
+  const __m256i half = _mm256_set1_epi32 (YUV_HALF);
+  __m128i yz = _mm_subs_epu8 (y, _mm_set1_epi8 ((char) c->y_offset));
+  __m256i cy = _mm256_set1_epi32 (c->cy);
+  __m256i y0 = _mm256_mullo_epi32 (_mm256_cvtepu8_epi32 (yz), cy);
+  __m256i y1 = _mm256_mullo_epi32 (_mm256_cvtepu8_epi32 (_mm_srli_si128 (yz,
+              8)), cy);
+  __m256i u = _mm256_sub_epi32 (_mm256_cvtepu8_epi32 (cu), k128);
+  __m256i v = _mm256_sub_epi32 (_mm256_cvtepu8_epi32 (cv), k128);
+  __m256i ru = _mm256_add_epi32 (_mm256_mullo_epi32 (v,
+          _mm256_set1_epi32 (c->cvr)), half);
+  __m256i gu = _mm256_add_epi32 (_mm256_add_epi32 (_mm256_mullo_epi32 (v,
+              _mm256_set1_epi32 (c->cvg)), _mm256_mullo_epi32 (u,
+              _mm256_set1_epi32 (c->cug))), half);
+  __m256i bu = _mm256_add_epi32 (_mm256_mullo_epi32 (u,
+          _mm256_set1_epi32 (c->cub)), half);
+
+  return bins_of16 (b, rgb_channel16 (y0, y1, ru), rgb_channel16 (y0, y1,
+          gu), rgb_channel16 (y0, y1, bu));
+}
+
+static inline __m128i
+pack_bins16 (__m256i bins)
+{
+  return _mm_packus_epi16 (_mm256_castsi256_si128 (bins),
+      _mm256_extracti128_si256 (bins, 1));
+}
+
+/* Bytes of luma / chroma row a group of @n pixels from an even one
+ * takes, by @kind. */
+static inline int
+luma_bytes (int kind, int n)
+{
+  return kind >= LSPF_YUV_ROW_YUY2 ? 4 * ((n + 1) / 2) : n;
+}
+
+static inline int
+chroma_bytes (int kind, int n)
+{
+  return kind == LSPF_YUV_ROW_PLANAR ? (n + 1) / 2 : 2 * ((n + 1) / 2);
+}
+
+/* The loop, inlined for each @kind. */
+static inline __attribute__ ((always_inline)) void
+yuv_bins_of (const LspfHsvBins * b, const LspfYuvCoeffs * c, const int kind,
+    const uint8_t * p, const uint8_t * u, const uint8_t * v, uint8_t * out,
+    int w)
+{
+  const int lstep = kind >= LSPF_YUV_ROW_YUY2 ? 2 : 1;
+  const int cstep = kind == LSPF_YUV_ROW_PLANAR ? 1 : 2;
+  __m128i y, cu, cv;
+  int i;
+
+  for (i = 0; i + 32 <= w; i += 32) {
+    __m256i lo, hi;
+
+    load_yuv16 (kind, p + lstep * i, u + cstep * i / 2, v + i / 2, &y, &cu,
+        &cv);
+    lo = yuv_bins_of16 (b, c, y, cu, cv);
+    load_yuv16 (kind, p + lstep * (i + 16), u + cstep * (i + 16) / 2,
+        v + (i + 16) / 2, &y, &cu, &cv);
+    hi = yuv_bins_of16 (b, c, y, cu, cv);
+    _mm256_storeu_si256 ((__m256i *) (out + i), pack16to8 (lo, hi));
+  }
+  for (; i + 16 <= w; i += 16) {
+    load_yuv16 (kind, p + lstep * i, u + cstep * i / 2, v + i / 2, &y, &cu,
+        &cv);
+    _mm_storeu_si128 ((__m128i *) (out + i), pack_bins16 (yuv_bins_of16 (b,
+                c, y, cu, cv)));
+  }
+  if (i < w) {
+    /* the last pixels from copies padded to 16, so that nothing past the
+     * row's own bytes is read */
+    uint8_t pp[32] = { 0 }, up[16] = { 0 }, vp[8] = { 0 }, bins[16];
+    int n = w - i;
+
+    memcpy (pp, p + lstep * i, luma_bytes (kind, n));
+    if (kind < LSPF_YUV_ROW_YUY2)
+      memcpy (up, u + cstep * i / 2, chroma_bytes (kind, n));
+    if (kind == LSPF_YUV_ROW_PLANAR)
+      memcpy (vp, v + i / 2, chroma_bytes (kind, n));
+    load_yuv16 (kind, pp, up, vp, &y, &cu, &cv);
+    _mm_storeu_si128 ((__m128i *) bins, pack_bins16 (yuv_bins_of16 (b, c, y,
+                cu, cv)));
+    memcpy (out + i, bins, n);
+  }
+}
+
+void
+lspf_yuv_bins_avx2 (const LspfHsvBins * b, const LspfYuvCoeffs * c,
+    LspfYuvRow kind, const uint8_t * p, const uint8_t * u, const uint8_t * v,
+    uint8_t * out, int w)
+{
+  switch (kind) {
+    case LSPF_YUV_ROW_PLANAR:
+      yuv_bins_of (b, c, LSPF_YUV_ROW_PLANAR, p, u, v, out, w);
+      break;
+    case LSPF_YUV_ROW_NV12:
+      yuv_bins_of (b, c, LSPF_YUV_ROW_NV12, p, u, u, out, w);
+      break;
+    case LSPF_YUV_ROW_NV21:
+      yuv_bins_of (b, c, LSPF_YUV_ROW_NV21, p, u, u, out, w);
+      break;
+    case LSPF_YUV_ROW_YUY2:
+      yuv_bins_of (b, c, LSPF_YUV_ROW_YUY2, p, p, p, out, w);
+      break;
+    case LSPF_YUV_ROW_UYVY:
+      yuv_bins_of (b, c, LSPF_YUV_ROW_UYVY, p, p, p, out, w);
+      break;
+  }
 }
 
 int

@@ -418,6 +418,69 @@ yuv422_to_rgb (const LspfYuvCoeffs * c, LspfFormat fmt, const uint8_t * src,
  * wants (4:2:0: packed I420, odd edges padded by repeating the last
  * sample, whose result is not used; 4:2:2 is read in place), then to
  * HSV. */
+#if LSPF_HAVE_AVX2
+/* With AVX2, each row of the region from the frame's planes to its bins
+ * in one pass (lspf_yuv_bins_avx2): no copy, no RGB between.  A region
+ * starting on an odd pixel takes that one by hand, so that the rest
+ * starts on a chroma pair. */
+void
+bin_map_yuv_avx2 (const LspfFrame * f, const LspfRect * r,
+    const Binner & bn, const LspfBinning * binning, uint8_t * map,
+    int map_stride)
+{
+  const LspfHsvBins b = { bn.h_bins, bn.s_bins, bn.v_bins, bn.s_min,
+    bn.v_min, bn.grey_base
+  };
+  const LspfYuvCoeffs *cf = frame_coeffs (f);
+  LspfYuvRow kind;
+  bool odd = r->x & 1;
+  int x = r->x + (odd ? 1 : 0), w = r->width - (odd ? 1 : 0);
+
+  switch (f->format) {
+    case LSPF_FORMAT_NV12:
+      kind = LSPF_YUV_ROW_NV12;
+      break;
+    case LSPF_FORMAT_NV21:
+      kind = LSPF_YUV_ROW_NV21;
+      break;
+    case LSPF_FORMAT_YUY2:
+      kind = LSPF_YUV_ROW_YUY2;
+      break;
+    case LSPF_FORMAT_UYVY:
+      kind = LSPF_YUV_ROW_UYVY;
+      break;
+    default:
+      kind = LSPF_YUV_ROW_PLANAR;
+      break;
+  }
+  for (int j = 0; j < r->height; j++) {
+    int y = r->y + j;
+    const uint8_t *row = f->planes[0] + (size_t) y * f->strides[0];
+    const uint8_t *u = nullptr, *v = nullptr;
+    uint8_t *out = map + (size_t) j * map_stride;
+
+    if (odd)
+      *out++ = pixel_bin (f, r->x, y, binning);
+    if (w < 1)
+      continue;
+    if (kind == LSPF_YUV_ROW_YUY2 || kind == LSPF_YUV_ROW_UYVY) {
+      row += (size_t) x * 2;
+    } else {
+      row += x;
+      if (kind == LSPF_YUV_ROW_PLANAR) {
+        /* YV12 holds V in the second plane */
+        int ui = f->format == LSPF_FORMAT_I420 ? 1 : 2;
+        u = f->planes[ui] + (size_t) (y / 2) * f->strides[ui] + x / 2;
+        v = f->planes[3 - ui] + (size_t) (y / 2) * f->strides[3 - ui] + x / 2;
+      } else {
+        u = f->planes[1] + (size_t) (y / 2) * f->strides[1] + x;
+      }
+    }
+    lspf_yuv_bins_avx2 (&b, cf, kind, row, u, v, out, w);
+  }
+}
+#endif
+
 void
 bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
     const Binner & bn, uint8_t * map, int map_stride)
@@ -518,6 +581,10 @@ simd_bin_map (const LspfDspOps * ops, const LspfFrame * f,
   Binner bn (binning);
   if (is_packed (f->format))
     bin_map_packed (st, f, r, bn, binning, map, map_stride);
+#if LSPF_HAVE_AVX2
+  else if (st->avx2_hsv)
+    bin_map_yuv_avx2 (f, r, bn, binning, map, map_stride);
+#endif
   else
     bin_map_yuv (st, f, r, bn, map, map_stride);
 }
