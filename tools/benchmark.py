@@ -14,7 +14,10 @@ With --goals ROUNDS it times only the trackers of the speed goals'
 ratios (the defaults and the paper's tracker on dsp=auto and dsp=none,
 cvtracker MOSSE) at 320x240, once each a round in a turning order, by
 the streaming thread's CPU time, and prints each ratio's median and range
-over the rounds, each taken within its round.
+over the rounds, each taken within its round.  --format I420 (or YUY2,
+NV12, ...) pushes the frames in that format, as a camera or a decoder
+gives them; cvtracker, which takes RGB only, then gets them through a
+videoconvert, outside its timed interval.
 
 With --lost ROUNDS it times the frames of a lost target in large frames
 (issue 14's 1920x1080 and 3840x2160 goals, the defaults with dsp=auto):
@@ -30,8 +33,9 @@ same frames for reference, and over the rounds the median of each.
 
 Usage: /usr/bin/python3 tools/benchmark.py [--build DIR] [--frames N]
        [--big-frames N] [--no-core] [--out FILE | --write-docs]
-       [--goals ROUNDS] [--lost ROUNDS [--lost-sizes WxH,...]
-       [--lost-seq DIR] [--lost-props 'KEY=VALUE ...']]
+       [--goals ROUNDS [--format FMT]]
+       [--lost ROUNDS [--lost-sizes WxH,...] [--lost-seq DIR]
+       [--lost-props 'KEY=VALUE ...']]
 """
 import argparse
 import os
@@ -52,11 +56,11 @@ SEQ = os.path.join(ROOT, "..", "shared", "data", "sequences", "david")
 CV_ALGOS = ["MOSSE", "KCF", "CSRT", "MedianFlow"]
 
 
-def decode(path, width=0, height=0, max_frames=0):
+def decode(path, width=0, height=0, max_frames=0, fmt="RGB"):
     size = f",width={width},height={height}" if width else ""
     p = Gst.parse_launch(
         f'filesrc location="{path}" ! decodebin ! videoconvert ! '
-        f"videoscale method=bilinear ! video/x-raw,format=RGB{size} ! "
+        f"videoscale method=bilinear ! video/x-raw,format={fmt}{size} ! "
         "appsink name=s sync=false")
     sink = p.get_by_name("s")
     p.set_state(Gst.State.PLAYING)
@@ -104,11 +108,11 @@ def timing_probes(element, cpu=False, pts=None):
     return times
 
 
-def rgb_pipeline(w, h, element):
-    """`appsrc name=src ! @element ! fakesink` for @w x @h RGB frames at 30
-    fps, as push_frames() stamps them."""
+def rgb_pipeline(w, h, element, fmt="RGB"):
+    """`appsrc name=src ! @element ! fakesink` for @w x @h frames at 30
+    fps (RGB, or @fmt), as push_frames() stamps them."""
     return Gst.parse_launch(
-        f"appsrc name=src format=time caps=video/x-raw,format=RGB,"
+        f"appsrc name=src format=time caps=video/x-raw,format={fmt},"
         f"width={w},height={h},framerate=30/1 ! {element} ! "
         "fakesink sync=false")
 
@@ -123,10 +127,10 @@ def push_frames(src, frames, fps=30):
     src.emit("end-of-stream")
 
 
-def time_element(frames, w, h, element, cpu=False):
-    """Per-frame processing times (ms) of @element, first frame excluded;
-    with @cpu, (wall ms, CPU ms) pairs."""
-    p = rgb_pipeline(w, h, f"{element} name=t")
+def time_element(frames, w, h, element, cpu=False, fmt="RGB"):
+    """Per-frame processing times (ms) of @element (the last of a chain),
+    first frame excluded; with @cpu, (wall ms, CPU ms) pairs."""
+    p = rgb_pipeline(w, h, f"{element} name=t", fmt)
     t = p.get_by_name("t")
     src = p.get_by_name("src")
     times = timing_probes(t, cpu)
@@ -332,7 +336,7 @@ GOAL_RATIOS = [
 ]
 
 
-def run_goals(frames, w, h, box, rounds):
+def run_goals(frames, w, h, box, rounds, fmt="RGB"):
     """The trackers of issue 14's ratios, each once a round in an order
     that turns by one every round, timed by the streaming thread's CPU
     time: the ratios are taken within each round (the same minutes of
@@ -346,7 +350,8 @@ def run_goals(frames, w, h, box, rounds):
          "dsp=auto"),
         ("paper's none", f"lspftracker {init} {paper.PAPER_SETTINGS} "
          "dsp=none"),
-        ("MOSSE", cv_element("MOSSE", box)),
+        ("MOSSE", ("" if fmt == "RGB" else "videoconvert ! ") +
+         cv_element("MOSSE", box)),
     ]
     ratio_list = GOAL_RATIOS
     if Gst.ElementFactory.find("cvtracker") is None:
@@ -354,7 +359,7 @@ def run_goals(frames, w, h, box, rounds):
               "MOSSE")
         trackers = trackers[:-1]
         ratio_list = [r for r in GOAL_RATIOS if "MOSSE" not in r]
-    print(f"\n## issue 14's ratios: {w}x{h}, {len(frames)} frames, "
+    print(f"\n## issue 14's ratios: {w}x{h} {fmt}, {len(frames)} frames, "
           f"{rounds} rounds, CPU ms a frame")
     ms = {name: [] for name, _ in trackers}
     ratios = {r[0]: [] for r in ratio_list}
@@ -362,7 +367,7 @@ def run_goals(frames, w, h, box, rounds):
         now = {}
         for name, el in trackers[k % len(trackers):] + \
                 trackers[:k % len(trackers)]:
-            ts, _ = time_element(frames, w, h, el, cpu=True)
+            ts, _ = time_element(frames, w, h, el, cpu=True, fmt=fmt)
             now[name] = statistics.median(t[1] for t in ts)
             ms[name].append(now[name])
         for label, a, b in ratio_list:
@@ -389,6 +394,8 @@ def main():
     ap.add_argument("--goals", type=int, metavar="ROUNDS", default=0,
                     help="only issue 14's ratios at 320x240, the trackers "
                     "interleaved over ROUNDS rounds (CPU time)")
+    ap.add_argument("--format", default="RGB",
+                    help="--goals: the frames' format (default RGB)")
     out = ap.add_mutually_exclusive_group()
     out.add_argument("--out", metavar="FILE",
                      help="write the results as a Markdown page to FILE")
@@ -427,9 +434,9 @@ def main():
         return 0
 
     if args.goals:
-        frames, w, h = decode(video, max_frames=args.frames)
+        frames, w, h = decode(video, max_frames=args.frames, fmt=args.format)
         run_goals(frames, w, h, (int(cx - 20), int(cy - 40), 40, 80),
-                  args.goals)
+                  args.goals, args.format)
         return 0
 
     core_md = ""

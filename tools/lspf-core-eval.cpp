@@ -22,7 +22,9 @@
  * less well from its surroundings),
  * zoom=F (a camera zooming in steadily about the frame's centre, by F
  * over the sequence, frame and ground truth alike: the target's size
- * changes F times; F < 1 zooms out, the borders repeated),
+ * changes F times; F < 1 zooms out, the borders repeated), i420=1 (the
+ * frames reach the core as I420, as from a camera or a decoder: cvtColor's
+ * BGR -> I420, an odd last column or row repeated to make the size even),
  * dsp=none|simd|opencl|auto (kernels; default none), dump=1 (instead of
  * the table, every frame's state, box, confidence, score, spread and
  * contrast at full precision, for byte-for-byte comparisons of two
@@ -237,6 +239,21 @@ change_conditions (std::vector < cv::Mat > &frames, std::vector < Box > &gt,
   }
 }
 
+/* Each frame as packed I420 (a Mat of 3/2 its rows), its size made even
+ * by repeating the last column or row, which no box of the ground truth
+ * reaches past. */
+static void
+to_i420 (std::vector < cv::Mat > &frames)
+{
+  for (cv::Mat & m:frames) {
+    cv::Mat even, yuv;
+    cv::copyMakeBorder (m, even, 0, m.rows & 1, 0, m.cols & 1,
+        cv::BORDER_REPLICATE);
+    cv::cvtColor (even, yuv, cv::COLOR_BGR2YUV_I420);
+    m = yuv;
+  }
+}
+
 static void
 print_help (void)
 {
@@ -245,6 +262,7 @@ print_help (void)
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
       "  frames=N  verbose=1  upscale=F  every=K  grey=1  dim=F  zoom=F\n"
+      "  i420=1\n"
       "  dsp=none|simd|opencl|auto  dump=1|2|3\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
@@ -313,6 +331,7 @@ main (int argc, char **argv)
 {
   LspfConfig cfg;
   int max_frames = 1 << 30, verbose = 0, dump = 0, every = 1, grey = 0;
+  int i420 = 0;
   LspfDspPath dsp_path = LSPF_DSP_PATH_NONE;
   double upscale = 1.0, zoom = 1.0, dim = 1.0;
   std::vector < std::string > dirs;
@@ -344,6 +363,7 @@ main (int argc, char **argv)
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
     else if (k == "grey") grey = (int) v;
+    else if (k == "i420") i420 = (int) v;
     else if (k == "dim") {
       dim = v;
       if (!(dim > 0.0 && dim <= 1.0)) {
@@ -399,6 +419,8 @@ main (int argc, char **argv)
       continue;
     }
     change_conditions (frames, gt, every, grey, dim, zoom, upscale);
+    if (i420)
+      to_i420 (frames);
     size_t n = std::min (frames.size (), gt.size ());
     LspfDspPath got;
     LspfDspOps *ops = lspf_dsp_new (dsp_path, &got, NULL);
@@ -417,11 +439,22 @@ main (int argc, char **argv)
       const cv::Mat & m = frames[i];
       LspfFrame f;
       memset (&f, 0, sizeof (f));
-      f.format = LSPF_FORMAT_BGR;
-      f.width = m.cols;
-      f.height = m.rows;
-      f.planes[0] = m.data;
-      f.strides[0] = (int) m.step;
+      if (i420) {
+        f.format = LSPF_FORMAT_I420;
+        f.width = m.cols;
+        f.height = m.rows * 2 / 3;
+        f.planes[0] = m.data;
+        f.planes[1] = m.data + (size_t) f.width * f.height;
+        f.planes[2] = f.planes[1] + (size_t) (f.width / 2) * (f.height / 2);
+        f.strides[0] = f.width;
+        f.strides[1] = f.strides[2] = f.width / 2;
+      } else {
+        f.format = LSPF_FORMAT_BGR;
+        f.width = m.cols;
+        f.height = m.rows;
+        f.planes[0] = m.data;
+        f.strides[0] = (int) m.step;
+      }
       LspfResult r;
       if (i == 0) {
         LspfRect b = { (int) lround (gt[0].x), (int) lround (gt[0].y),
