@@ -10,7 +10,7 @@
 
 #include <stdint.h>
 
-#include "lspf-dsp.h"
+#include "lspf-dsp-pixel.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -29,16 +29,6 @@ typedef struct
  * of those pixels and nothing past them (lspf-dsp-hsv-avx2.c). */
 int lspf_hsv_bins_avx2 (const LspfHsvBins * b, const uint8_t * px, int scn,
     int bgr, uint8_t * out, int w);
-
-/* How a row of YUV pixels lies in memory (lspf_yuv_bins_avx2()). */
-typedef enum
-{
-  LSPF_YUV_ROW_PLANAR,          /* Y; U, V rows of a sample a pixel pair */
-  LSPF_YUV_ROW_NV12,            /* Y; UV pairs */
-  LSPF_YUV_ROW_NV21,            /* Y; VU pairs */
-  LSPF_YUV_ROW_YUY2,            /* YUYV macropixels */
-  LSPF_YUV_ROW_UYVY             /* UYVY macropixels */
-} LspfYuvRow;
 
 /* The bins (yuv_to_rgb_inl by @c, lspf_rgb_to_hsv, lspf_hsv_to_bin) of
  * @w pixels from an even pixel of a row of layout @kind into @out: @p

@@ -104,6 +104,17 @@ yuv_to_rgb_inl (const LspfYuvCoeffs * c, int y, int u, int v, int *r,
   *b = yuv_descale (yy + c->cub * u + YUV_HALF);
 }
 
+/* How a row of YUV pixels lies in memory (the simd
+ * path's row kernels). */
+typedef enum
+{
+  LSPF_YUV_ROW_PLANAR,          /* Y; U, V rows of a sample a pixel pair */
+  LSPF_YUV_ROW_NV12,            /* Y; UV pairs */
+  LSPF_YUV_ROW_NV21,            /* Y; VU pairs */
+  LSPF_YUV_ROW_YUY2,            /* YUYV macropixels */
+  LSPF_YUV_ROW_UYVY             /* UYVY macropixels */
+} LspfYuvRow;
+
 /* By matrix and range; lspf_yuv_coeffs() reads it. */
 extern const LspfYuvCoeffs
     lspf_yuv_coeff_table[LSPF_YUV_MATRIX_COUNT][LSPF_YUV_RANGE_COUNT];

@@ -146,6 +146,66 @@ struct Binner
     }
   }
 
+#if CV_SIMD128
+  /* The bins of 16 pixels from their R, G, B bytes: OpenCV's integer HSV
+   * (lspf_rgb_to_hsv), the two division tables read lane by lane. */
+  cv::v_uint8x16 bins_rgb16 (const Vecs & c, cv::v_uint8x16 r,
+      cv::v_uint8x16 g, cv::v_uint8x16 b) const
+  {
+    alignas (16) uint8_t dq[16], vq[16];
+    alignas (16) int32_t hdiv[16], sdiv[16];
+    const cv::v_int32x4 half = cv::v_setall_s32 (1 << (HSV_SHIFT - 1));
+    const cv::v_int32x4 z32 = cv::v_setzero_s32 ();
+    const cv::v_int32x4 v180 = cv::v_setall_s32 (180);
+    cv::v_uint8x16 v = cv::v_max (r, cv::v_max (g, b));
+    cv::v_uint8x16 d = v - cv::v_min (r, cv::v_min (g, b));
+    /* the two division tables, lane by lane */
+    cv::v_store_aligned (dq, d);
+    cv::v_store_aligned (vq, v);
+    for (int k = 0; k < 16; k++) {
+      hdiv[k] = lspf_hdiv_table180[dq[k]];
+      sdiv[k] = lspf_sdiv_table[vq[k]];
+    }
+    cv::v_uint16x8 r16[2], g16[2], b16[2], v16[2], d16[2];
+    cv::v_expand (r, r16[0], r16[1]);
+    cv::v_expand (g, g16[0], g16[1]);
+    cv::v_expand (b, b16[0], b16[1]);
+    cv::v_expand (v, v16[0], v16[1]);
+    cv::v_expand (d, d16[0], d16[1]);
+    cv::v_int32x4 hq[4], sq[4];
+    for (int e = 0; e < 2; e++) {
+      cv::v_int16x8 rs = cv::v_reinterpret_as_s16 (r16[e]);
+      cv::v_int16x8 gs = cv::v_reinterpret_as_s16 (g16[e]);
+      cv::v_int16x8 bs = cv::v_reinterpret_as_s16 (b16[e]);
+      cv::v_int16x8 ds = cv::v_reinterpret_as_s16 (d16[e]);
+      cv::v_int16x8 vs = cv::v_reinterpret_as_s16 (v16[e]);
+      /* OpenCV's branches: R wins ties, then G */
+      cv::v_int16x8 is_r = vs == rs, is_g = vs == gs;
+      cv::v_int16x8 hg = bs - rs + ds + ds;
+      cv::v_int16x8 hb = rs - gs + ((ds + ds) + (ds + ds));
+      cv::v_int16x8 h = cv::v_select (is_r, gs - bs,
+          cv::v_select (is_g, hg, hb));
+      cv::v_expand (h, hq[2 * e], hq[2 * e + 1]);
+      cv::v_expand (ds, sq[2 * e], sq[2 * e + 1]);
+    }
+    for (int q = 0; q < 4; q++) {
+      /* floor (h * hdiv / 2^12 + 1/2), + 180 if negative (the
+       * arithmetic shift is the floor) */
+      cv::v_int32x4 h = (hq[q] * cv::v_load_aligned (hdiv + 4 * q) +
+          half) >> HSV_SHIFT;
+      hq[q] = h + (v180 & (h < z32));
+      sq[q] = (sq[q] * cv::v_load_aligned (sdiv + 4 * q) + half) >>
+          HSV_SHIFT;
+    }
+    /* h in 0..179 and s in 0..255: the packs do not saturate */
+    cv::v_uint8x16 hv = cv::v_pack_u (cv::v_pack (hq[0], hq[1]),
+        cv::v_pack (hq[2], hq[3]));
+    cv::v_uint8x16 sv = cv::v_pack_u (cv::v_pack (sq[0], sq[1]),
+        cv::v_pack (sq[2], sq[3]));
+    return bins16 (c, hv, sv, v);
+  }
+#endif
+
   /* The bins of @w pixels of @scn (3 or 4) bytes each, R, G, B first or,
    * with @bgr, B, G, R: OpenCV's integer HSV (lspf_rgb_to_hsv) and the
    * bins in one pass, with no HSV row in between (FUSED_HSV); with
@@ -165,11 +225,6 @@ struct Binner
     (void) avx2;
 #endif
 #if CV_SIMD128
-    alignas (16) uint8_t dq[16], vq[16];
-    alignas (16) int32_t hdiv[16], sdiv[16];
-    const cv::v_int32x4 half = cv::v_setall_s32 (1 << (HSV_SHIFT - 1));
-    const cv::v_int32x4 z32 = cv::v_setzero_s32 ();
-    const cv::v_int32x4 v180 = cv::v_setall_s32 (180);
     const Vecs c = vecs ();
 
     for (; i + 16 <= w; i += 16) {
@@ -180,52 +235,7 @@ struct Binner
         cv::v_load_deinterleave (px + 4 * i, r, g, b, a);
       if (bgr)
         std::swap (r, b);
-      cv::v_uint8x16 v = cv::v_max (r, cv::v_max (g, b));
-      cv::v_uint8x16 d = v - cv::v_min (r, cv::v_min (g, b));
-      /* the two division tables, lane by lane */
-      cv::v_store_aligned (dq, d);
-      cv::v_store_aligned (vq, v);
-      for (int k = 0; k < 16; k++) {
-        hdiv[k] = lspf_hdiv_table180[dq[k]];
-        sdiv[k] = lspf_sdiv_table[vq[k]];
-      }
-      cv::v_uint16x8 r16[2], g16[2], b16[2], v16[2], d16[2];
-      cv::v_expand (r, r16[0], r16[1]);
-      cv::v_expand (g, g16[0], g16[1]);
-      cv::v_expand (b, b16[0], b16[1]);
-      cv::v_expand (v, v16[0], v16[1]);
-      cv::v_expand (d, d16[0], d16[1]);
-      cv::v_int32x4 hq[4], sq[4];
-      for (int e = 0; e < 2; e++) {
-        cv::v_int16x8 rs = cv::v_reinterpret_as_s16 (r16[e]);
-        cv::v_int16x8 gs = cv::v_reinterpret_as_s16 (g16[e]);
-        cv::v_int16x8 bs = cv::v_reinterpret_as_s16 (b16[e]);
-        cv::v_int16x8 ds = cv::v_reinterpret_as_s16 (d16[e]);
-        cv::v_int16x8 vs = cv::v_reinterpret_as_s16 (v16[e]);
-        /* OpenCV's branches: R wins ties, then G */
-        cv::v_int16x8 is_r = vs == rs, is_g = vs == gs;
-        cv::v_int16x8 hg = bs - rs + ds + ds;
-        cv::v_int16x8 hb = rs - gs + ((ds + ds) + (ds + ds));
-        cv::v_int16x8 h = cv::v_select (is_r, gs - bs,
-            cv::v_select (is_g, hg, hb));
-        cv::v_expand (h, hq[2 * e], hq[2 * e + 1]);
-        cv::v_expand (ds, sq[2 * e], sq[2 * e + 1]);
-      }
-      for (int q = 0; q < 4; q++) {
-        /* floor (h * hdiv / 2^12 + 1/2), + 180 if negative (the
-         * arithmetic shift is the floor) */
-        cv::v_int32x4 h = (hq[q] * cv::v_load_aligned (hdiv + 4 * q) +
-            half) >> HSV_SHIFT;
-        hq[q] = h + (v180 & (h < z32));
-        sq[q] = (sq[q] * cv::v_load_aligned (sdiv + 4 * q) + half) >>
-            HSV_SHIFT;
-      }
-      /* h in 0..179 and s in 0..255: the packs do not saturate */
-      cv::v_uint8x16 hv = cv::v_pack_u (cv::v_pack (hq[0], hq[1]),
-          cv::v_pack (hq[2], hq[3]));
-      cv::v_uint8x16 sv = cv::v_pack_u (cv::v_pack (sq[0], sq[1]),
-          cv::v_pack (sq[2], sq[3]));
-      cv::v_store (out + i, bins16 (c, hv, sv, v));
+      cv::v_store (out + i, bins_rgb16 (c, r, g, b));
     }
 #endif
     for (; i < w; i++) {
@@ -234,6 +244,163 @@ struct Binner
       lspf_rgb_to_hsv (p[bgr ? 2 : 0], p[1], p[bgr ? 0 : 2], &h, &s, &v);
       out[i] = bin_of (h, s, v);
     }
+  }
+
+#if CV_SIMD128
+  /* R, G, B of 16 pixels from their lumas @y and the 8 chroma samples of
+   * their pairs (the low halves of @u8, @v8): yuv_to_rgb_inl by @cf in
+   * 32-bit lanes, each pair's terms found once (a negative sum gives 0:
+   * the shift floors and the packs saturate). */
+  static void yuv_rgb16 (const LspfYuvCoeffs * cf, cv::v_uint8x16 y,
+      cv::v_uint8x16 u8, cv::v_uint8x16 v8, cv::v_uint8x16 & r,
+      cv::v_uint8x16 & g, cv::v_uint8x16 & b)
+  {
+    const cv::v_int32x4 k128 = cv::v_setall_s32 (128);
+    const cv::v_int32x4 half = cv::v_setall_s32 (YUV_HALF);
+    const cv::v_int32x4 cy = cv::v_setall_s32 (cf->cy);
+    /* the u8 subtraction saturates: max (0, Y - y_offset) */
+    cv::v_uint8x16 yz = y - cv::v_setall_u8 ((uint8_t) cf->y_offset);
+    cv::v_uint16x8 y16[2], u16, v16, hi16;
+    cv::v_int32x4 yy[4], rr[4], gg[4], bb[4];
+
+    cv::v_expand (yz, y16[0], y16[1]);
+    for (int e = 0; e < 2; e++) {
+      cv::v_uint32x4 a, c;
+      cv::v_expand (y16[e], a, c);
+      yy[2 * e] = cv::v_reinterpret_as_s32 (a) * cy;
+      yy[2 * e + 1] = cv::v_reinterpret_as_s32 (c) * cy;
+    }
+    cv::v_expand (u8, u16, hi16);
+    cv::v_expand (v8, v16, hi16);
+    for (int q = 0; q < 2; q++) {
+      /* chroma samples 4q .. 4q+3, for pixels 8q .. 8q+7 */
+      cv::v_uint32x4 ua, ub, va, vb;
+      cv::v_expand (u16, ua, ub);
+      cv::v_expand (v16, va, vb);
+      cv::v_int32x4 u = cv::v_reinterpret_as_s32 (q ? ub : ua) - k128;
+      cv::v_int32x4 v = cv::v_reinterpret_as_s32 (q ? vb : va) - k128;
+      cv::v_int32x4 t[3] = {
+        v * cv::v_setall_s32 (cf->cvr) + half,
+        v * cv::v_setall_s32 (cf->cvg) + u * cv::v_setall_s32 (cf->cug) +
+            half,
+        u * cv::v_setall_s32 (cf->cub) + half
+      };
+      cv::v_int32x4 *o[3] = { rr, gg, bb };
+      for (int k = 0; k < 3; k++) {
+        cv::v_int32x4 lo, hi;
+        cv::v_zip (t[k], t[k], lo, hi);
+        o[k][2 * q] = (yy[2 * q] + lo) >> YUV_SHIFT;
+        o[k][2 * q + 1] = (yy[2 * q + 1] + hi) >> YUV_SHIFT;
+      }
+    }
+    r = cv::v_pack_u (cv::v_pack (rr[0], rr[1]), cv::v_pack (rr[2], rr[3]));
+    g = cv::v_pack_u (cv::v_pack (gg[0], gg[1]), cv::v_pack (gg[2], gg[3]));
+    b = cv::v_pack_u (cv::v_pack (bb[0], bb[1]), cv::v_pack (bb[2], bb[3]));
+  }
+
+  /* The U and V of 8 chroma pairs (U first, or with @swap V first), into
+   * the low halves. */
+  static void split_pairs (cv::v_uint8x16 pairs, bool swap,
+      cv::v_uint8x16 & u, cv::v_uint8x16 & v)
+  {
+    cv::v_uint16x8 w = cv::v_reinterpret_as_u16 (pairs);
+    cv::v_uint16x8 lo = w & cv::v_setall_u16 (0xff), hi = w >> 8;
+    u = cv::v_pack (swap ? hi : lo, swap ? hi : lo);
+    v = cv::v_pack (swap ? lo : hi, swap ? lo : hi);
+  }
+
+  /* Y, U, V of 16 pixels from an even one, in @kind's layout (as
+   * lspf_yuv_bins_avx2 reads them). */
+  static void load_yuv16 (LspfYuvRow kind, const uint8_t * p,
+      const uint8_t * u, const uint8_t * v, cv::v_uint8x16 & y,
+      cv::v_uint8x16 & us, cv::v_uint8x16 & vs)
+  {
+    cv::v_uint8x16 a, b;
+
+    switch (kind) {
+      case LSPF_YUV_ROW_PLANAR:
+        y = cv::v_load (p);
+        us = cv::v_load_low (u);
+        vs = cv::v_load_low (v);
+        break;
+      case LSPF_YUV_ROW_NV12:
+      case LSPF_YUV_ROW_NV21:
+        y = cv::v_load (p);
+        split_pairs (cv::v_load (u), kind == LSPF_YUV_ROW_NV21, us, vs);
+        break;
+      case LSPF_YUV_ROW_YUY2:
+        cv::v_load_deinterleave (p, a, b);
+        y = a;
+        split_pairs (b, false, us, vs);
+        break;
+      default:
+        cv::v_load_deinterleave (p, a, b);
+        y = b;
+        split_pairs (a, false, us, vs);
+        break;
+    }
+  }
+#endif
+
+  /* The bins of @w pixels from an even pixel of a row of layout @kind
+   * (@p, @u, @v as lspf_yuv_bins_avx2 takes them): yuv_to_rgb_inl by
+   * @cf, then as run_rgb, 16 at a time; the last pixels from copies
+   * padded to 16, so that nothing past the row's bytes is read. */
+  void run_yuv (const LspfYuvCoeffs * cf, LspfYuvRow kind,
+      const uint8_t * p, const uint8_t * u, const uint8_t * v,
+      uint8_t * out, int w) const
+  {
+    const bool packed = kind == LSPF_YUV_ROW_YUY2 || kind ==
+        LSPF_YUV_ROW_UYVY;
+    const int lstep = packed ? 2 : 1;
+    const int cstep = kind == LSPF_YUV_ROW_PLANAR ? 1 : 2;
+    int i = 0;
+#if CV_SIMD128
+    const Vecs c = vecs ();
+    cv::v_uint8x16 y, us, vs, r, g, b;
+
+    for (; i + 16 <= w; i += 16) {
+      load_yuv16 (kind, p + lstep * i, u + cstep * i / 2, v + i / 2, y, us,
+          vs);
+      yuv_rgb16 (cf, y, us, vs, r, g, b);
+      cv::v_store (out + i, bins_rgb16 (c, r, g, b));
+    }
+    if (i < w) {
+      alignas (16) uint8_t pp[32] = { 0 }, up[16] = { 0 }, vp[16] = { 0 };
+      alignas (16) uint8_t bins[16];
+      int n = w - i, pairs = (n + 1) / 2;
+
+      std::memcpy (pp, p + lstep * i, packed ? 4 * pairs : n);
+      if (!packed)
+        std::memcpy (up, u + cstep * i / 2, cstep * pairs);
+      if (kind == LSPF_YUV_ROW_PLANAR)
+        std::memcpy (vp, v + i / 2, pairs);
+      load_yuv16 (kind, pp, up, vp, y, us, vs);
+      yuv_rgb16 (cf, y, us, vs, r, g, b);
+      cv::v_store (bins, bins_rgb16 (c, r, g, b));
+      std::memcpy (out + i, bins, n);
+    }
+#else
+    for (; i < w; i++) {
+      int yv, uv, vv, rr, gg, bb, h, s, vx;
+      if (packed) {
+        const uint8_t *m = p + 4 * (i / 2);
+        bool yuy2 = kind == LSPF_YUV_ROW_YUY2;
+        yv = m[(yuy2 ? 0 : 1) + 2 * (i & 1)];
+        uv = m[yuy2 ? 1 : 0];
+        vv = m[yuy2 ? 3 : 2];
+      } else {
+        yv = p[i];
+        uv = kind == LSPF_YUV_ROW_PLANAR ? u[i / 2] : u[2 * (i / 2) +
+            (kind == LSPF_YUV_ROW_NV21)];
+        vv = kind == LSPF_YUV_ROW_PLANAR ? v[i / 2] : u[2 * (i / 2) +
+            (kind == LSPF_YUV_ROW_NV12)];
+      }
+      yuv_to_rgb_inl (cf, yv, uv, vv, &rr, &gg, &bb);
+      rgb_to_hsv_inl (rr, gg, bb, &h, &s, &vx);
+      out[i] = bin_of (h, s, vx);
+    }
+#endif
   }
 };
 
@@ -418,19 +585,23 @@ yuv422_to_rgb (const LspfYuvCoeffs * c, LspfFormat fmt, const uint8_t * src,
  * wants (4:2:0: packed I420, odd edges padded by repeating the last
  * sample, whose result is not used; 4:2:2 is read in place), then to
  * HSV. */
-#if LSPF_HAVE_AVX2
-/* With AVX2, each row of the region from the frame's planes to its bins
- * in one pass (lspf_yuv_bins_avx2): no copy, no RGB between.  A region
+/* Where the bin map converts to HSV itself, each row of the region from
+ * the frame's planes to its bins in one pass (lspf_yuv_bins_avx2 with
+ * @avx2, else Binner::run_yuv): no copy, no RGB between.  A region
  * starting on an odd pixel takes that one by hand, so that the rest
  * starts on a chroma pair. */
 void
-bin_map_yuv_avx2 (const LspfFrame * f, const LspfRect * r,
+bin_map_yuv_rows (const LspfFrame * f, const LspfRect * r,
     const Binner & bn, const LspfBinning * binning, uint8_t * map,
-    int map_stride)
+    int map_stride, bool avx2)
 {
+#if LSPF_HAVE_AVX2
   const LspfHsvBins b = { bn.h_bins, bn.s_bins, bn.v_bins, bn.s_min,
     bn.v_min, bn.grey_base
   };
+#else
+  (void) avx2;
+#endif
   const LspfYuvCoeffs *cf = frame_coeffs (f);
   LspfYuvRow kind;
   bool odd = r->x & 1;
@@ -476,10 +647,15 @@ bin_map_yuv_avx2 (const LspfFrame * f, const LspfRect * r,
         u = f->planes[1] + (size_t) (y / 2) * f->strides[1] + x;
       }
     }
-    lspf_yuv_bins_avx2 (&b, cf, kind, row, u, v, out, w);
+#if LSPF_HAVE_AVX2
+    if (avx2) {
+      lspf_yuv_bins_avx2 (&b, cf, kind, row, u, v, out, w);
+      continue;
+    }
+#endif
+    bn.run_yuv (cf, kind, row, u, v, out, w);
   }
 }
-#endif
 
 void
 bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
@@ -581,10 +757,8 @@ simd_bin_map (const LspfDspOps * ops, const LspfFrame * f,
   Binner bn (binning);
   if (is_packed (f->format))
     bin_map_packed (st, f, r, bn, binning, map, map_stride);
-#if LSPF_HAVE_AVX2
-  else if (st->avx2_hsv)
-    bin_map_yuv_avx2 (f, r, bn, binning, map, map_stride);
-#endif
+  else if (st->fused_hsv)
+    bin_map_yuv_rows (f, r, bn, binning, map, map_stride, st->avx2_hsv);
   else
     bin_map_yuv (st, f, r, bn, map, map_stride);
 }
