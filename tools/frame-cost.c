@@ -3,7 +3,7 @@
  * ARM").
  *
  * Usage: frame-cost --raw FILE --size WxH --box x,y,w,h [--frames N]
- *                   [--path none|simd] [--paper] [--set KEY=VALUE]...
+ *                   [--path none|simd] [--paper] [--rgb] [--set KEY=VALUE]...
  *   FILE holds raw I420 frames as GStreamer lays them out (rows padded
  *   to 4 bytes), e.g. from
  *     gst-launch-1.0 filesrc location=david.mpg ! decodebin ! videoconvert
@@ -12,7 +12,9 @@
  *   and lspf_tracker_update runs on frames 1..N with the kernels of the
  *   path (default simd), the defaults or, with --paper, the paper's
  *   tracker (LSPF_PAPER_SETTINGS: 1x1 colour only, no filters); 250
- *   particles.  Each --set then sets a property (sample-rows=0).  Two
+ *   particles.  Each --set then sets a property (sample-rows=0).  With
+ *   --rgb every frame is converted first to packed RGB (lspf_yuv_to_rgb,
+ *   the whole file whatever N is), which the tracker then reads.  Two
  *   runs that differ only in N
  *   differ only by N2 - N1 updates: (count(N2) - count(N1)) / (N2 - N1)
  *   is the cost of one frame under any instruction counter (valgrind,
@@ -21,6 +23,7 @@
  * SPDX-License-Identifier: LGPL-2.1-or-later
  */
 #include "lspf.h"
+#include "lspf-dsp.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,10 +35,10 @@ int
 main (int argc, char **argv)
 {
   const char *raw = NULL, *path_name = "simd";
-  int w = 0, h = 0, frames = 20, paper = 0, p, n_frames;
+  int w = 0, h = 0, frames = 20, paper = 0, rgb = 0, p, n_frames;
   int stride_y, stride_c, ch;
   size_t frame_bytes, size, cap = 0;
-  uint8_t *data = NULL;
+  uint8_t *data = NULL, *rgb_data = NULL;
   FILE *fp;
   LspfRect box = { 0, 0, 0, 0 };
   LspfConfig cfg;
@@ -61,6 +64,8 @@ main (int argc, char **argv)
       path_name = argv[++i];
     else if (!strcmp (argv[i], "--paper"))
       paper = 1;
+    else if (!strcmp (argv[i], "--rgb"))
+      rgb = 1;
     else if (!strcmp (argv[i], "--set") && i + 1 < argc && n_sets < 32)
       sets[n_sets++] = argv[++i];
     else
@@ -68,7 +73,8 @@ main (int argc, char **argv)
   }
   if (!raw || w <= 0 || h <= 0 || box.width <= 0 || box.height <= 0) {
     fprintf (stderr, "usage: %s --raw FILE --size WxH --box x,y,w,h "
-        "[--frames N] [--path none|simd] [--paper] [--set KEY=VALUE]...\n",
+        "[--frames N] [--path none|simd] [--paper] [--rgb] "
+        "[--set KEY=VALUE]...\n",
         argv[0]);
     return 2;
   }
@@ -106,6 +112,25 @@ main (int argc, char **argv)
         n_frames, raw);
     return 2;
   }
+  if (rgb) {
+    rgb_data = malloc ((size_t) n_frames * w * h * 3);
+    if (!rgb_data) {
+      fprintf (stderr, "out of memory\n");
+      return 1;
+    }
+    for (int i = 0; i < n_frames; i++) {
+      const uint8_t *base = data + (size_t) i * frame_bytes;
+      const uint8_t *u = base + (size_t) stride_y * h;
+      const uint8_t *v = u + (size_t) stride_c * ch;
+      uint8_t *o = rgb_data + (size_t) i * w * h * 3;
+
+      for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++, o += 3)
+          lspf_yuv_to_rgb (base[(size_t) y * stride_y + x],
+              u[(size_t) (y / 2) * stride_c + x / 2],
+              v[(size_t) (y / 2) * stride_c + x / 2], o, o + 1, o + 2);
+    }
+  }
   ops = lspf_dsp_new ((LspfDspPath) p, &got, &why);
   if (!ops || got != (LspfDspPath) p) {
     fprintf (stderr, "path %s is not available: %s\n", path_name,
@@ -132,14 +157,20 @@ main (int argc, char **argv)
     LspfFrame f;
 
     memset (&f, 0, sizeof (f));
-    f.format = LSPF_FORMAT_I420;
     f.width = w;
     f.height = h;
-    f.planes[0] = base;
-    f.planes[1] = base + (size_t) stride_y * h;
-    f.planes[2] = f.planes[1] + (size_t) stride_c * ch;
-    f.strides[0] = stride_y;
-    f.strides[1] = f.strides[2] = stride_c;
+    if (rgb) {
+      f.format = LSPF_FORMAT_RGB;
+      f.planes[0] = rgb_data + (size_t) i * w * h * 3;
+      f.strides[0] = 3 * w;
+    } else {
+      f.format = LSPF_FORMAT_I420;
+      f.planes[0] = base;
+      f.planes[1] = base + (size_t) stride_y * h;
+      f.planes[2] = f.planes[1] + (size_t) stride_c * ch;
+      f.strides[0] = stride_y;
+      f.strides[1] = f.strides[2] = stride_c;
+    }
     if (i == 0) {
       lspf_tracker_set_target (tr, &f, &box, &res);
     } else {
@@ -155,5 +186,6 @@ main (int argc, char **argv)
   lspf_tracker_free (tr);
   lspf_dsp_free (ops);
   free (data);
+  free (rgb_data);
   return 0;
 }
