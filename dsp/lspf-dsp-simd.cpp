@@ -26,7 +26,7 @@
 #include "lspf-dsp-pixel.h"
 #include "lspf-dsp-avx2.h"
 
-#if defined(__aarch64__)
+#if defined(__aarch64__) || defined(__ARM_NEON)
 #include <arm_neon.h>
 #endif
 
@@ -147,25 +147,41 @@ struct Binner
   }
 
 #if CV_SIMD128
+  /* round (@num / x) of 4 int32 lanes x in 1..255 (0 taken as 1), for
+   * @num = (180 << 12) / 6 and 255 << 12: OpenCV's division tables
+   * (lspf_hdiv_table180, lspf_sdiv_table), as lspf-dsp-hsv-avx2.c's
+   * div_round finds them.  Each exact quotient lies at least 1 / (2 x)
+   * from a half; the float one, within 4 units in its last place (at most
+   * 2^-21 of it, as @num < 2^20) of it, rounds alike.  On ARM, the
+   * reciprocal's estimate and two Newton steps, as OpenCV divides on
+   * 32-bit ARM (pipelined multiplies, where a vector division takes 7-20
+   * cycles on common cores); elsewhere a division (the dsp tests compare
+   * all 2^24 colours on each machine).  Where x or the numerator's other
+   * factor is 0 the product is 0 either way. */
+  static cv::v_int32x4 div_round (float num, cv::v_int32x4 x)
+  {
+    cv::v_float32x4 d = cv::v_cvt_f32 (cv::v_max (x, cv::v_setall_s32 (1)));
+#if defined(__ARM_NEON)
+    float32x4_t r = vrecpeq_f32 (d.val);
+    r = vmulq_f32 (vrecpsq_f32 (d.val, r), r);
+    r = vmulq_f32 (vrecpsq_f32 (d.val, r), r);
+    cv::v_float32x4 q (vmulq_f32 (vdupq_n_f32 (num), r));
+#else
+    cv::v_float32x4 q = cv::v_setall_f32 (num) / d;
+#endif
+    return cv::v_round (q);
+  }
+
   /* The bins of 16 pixels from their R, G, B bytes: OpenCV's integer HSV
-   * (lspf_rgb_to_hsv), the two division tables read lane by lane. */
+   * (lspf_rgb_to_hsv), its two division tables' entries computed. */
   cv::v_uint8x16 bins_rgb16 (const Vecs & c, cv::v_uint8x16 r,
       cv::v_uint8x16 g, cv::v_uint8x16 b) const
   {
-    alignas (16) uint8_t dq[16], vq[16];
-    alignas (16) int32_t hdiv[16], sdiv[16];
     const cv::v_int32x4 half = cv::v_setall_s32 (1 << (HSV_SHIFT - 1));
     const cv::v_int32x4 z32 = cv::v_setzero_s32 ();
     const cv::v_int32x4 v180 = cv::v_setall_s32 (180);
     cv::v_uint8x16 v = cv::v_max (r, cv::v_max (g, b));
     cv::v_uint8x16 d = v - cv::v_min (r, cv::v_min (g, b));
-    /* the two division tables, lane by lane */
-    cv::v_store_aligned (dq, d);
-    cv::v_store_aligned (vq, v);
-    for (int k = 0; k < 16; k++) {
-      hdiv[k] = lspf_hdiv_table180[dq[k]];
-      sdiv[k] = lspf_sdiv_table[vq[k]];
-    }
     cv::v_uint16x8 r16[2], g16[2], b16[2], v16[2], d16[2];
     cv::v_expand (r, r16[0], r16[1]);
     cv::v_expand (g, g16[0], g16[1]);
@@ -188,14 +204,19 @@ struct Binner
       cv::v_expand (h, hq[2 * e], hq[2 * e + 1]);
       cv::v_expand (ds, sq[2 * e], sq[2 * e + 1]);
     }
+    cv::v_int32x4 vq[4];
+    for (int e = 0; e < 2; e++)
+      cv::v_expand (cv::v_reinterpret_as_s16 (v16[e]), vq[2 * e],
+          vq[2 * e + 1]);
     for (int q = 0; q < 4; q++) {
       /* floor (h * hdiv / 2^12 + 1/2), + 180 if negative (the
-       * arithmetic shift is the floor) */
-      cv::v_int32x4 h = (hq[q] * cv::v_load_aligned (hdiv + 4 * q) +
-          half) >> HSV_SHIFT;
+       * arithmetic shift is the floor); d is in sq */
+      cv::v_int32x4 hdiv = div_round ((float) ((180 << HSV_SHIFT) / 6),
+          sq[q]);
+      cv::v_int32x4 sdiv = div_round ((float) (255 << HSV_SHIFT), vq[q]);
+      cv::v_int32x4 h = (hq[q] * hdiv + half) >> HSV_SHIFT;
       hq[q] = h + (v180 & (h < z32));
-      sq[q] = (sq[q] * cv::v_load_aligned (sdiv + 4 * q) + half) >>
-          HSV_SHIFT;
+      sq[q] = (sq[q] * sdiv + half) >> HSV_SHIFT;
     }
     /* h in 0..179 and s in 0..255: the packs do not saturate */
     cv::v_uint8x16 hv = cv::v_pack_u (cv::v_pack (hq[0], hq[1]),
@@ -404,20 +425,21 @@ struct Binner
   }
 };
 
-/* Whether the bin map converts to HSV itself (Binner::run_rgb) rather
- * than through cvtColor: by default with the AVX2 form where the CPU has
- * it, unless LSPF_SIMD_HSV says "fused" (the 128-bit form alone) or
- * "opencv" (the tests run each way a machine can).  On x86 OpenCV
- * dispatches its conversion to AVX2 at run time, about half the
- * instructions of the 128-bit form (whose two division
- * tables are read lane by lane); our own AVX2 form, where the CPU has
- * it, takes half the time of cvtColor and the binning pass after it
- * (docs/benchmarks.md, "The bin map's HSV and the places' block sums in
- * AVX2").  On arm64 OpenCV dispatches to NEON; Debian's armhf OpenCV is
- * built without NEON, so there our own, NEON with -mfpu=neon, is the
- * faster ("An HSV conversion of our own for armhf").  Every way gives
- * the same bins. */
-#if CV_SIMD128 && defined(__arm__)
+/* Whether the bin map converts to HSV itself (Binner::run_rgb, run_yuv)
+ * rather than through cvtColor: by default with the AVX2 form where the
+ * CPU has it, unless LSPF_SIMD_HSV says "fused" (the 128-bit form alone)
+ * or "opencv" (the tests run each way a machine can).  On x86 without
+ * AVX2, OpenCV's conversion (dispatched at run time) takes fewer
+ * instructions than the 128-bit form, whose 32-bit lane products SSE2
+ * lacks; our own AVX2 form takes half the
+ * time of cvtColor and the binning pass after it (docs/benchmarks.md,
+ * "The bin map's HSV and the places' block sums in AVX2").  On ARM the
+ * 128-bit form, its division tables' entries computed in float lanes,
+ * is NEON and takes fewer instructions than OpenCV's NEON on arm64 and
+ * than its scalar code on armhf (Debian's armhf OpenCV is built without
+ * NEON): "The colour map in NEON on ARM".  Every way gives the same
+ * bins. */
+#if CV_SIMD128 && (defined(__arm__) || defined(__aarch64__))
 const bool FUSED_HSV_DEFAULT = true;
 #else
 const bool FUSED_HSV_DEFAULT = false;

@@ -54,12 +54,12 @@ foreach p : ['simd', 'opencl']
   endforeach
 endforeach
 # The simd path's bin map converts to HSV through cvtColor or its own
-# kernel: on 32-bit ARM its 128-bit one, on x86 with AVX2 its AVX2 one
+# kernel: on ARM its 128-bit one, on x86 with AVX2 its AVX2 one
 # (LSPF_SIMD_HSV overrides).  The other ways are checked too, so that
 # each machine tests all it can run.
 cpu = host_machine.cpu_family()
 other_hsv = ['fused']
-if cpu == 'arm'
+if cpu in ['arm', 'aarch64']
   other_hsv = ['opencv']
 elif cpu in ['x86', 'x86_64']
   other_hsv = ['fused', 'opencv']
