@@ -152,16 +152,17 @@ struct Binner
    * (lspf_hdiv_table180, lspf_sdiv_table), as lspf-dsp-hsv-avx2.c's
    * div_round finds them.  Each exact quotient lies at least 1 / (2 x)
    * from a half; the float one, within 4 units in its last place (at most
-   * 2^-21 of it, as @num < 2^20) of it, rounds alike.  On ARM, the
+   * 2^-21 of it, as @num < 2^20) of it, rounds alike.  On arm64, the
    * reciprocal's estimate and two Newton steps, as OpenCV divides on
    * 32-bit ARM (pipelined multiplies, where a vector division takes 7-20
    * cycles on common cores); elsewhere a division (the dsp tests compare
    * all 2^24 colours on each machine).  Where x or the numerator's other
-   * factor is 0 the product is 0 either way. */
+   * factor is 0 the product is 0 either way.  (32-bit ARM reads the
+   * tables: fewer instructions there, "The colour map in NEON on ARM".) */
   static cv::v_int32x4 div_round (float num, cv::v_int32x4 x)
   {
     cv::v_float32x4 d = cv::v_cvt_f32 (cv::v_max (x, cv::v_setall_s32 (1)));
-#if defined(__ARM_NEON)
+#if defined(__aarch64__)
     float32x4_t r = vrecpeq_f32 (d.val);
     r = vmulq_f32 (vrecpsq_f32 (d.val, r), r);
     r = vmulq_f32 (vrecpsq_f32 (d.val, r), r);
@@ -173,7 +174,8 @@ struct Binner
   }
 
   /* The bins of 16 pixels from their R, G, B bytes: OpenCV's integer HSV
-   * (lspf_rgb_to_hsv), its two division tables' entries computed. */
+   * (lspf_rgb_to_hsv), its two division tables' entries computed (read
+   * lane by lane on 32-bit ARM). */
   cv::v_uint8x16 bins_rgb16 (const Vecs & c, cv::v_uint8x16 r,
       cv::v_uint8x16 g, cv::v_uint8x16 b) const
   {
@@ -182,6 +184,16 @@ struct Binner
     const cv::v_int32x4 v180 = cv::v_setall_s32 (180);
     cv::v_uint8x16 v = cv::v_max (r, cv::v_max (g, b));
     cv::v_uint8x16 d = v - cv::v_min (r, cv::v_min (g, b));
+#if defined(__arm__)
+    alignas (16) uint8_t dq[16], vb[16];
+    alignas (16) int32_t hdt[16], sdt[16];
+    cv::v_store_aligned (dq, d);
+    cv::v_store_aligned (vb, v);
+    for (int k = 0; k < 16; k++) {
+      hdt[k] = lspf_hdiv_table180[dq[k]];
+      sdt[k] = lspf_sdiv_table[vb[k]];
+    }
+#endif
     cv::v_uint16x8 r16[2], g16[2], b16[2], v16[2], d16[2];
     cv::v_expand (r, r16[0], r16[1]);
     cv::v_expand (g, g16[0], g16[1]);
@@ -204,16 +216,23 @@ struct Binner
       cv::v_expand (h, hq[2 * e], hq[2 * e + 1]);
       cv::v_expand (ds, sq[2 * e], sq[2 * e + 1]);
     }
+#if !defined(__arm__)
     cv::v_int32x4 vq[4];
     for (int e = 0; e < 2; e++)
       cv::v_expand (cv::v_reinterpret_as_s16 (v16[e]), vq[2 * e],
           vq[2 * e + 1]);
+#endif
     for (int q = 0; q < 4; q++) {
       /* floor (h * hdiv / 2^12 + 1/2), + 180 if negative (the
        * arithmetic shift is the floor); d is in sq */
+#if defined(__arm__)
+      cv::v_int32x4 hdiv = cv::v_load_aligned (hdt + 4 * q);
+      cv::v_int32x4 sdiv = cv::v_load_aligned (sdt + 4 * q);
+#else
       cv::v_int32x4 hdiv = div_round ((float) ((180 << HSV_SHIFT) / 6),
           sq[q]);
       cv::v_int32x4 sdiv = div_round ((float) (255 << HSV_SHIFT), vq[q]);
+#endif
       cv::v_int32x4 h = (hq[q] * hdiv + half) >> HSV_SHIFT;
       hq[q] = h + (v180 & (h < z32));
       sq[q] = (sq[q] * sdiv + half) >> HSV_SHIFT;
