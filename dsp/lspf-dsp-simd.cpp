@@ -154,8 +154,9 @@ struct Binner
    * from a half; the float one, within 4 units in its last place (at most
    * 2^-21 of it, as @num < 2^20) of it, rounds alike.  On arm64, the
    * reciprocal's estimate and two Newton steps, as OpenCV divides on
-   * 32-bit ARM (pipelined multiplies, where a vector division takes 7-20
-   * cycles on common cores); elsewhere a division (the dsp tests compare
+   * 32-bit ARM: pipelined multiplies, where LLVM's AArch64 scheduling
+   * models give a vector division 7 to 24 cycles (Neoverse N2 to
+   * TSV110); elsewhere a division (the dsp tests compare
    * all 2^24 colours on each machine).  Where x or the numerator's other
    * factor is 0 the product is 0 either way.  (32-bit ARM reads the
    * tables: fewer instructions there, "The colour map in NEON on ARM".) */
