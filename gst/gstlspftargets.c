@@ -314,10 +314,12 @@ check_contrast (GstLspfTargets * t, const LspfResult * res)
         ("The selected target can hardly be told from its surroundings"),
         ("target %d,%d %dx%d: its 8 neighbouring boxes match its model "
             "within %.3f of itself (a uniform or dark region; %.2f at "
-            "least is good); its colours can hardly place or judge it, "
-            "and with template-weight 0 nothing else does", res->box.x,
-            res->box.y, res->box.width, res->box.height, res->contrast,
-            LSPF_LOW_CONTRAST));
+            "least is good); its colours can hardly place or judge it, %s",
+            res->box.x, res->box.y, res->box.width, res->box.height,
+            res->contrast, LSPF_LOW_CONTRAST, t->cfg.template_weight > 0.0 ?
+            "so once the template answers it well, the template alone "
+            "judges whether it is there" :
+            "and with template-weight 0 nothing else does"));
 }
 
 /* (Re)initialises @target on @box.  On refusal @target is as it was. */
