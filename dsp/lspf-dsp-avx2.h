@@ -49,6 +49,15 @@ void lspf_yuv_bins_avx2 (const LspfHsvBins * b, const LspfYuvCoeffs * c,
 int lspf_cell_grads_avx2 (const int *up, const int *row, const int *down,
     int n, int sgn, int16_t * bins, double *mags);
 
+/* The orientation channels of cells 0 .. n-1 of @v (@no of them) as the
+ * simd path's cell finishing writes them, 4 cells at a time: each
+ * divided by the sqrt of its cell's sum of squares (from +0.0, in
+ * channel order) plus @floor, channel k of cell c at @out[k @nc + c].
+ * Returns how many cells were done, whole groups of 4 (the rest and the
+ * grey channel are the caller's) (lspf-dsp-cells-avx2.c). */
+int lspf_finish_cells_avx2 (const double (*v)[LSPF_CELL_MAX_CHANNELS],
+    int ncell, int no, double floor, double *out, int nc);
+
 /* Rows a column sum of lspf_block_sums_avx2() holds in 16 bits. */
 #define LSPF_BLOCK_SUMS_AVX2_ROWS 257
 

@@ -135,3 +135,27 @@ lspf_cell_grads_avx2 (const int *up, const int *row, const int *down,
       break;
   return k;
 }
+
+int
+lspf_finish_cells_avx2 (const double (*v)[LSPF_CELL_MAX_CHANNELS], int ncell,
+    int no, double floor, double *out, int nc)
+{
+  const __m256d fl = _mm256_set1_pd (floor);
+  int c, k;
+
+  for (c = 0; c + 4 <= ncell; c += 4) {
+    __m256d x[LSPF_CELL_MAX_CHANNELS], norm = _mm256_setzero_pd ();
+
+    /* the sum in channel order from +0.0, as each cell's own */
+    for (k = 0; k < no; k++) {
+      x[k] = _mm256_setr_pd (v[c][k], v[c + 1][k], v[c + 2][k],
+          v[c + 3][k]);
+      norm = _mm256_add_pd (norm, _mm256_mul_pd (x[k], x[k]));
+    }
+    norm = _mm256_add_pd (_mm256_sqrt_pd (norm), fl);
+    for (k = 0; k < no; k++)
+      _mm256_storeu_pd (out + (size_t) k * nc + c, _mm256_div_pd (x[k],
+              norm));
+  }
+  return c;
+}

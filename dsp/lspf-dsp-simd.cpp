@@ -1285,14 +1285,25 @@ cell_band (const int *row, int mw, int rows, bool sgn, bool avx2,
  * are most of the time the cells take; two a step halve it. */
 void
 finish_cells (const double (*v)[LSPF_CELL_MAX_CHANNELS], const int64_t * lsum,
-    int ncell, int cell, int flags, double *out, int nc)
+    int ncell, int cell, int flags, double *out, int nc, bool avx2)
 {
   int c = 0;
+
+  (void) avx2;                  /* AVX2 builds only */
 
 #if CV_SIMD128 && CV_SIMD128_64F
   const int no = lspf_cell_orientations (flags);
   const cv::v_float64x2 floor2 = cv::v_setall_f64 ((double) (cell * cell <<
           LSPF_LUMA_FRAC));
+#if LSPF_HAVE_AVX2
+  if (avx2) {
+    c = lspf_finish_cells_avx2 (v, ncell, no, (double) (cell * cell <<
+            LSPF_LUMA_FRAC), out, nc);
+    if (flags & LSPF_CELL_GREY)
+      for (int e = 0; e < c; e++)
+        out[(size_t) no * nc + e] = lspf_cell_grey (lsum[e], cell);
+  }
+#endif
   for (; c + 2 <= ncell; c += 2) {
     cv::v_float64x2 x[LSPF_CELL_MAX_CHANNELS], norm = cv::v_setzero_f64 ();
     for (int k = 0; k < no; k++) {
@@ -1395,7 +1406,7 @@ simd_cell_features (const LspfDspOps * ops, const int *p, int mw, int mh,
         }
       }
       finish_cells (v, lsum, ncell, cell, flags,
-          out + (size_t) cy * cw + i0 / cell, nc);
+          out + (size_t) cy * cw + i0 / cell, nc, avx2);
     }
   }
 }
