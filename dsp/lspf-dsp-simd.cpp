@@ -454,11 +454,11 @@ struct Binner
  * lacks; our own AVX2 form takes half the
  * time of cvtColor and the binning pass after it (docs/benchmarks.md,
  * "The bin map's HSV and the places' block sums in AVX2").  On ARM the
- * 128-bit form, its division tables' entries computed in float lanes,
- * is NEON and takes fewer instructions than OpenCV's NEON on arm64 and
- * than its scalar code on armhf (Debian's armhf OpenCV is built without
- * NEON): "The colour map in NEON on ARM".  Every way gives the same
- * bins. */
+ * 128-bit form (its division tables' entries computed in float lanes on
+ * arm64, read on armhf) is NEON and takes fewer instructions than
+ * OpenCV's NEON on arm64 and than its scalar code on armhf (Debian's
+ * armhf OpenCV is built without NEON): "The colour map in NEON on ARM".
+ * Every way gives the same bins. */
 #if CV_SIMD128 && (defined(__arm__) || defined(__aarch64__))
 const bool FUSED_HSV_DEFAULT = true;
 #else
@@ -622,11 +622,6 @@ yuv422_to_rgb (const LspfYuvCoeffs * c, LspfFormat fmt, const uint8_t * src,
   }
 }
 
-/* YUV: the region, widened to whole chroma pairs, is converted to RGB by
- * cvtColor (or the functions above) from a copy in the layout OpenCV
- * wants (4:2:0: packed I420, odd edges padded by repeating the last
- * sample, whose result is not used; 4:2:2 is read in place), then to
- * HSV. */
 /* Where the bin map converts to HSV itself, each row of the region from
  * the frame's planes to its bins in one pass (lspf_yuv_bins_avx2 with
  * @avx2, else Binner::run_yuv): no copy, no RGB between.  A region
@@ -699,6 +694,11 @@ bin_map_yuv_rows (const LspfFrame * f, const LspfRect * r,
   }
 }
 
+/* YUV otherwise: the region, widened to whole chroma pairs, is converted
+ * to RGB by cvtColor (or the functions above) from a copy in the layout
+ * OpenCV wants (4:2:0: packed I420, odd edges padded by repeating the
+ * last sample, whose result is not used; 4:2:2 is read in place), then
+ * to HSV. */
 void
 bin_map_yuv (Simd * st, const LspfFrame * f, const LspfRect * r,
     const Binner & bn, uint8_t * map, int map_stride)
