@@ -104,8 +104,8 @@ yuv_to_rgb_inl (const LspfYuvCoeffs * c, int y, int u, int v, int *r,
   *b = yuv_descale (yy + c->cub * u + YUV_HALF);
 }
 
-/* How a row of YUV pixels lies in memory (the simd
- * path's row kernels). */
+/* How a row of YUV pixels lies in memory (the simd path's row
+ * kernels). */
 typedef enum
 {
   LSPF_YUV_ROW_PLANAR,          /* Y; U, V rows of a sample a pixel pair */
