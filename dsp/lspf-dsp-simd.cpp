@@ -684,6 +684,12 @@ bin_map_yuv_rows (const LspfFrame * f, const LspfRect * r,
         u = f->planes[1] + (size_t) (y / 2) * f->strides[1] + x;
       }
     }
+    /* a row's unused chroma pointers point into what it reads, so that
+     * the kernels' offsets are never taken of a null one (UBSan) */
+    if (!u)
+      u = row;
+    if (!v)
+      v = u;
 #if LSPF_HAVE_AVX2
     if (avx2) {
       lspf_yuv_bins_avx2 (&b, cf, kind, row, u, v, out, w);
