@@ -34,8 +34,10 @@ int lspf_hsv_bins_avx2 (const LspfHsvBins * b, const uint8_t * px, int scn,
  * @w pixels from an even pixel of a row of layout @kind into @out: @p
  * its lumas (4:2:2: its macropixels), @u its chroma row (planar: the U
  * row; semi-planar: the pairs; 4:2:2: unused), @v the V row (planar
- * only), each at the first pixel's sample.  Reads the bytes of those
- * pixels and their chroma samples only (lspf-dsp-hsv-avx2.c). */
+ * only), each at the first pixel's sample; the unused ones point
+ * anywhere but NULL (offsets are taken of them, not reads).  Reads the
+ * bytes of those pixels and their chroma samples only
+ * (lspf-dsp-hsv-avx2.c). */
 void lspf_yuv_bins_avx2 (const LspfHsvBins * b, const LspfYuvCoeffs * c,
     LspfYuvRow kind, const uint8_t * p, const uint8_t * u, const uint8_t * v,
     uint8_t * out, int w);

@@ -418,16 +418,16 @@ lspf_yuv_bins_avx2 (const LspfHsvBins * b, const LspfYuvCoeffs * c,
       yuv_bins_of (b, c, LSPF_YUV_ROW_PLANAR, p, u, v, out, w);
       break;
     case LSPF_YUV_ROW_NV12:
-      yuv_bins_of (b, c, LSPF_YUV_ROW_NV12, p, u, u, out, w);
+      yuv_bins_of (b, c, LSPF_YUV_ROW_NV12, p, u, v, out, w);
       break;
     case LSPF_YUV_ROW_NV21:
-      yuv_bins_of (b, c, LSPF_YUV_ROW_NV21, p, u, u, out, w);
+      yuv_bins_of (b, c, LSPF_YUV_ROW_NV21, p, u, v, out, w);
       break;
     case LSPF_YUV_ROW_YUY2:
-      yuv_bins_of (b, c, LSPF_YUV_ROW_YUY2, p, p, p, out, w);
+      yuv_bins_of (b, c, LSPF_YUV_ROW_YUY2, p, u, v, out, w);
       break;
     case LSPF_YUV_ROW_UYVY:
-      yuv_bins_of (b, c, LSPF_YUV_ROW_UYVY, p, p, p, out, w);
+      yuv_bins_of (b, c, LSPF_YUV_ROW_UYVY, p, u, v, out, w);
       break;
   }
 }

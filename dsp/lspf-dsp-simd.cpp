@@ -160,6 +160,7 @@ struct Binner
    * all 2^24 colours on each machine).  Where x or the numerator's other
    * factor is 0 the product is 0 either way.  (32-bit ARM reads the
    * tables: fewer instructions there, "The colour map in NEON on ARM".) */
+#if !defined(__arm__)
   static cv::v_int32x4 div_round (float num, cv::v_int32x4 x)
   {
     cv::v_float32x4 d = cv::v_cvt_f32 (cv::v_max (x, cv::v_setall_s32 (1)));
@@ -173,6 +174,7 @@ struct Binner
 #endif
     return cv::v_round (q);
   }
+#endif
 
   /* The bins of 16 pixels from their R, G, B bytes: OpenCV's integer HSV
    * (lspf_rgb_to_hsv), its two division tables' entries computed (read
@@ -247,6 +249,12 @@ struct Binner
   }
 #endif
 
+  /* The binning as the AVX2 kernels take it. */
+  LspfHsvBins avx2_bins () const
+  {
+    return { h_bins, s_bins, v_bins, s_min, v_min, grey_base };
+  }
+
   /* The bins of @w pixels of @scn (3 or 4) bytes each, R, G, B first or,
    * with @bgr, B, G, R: OpenCV's integer HSV (lspf_rgb_to_hsv) and the
    * bins in one pass, with no HSV row in between (FUSED_HSV); with
@@ -257,9 +265,7 @@ struct Binner
     int i = 0;
 #if LSPF_HAVE_AVX2
     if (avx2) {
-      const LspfHsvBins b = { h_bins, s_bins, v_bins, s_min, v_min,
-        grey_base
-      };
+      const LspfHsvBins b = avx2_bins ();
       i = lspf_hsv_bins_avx2 (&b, px, scn, bgr, out, w);
     }
 #else
@@ -384,10 +390,28 @@ struct Binner
 #endif
 
   /* The bins of @w pixels from an even pixel of a row of layout @kind
-   * (@p, @u, @v as lspf_yuv_bins_avx2 takes them): yuv_to_rgb_inl by
-   * @cf, then as run_rgb, 16 at a time; the last pixels from copies
-   * padded to 16, so that nothing past the row's bytes is read. */
+   * (@p, @u, @v as lspf_yuv_bins_avx2 takes them, none NULL):
+   * yuv_to_rgb_inl by @cf, then as run_rgb; with @avx2 by
+   * lspf_yuv_bins_avx2, else by run_yuv128. */
   void run_yuv (const LspfYuvCoeffs * cf, LspfYuvRow kind,
+      const uint8_t * p, const uint8_t * u, const uint8_t * v,
+      uint8_t * out, int w, bool avx2) const
+  {
+#if LSPF_HAVE_AVX2
+    if (avx2) {
+      const LspfHsvBins b = avx2_bins ();
+      lspf_yuv_bins_avx2 (&b, cf, kind, p, u, v, out, w);
+      return;
+    }
+#else
+    (void) avx2;
+#endif
+    run_yuv128 (cf, kind, p, u, v, out, w);
+  }
+
+  /* run_yuv's 128-bit form: 16 pixels at a time, the last pixels from
+   * copies padded to 16, so that nothing past the row's bytes is read. */
+  void run_yuv128 (const LspfYuvCoeffs * cf, LspfYuvRow kind,
       const uint8_t * p, const uint8_t * u, const uint8_t * v,
       uint8_t * out, int w) const
   {
@@ -623,8 +647,8 @@ yuv422_to_rgb (const LspfYuvCoeffs * c, LspfFormat fmt, const uint8_t * src,
 }
 
 /* Where the bin map converts to HSV itself, each row of the region from
- * the frame's planes to its bins in one pass (lspf_yuv_bins_avx2 with
- * @avx2, else Binner::run_yuv): no copy, no RGB between.  A region
+ * the frame's planes to its bins in one pass (Binner::run_yuv, by
+ * lspf_yuv_bins_avx2 with @avx2): no copy, no RGB between.  A region
  * starting on an odd pixel takes that one by hand, so that the rest
  * starts on a chroma pair. */
 void
@@ -632,13 +656,6 @@ bin_map_yuv_rows (const LspfFrame * f, const LspfRect * r,
     const Binner & bn, const LspfBinning * binning, uint8_t * map,
     int map_stride, bool avx2)
 {
-#if LSPF_HAVE_AVX2
-  const LspfHsvBins b = { bn.h_bins, bn.s_bins, bn.v_bins, bn.s_min,
-    bn.v_min, bn.grey_base
-  };
-#else
-  (void) avx2;
-#endif
   const LspfYuvCoeffs *cf = frame_coeffs (f);
   LspfYuvRow kind;
   bool odd = r->x & 1;
@@ -690,13 +707,7 @@ bin_map_yuv_rows (const LspfFrame * f, const LspfRect * r,
       u = row;
     if (!v)
       v = u;
-#if LSPF_HAVE_AVX2
-    if (avx2) {
-      lspf_yuv_bins_avx2 (&b, cf, kind, row, u, v, out, w);
-      continue;
-    }
-#endif
-    bn.run_yuv (cf, kind, row, u, v, out, w);
+    bn.run_yuv (cf, kind, row, u, v, out, w, avx2);
   }
 }
 

@@ -71,8 +71,9 @@ foreach way : other_hsv
       suite : 'dsp', timeout : 120)
   endforeach
 endforeach
-# Its cells' gradients go 16 at a time with AVX2, 8 at a time elsewhere
-# (LSPF_SIMD_CELLS=128): on x86 both are checked.
+# Its cells' gradients go 16 at a time with AVX2 and are finished 4 cells
+# at a time, 8 and 2 elsewhere (LSPF_SIMD_CELLS=128): on x86 both are
+# checked.
 if cpu in ['x86', 'x86_64']
   test('simd-cells128-random', test_dsp_paths, args : ['simd', 'random'],
     env : ['LSPF_SIMD_CELLS=128'], suite : 'dsp', timeout : 120)
