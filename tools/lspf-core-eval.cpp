@@ -23,8 +23,10 @@
  * zoom=F (a camera zooming in steadily about the frame's centre, by F
  * over the sequence, frame and ground truth alike: the target's size
  * changes F times; F < 1 zooms out, the borders repeated), i420=1 (the
- * frames reach the core as I420, as from a camera or a decoder: cvtColor's
- * BGR -> I420, an odd last column or row repeated to make the size even),
+ * frames reach the core as I420, as from a camera or a decoder: each 2 x 2
+ * block's chroma the mean of its pixels', as videoconvert makes it; an odd
+ * last column or row repeated to make the size even; i420=2 keeps each
+ * block's top-left chroma instead, as cvtColor's BGR -> I420 does),
  * dsp=none|simd|opencl|auto (kernels; default none), dump=1 (instead of
  * the table, every frame's state, box, confidence, score, spread and
  * contrast at full precision, for byte-for-byte comparisons of two
@@ -241,15 +243,33 @@ change_conditions (std::vector < cv::Mat > &frames, std::vector < Box > &gt,
 
 /* Each frame as packed I420 (a Mat of 3/2 its rows), its size made even
  * by repeating the last column or row, which no box of the ground truth
- * reaches past. */
+ * reaches past.  way 1 gives each 2 x 2 block the mean of its pixels'
+ * chroma, as GStreamer's videoconvert and most encoders do; way 2 keeps
+ * its top-left pixel's, as cvtColor's BGR -> I420 does (aliasing small,
+ * sharp colours).  Both use cvtColor's BT.601 coefficients. */
 static void
-to_i420 (std::vector < cv::Mat > &frames)
+to_i420 (std::vector < cv::Mat > &frames, int way)
 {
   for (cv::Mat & m:frames) {
     cv::Mat even, yuv;
     cv::copyMakeBorder (m, even, 0, m.rows & 1, 0, m.cols & 1,
         cv::BORDER_REPLICATE);
     cv::cvtColor (even, yuv, cv::COLOR_BGR2YUV_I420);
+    if (way == 1) {
+      /* Every pixel's own chroma: each pixel doubled, so each 2 x 2
+       * block's top-left is that pixel; then each block's mean. */
+      cv::Mat big, full;
+      cv::resize (even, big, cv::Size (), 2, 2, cv::INTER_NEAREST);
+      cv::cvtColor (big, full, cv::COLOR_BGR2YUV_I420);
+      int w = even.cols, h = even.rows;
+      for (int p = 0; p < 2; p++) {
+        size_t at = (size_t) w * h + (size_t) p * (w / 2) * (h / 2);
+        size_t big_at = (size_t) 4 * w * h + (size_t) p * w * h;
+        cv::Mat plane (h, w, CV_8UC1, full.data + big_at);
+        cv::Mat half (h / 2, w / 2, CV_8UC1, yuv.data + at);
+        cv::resize (plane, half, half.size (), 0, 0, cv::INTER_AREA);
+      }
+    }
     m = yuv;
   }
 }
@@ -262,7 +282,7 @@ print_help (void)
 
   printf ("lspf-core-eval [key=value ...] SEQUENCE_DIR ...\n\n"
       "  frames=N  verbose=1  upscale=F  every=K  grey=1  dim=F  zoom=F\n"
-      "  i420=1\n"
+      "  i420=1|2 (1: chroma averaged per 2x2, 2: top-left, as cvtColor)\n"
       "  dsp=none|simd|opencl|auto  dump=1|2|3\n"
       "  paper=1 (the paper's tracker, " LSPF_PAPER_SETTINGS ";\n"
       "    the keys after it change it)\n"
@@ -363,7 +383,13 @@ main (int argc, char **argv)
     else if (k == "upscale") upscale = v;
     else if (k == "dump") dump = (int) v;
     else if (k == "grey") grey = (int) v;
-    else if (k == "i420") i420 = (int) v;
+    else if (k == "i420") {
+      i420 = (int) v;
+      if (i420 < 0 || i420 > 2 || v != i420) {
+        fprintf (stderr, "bad value %s for i420 (0, 1 or 2)\n", eq + 1);
+        return 2;
+      }
+    }
     else if (k == "dim") {
       dim = v;
       if (!(dim > 0.0 && dim <= 1.0)) {
@@ -420,7 +446,7 @@ main (int argc, char **argv)
     }
     change_conditions (frames, gt, every, grey, dim, zoom, upscale);
     if (i420)
-      to_i420 (frames);
+      to_i420 (frames, i420);
     size_t n = std::min (frames.size (), gt.size ());
     LspfDspPath got;
     LspfDspOps *ops = lspf_dsp_new (dsp_path, &got, NULL);
