@@ -1306,20 +1306,15 @@ finish_cells (const double (*v)[LSPF_CELL_MAX_CHANNELS], const int64_t * lsum,
 {
   int c = 0;
 
-  (void) avx2;                  /* AVX2 builds only */
-
 #if CV_SIMD128 && CV_SIMD128_64F
   const int no = lspf_cell_orientations (flags);
-  const cv::v_float64x2 floor2 = cv::v_setall_f64 ((double) (cell * cell <<
-          LSPF_LUMA_FRAC));
+  const double floor = (double) (cell * cell << LSPF_LUMA_FRAC);
+  const cv::v_float64x2 floor2 = cv::v_setall_f64 (floor);
 #if LSPF_HAVE_AVX2
-  if (avx2) {
-    c = lspf_finish_cells_avx2 (v, ncell, no, (double) (cell * cell <<
-            LSPF_LUMA_FRAC), out, nc);
-    if (flags & LSPF_CELL_GREY)
-      for (int e = 0; e < c; e++)
-        out[(size_t) no * nc + e] = lspf_cell_grey (lsum[e], cell);
-  }
+  if (avx2)
+    c = lspf_finish_cells_avx2 (v, ncell, no, floor, out, nc);
+#else
+  (void) avx2;
 #endif
   for (; c + 2 <= ncell; c += 2) {
     cv::v_float64x2 x[LSPF_CELL_MAX_CHANNELS], norm = cv::v_setzero_f64 ();
@@ -1330,10 +1325,13 @@ finish_cells (const double (*v)[LSPF_CELL_MAX_CHANNELS], const int64_t * lsum,
     norm = cv::v_sqrt (norm) + floor2;
     for (int k = 0; k < no; k++)
       cv::v_store (out + (size_t) k * nc + c, x[k] / norm);
-    if (flags & LSPF_CELL_GREY)
-      for (int e = 0; e < 2; e++)
-        out[(size_t) no * nc + c + e] = lspf_cell_grey (lsum[c + e], cell);
   }
+  /* the vector forms leave the grey channel of their cells */
+  if (flags & LSPF_CELL_GREY)
+    for (int e = 0; e < c; e++)
+      out[(size_t) no * nc + e] = lspf_cell_grey (lsum[e], cell);
+#else
+  (void) avx2;
 #endif
   for (; c < ncell; c++)
     lspf_cell_finish (v[c], lsum[c], cell, flags, out + c, nc);
