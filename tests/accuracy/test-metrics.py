@@ -126,6 +126,21 @@ def main():
           close(s['iou_on_centred'], 1.0))
     check('IoU on target at the true size (1 + 0.6) / 2',
           close(s['iou_on_sized'], 0.8))
+    check('IoU on target at the true area (1 + 0.6) / 2',
+          close(s['iou_on_scaled'], 0.8))
+    # A box of the true centre, twice as wide as tall (30 x 15): IoU
+    # 300 / 550; at the true area (400) with its aspect, 20 x 10 sqrt 2
+    # px of overlap; at the true size, 1.
+    w = (95, 102.5, 30, 15)
+    s2 = metrics.evaluate([g, g], {'boxes': [g, w], 'lost': [False] * 2,
+                                   'confidence': [None] * 2,
+                                   'pcc': [None] * 2, 'pd': [None] * 2,
+                                   'ms': [1.0] * 2})
+    a = 200 * math.sqrt(2)
+    check('IoU of the wide box 300 / 550', close(s2['iou_on'], 300 / 550.0))
+    check('its IoU at the true area, its own aspect',
+          close(s2['iou_on_scaled'], a / (800 - a)))
+    check('its IoU at the true size 1', close(s2['iou_on_sized'], 1.0))
     # Success: IoU 1 is above all 21 thresholds but 1.0, IoU 0.6 above
     # 0, 0.05, ..., 0.55 (12 of them), IoU 0 above none.
     check('success AUC (20 + 12) / 21 / 5',

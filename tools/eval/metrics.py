@@ -250,8 +250,10 @@ def evaluate(gt, result):
     ious, cles, lost_present, lost_absent = [], [], [], []
     lost_on, tracking_off, box_off = [], [], []
     # On target: the overlap, and what it would be with the true centre
-    # (our size) and with the true size (our centre).
-    on_iou, on_centred, on_sized = [], [], []
+    # (our size), with the true size (our centre), and with the true
+    # area (our centre and aspect): the size's cost split into scale and
+    # aspect.
+    on_iou, on_centred, on_sized, on_scaled = [], [], [], []
     lt_iou, lt_pred, lt_conf = [], [], []
     pccs, pds = [], []
     for i in range(1, n):
@@ -288,6 +290,11 @@ def evaluate(gt, result):
                                           gcy - b[3] / 2.0, b[2], b[3])))
                 on_sized.append(iou(g, (cx - g[2] / 2.0, cy - g[3] / 2.0,
                                         g[2], g[3])))
+                k = math.sqrt(g[2] * g[3] / (b[2] * b[3])) \
+                    if b[2] > 0 and b[3] > 0 else 0.0
+                on_scaled.append(iou(g, (cx - k * b[2] / 2.0,
+                                         cy - k * b[3] / 2.0,
+                                         k * b[2], k * b[3])))
             if overlap <= 0.0:
                 tracking_off.append(not lost)
         if result['pcc'][i] is not None:
@@ -329,6 +336,7 @@ def evaluate(gt, result):
         'iou_on': mean(on_iou),                # IoU, box on the target
         'iou_on_centred': mean(on_centred),    # the same, true centre
         'iou_on_sized': mean(on_sized),        # the same, true size
+        'iou_on_scaled': mean(on_scaled),      # the same, true area
         'predictions': int(sum(lt_pred)),
         'lt_pr': pr,                           # long-term precision
         'lt_re': re,                           # long-term recall

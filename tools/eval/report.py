@@ -64,6 +64,7 @@ def aggregate(rows):
         'auc': mean('auc'), 'p20': mean('p20'),
         'iou_on': mean('iou_on'), 'iou_on_centred': mean('iou_on_centred'),
         'iou_on_sized': mean('iou_on_sized'),
+        'iou_on_scaled': mean('iou_on_scaled'),
         'pcc': mean('pcc'), 'pd': mean('pd'), 'ms': mean('ms'),
         'lt_pr': pr, 'lt_re': re, 'lt_f': metrics.f_score(pr, re),
         'fmax': fm['f'] if fm else None,
@@ -348,6 +349,9 @@ PER_SEQUENCE = (
      'costs', 'iou_on_centred', False, 3),
     ('The same with the box at the true size about its own centre: what '
      'the size costs', 'iou_on_sized', False, 3),
+    ('The same with the box at the true area, its own aspect and centre: '
+     'what the scale costs (the rest of the size\'s cost is the aspect\'s)',
+     'iou_on_scaled', False, 3),
     ('Pixel cross-correlation (%)', 'pcc', False, 1),
     ('Pixel difference accuracy (%)', 'pd', False, 1),
     ('ms per frame (in the element)', 'ms', False, 2))
