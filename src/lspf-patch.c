@@ -702,6 +702,92 @@ lspf_sampler_patch (LspfLumaSampler * s, double left, double top,
   }
 }
 
+/* The region cells [@u0, @u1) overlaps along one axis of @n cells
+ * (clamped to it: edge cells repeat, as whole-cell sampling clamps), as
+ * at most three runs @a[k] .. @b[k] of cells each counted by the share
+ * @w[k] of a cell inside: a cut first cell, whole cells, a cut last
+ * cell.  A span that does not reach into the region keeps the thinnest
+ * sliver of its nearest cell, so that it reads that cell. */
+static int
+exact_runs (double u0, double u1, int n, int *a, int *b, double *w)
+{
+  const double sliver = 1e-3;
+  int ia, ib, k = 0;
+
+  /* written so that NaN lands on a bound */
+  if (!(u0 > 0.0))
+    u0 = 0.0;
+  if (!(u0 < n - 1))
+    u0 = n - 1;
+  if (!(u1 < n))
+    u1 = n;
+  if (!(u1 > u0 + sliver))
+    u1 = u0 + sliver;
+  ia = (int) floor (u0);
+  ib = (int) ceil (u1);
+  if (ib - ia == 1) {
+    a[0] = ia;
+    b[0] = ib;
+    w[0] = u1 - u0;
+    return 1;
+  }
+  a[k] = ia;
+  b[k] = ia + 1;
+  w[k++] = ia + 1 - u0;
+  if (ib - 1 > ia + 1) {
+    a[k] = ia + 1;
+    b[k] = ib - 1;
+    w[k++] = 1.0;
+  }
+  a[k] = ib - 1;
+  b[k] = ib;
+  w[k++] = u1 - (ib - 1);
+  return k;
+}
+
+void
+lspf_sampler_patch_exact (LspfLumaSampler * s, double left, double top,
+    double pw, double ph, int mw, int mh, int *out)
+{
+  const size_t st = (size_t) s->w + 1;
+  int i, j;
+
+  if (!s->frame) {              /* not prepared */
+    memset (out, 0, sizeof (int) * mw * mh);
+    return;
+  }
+  if (!s->built)
+    build_table (s);
+  for (j = 0; j < mh; j++) {
+    int ya[3], yb[3], ny;
+    double wy[3];
+
+    ny = exact_runs ((top + ph * j / mh - s->y0) / s->step,
+        (top + ph * (j + 1) / mh - s->y0) / s->step, s->h, ya, yb, wy);
+    for (i = 0; i < mw; i++) {
+      int xa[3], xb[3], nx, p, q;
+      double wx[3], sum = 0.0, area = 0.0;
+
+      nx = exact_runs ((left + pw * i / mw - s->x0) / s->step,
+          (left + pw * (i + 1) / mw - s->x0) / s->step, s->w, xa, xb, wx);
+      /* Each run's cells summed by the table (below 2^32, so exact
+       * modulo 2^32), each cell counted by the share of it inside. */
+      for (q = 0; q < ny; q++) {
+        const uint32_t *r0 = s->sat + (size_t) ya[q] * st;
+        const uint32_t *r1 = s->sat + (size_t) yb[q] * st;
+        for (p = 0; p < nx; p++) {
+          uint32_t run = r1[xb[p]] + r0[xa[p]] - r0[xb[p]] - r1[xa[p]];
+          double share = wx[p] * wy[q];
+          sum += share * (double) run;
+          area += share * ((double) (xb[p] - xa[p]) * (yb[q] - ya[q]));
+        }
+      }
+      out[(size_t) j * mw + i] =
+          (int) floor (sum / area * (1 << LSPF_LUMA_FRAC) + 0.5);
+    }
+  }
+}
+
 void
 lspf_sampler_clear (LspfLumaSampler * s)
 {

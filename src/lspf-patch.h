@@ -115,6 +115,14 @@ int lspf_sampler_prepare (LspfLumaSampler * s, const LspfDspOps * ops,
 void lspf_sampler_patch (LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out);
 
+/* As lspf_sampler_patch(), but each patch pixel the exact mean over its
+ * real-valued rectangle: region cells cut by its borders count by the
+ * share of them inside.  Whole cells cannot tell apart rectangles that
+ * differ by less than a cell, such as a small target's scale steps; this
+ * can, at a few times the reads. */
+void lspf_sampler_patch_exact (LspfLumaSampler * s, double left, double top,
+    double pw, double ph, int mw, int mh, int *out);
+
 void lspf_sampler_clear (LspfLumaSampler * s);
 
 /* The cell features of a patch (lspf_cell_features_ref) by @ops' kernel,

@@ -321,6 +321,93 @@ test_sampler (void)
   CHECK (bad == 0, "%d patches differ from the cells' means", bad);
 }
 
+/* lspf_sampler_patch_exact(): each patch pixel the mean of the region
+ * cells under its real-valued rectangle, each counted by the share of it
+ * inside, as written out here (within a unit of the rounding, the sums'
+ * order differing): patches finer than the region (a cell cut by up to
+ * four pixels) and coarser (runs of whole cells between cut ones), steps 1
+ * to 3, rectangles out of the frame and of the region (edge cells
+ * repeat). */
+static void
+test_sampler_exact (void)
+{
+  enum { W = 90, H = 70 };
+  static const struct
+  {
+    double x0, y0, x1, y1;
+    int step;
+    double left, top, pw, ph;
+    int mw, mh;
+  } cases[] = {
+    {10, 5, 40, 30, 1, 12.3, 7.9, 17.4, 11.1, 28, 16},
+    {10, 5, 40, 30, 1, 12.3, 7.9, 17.4, 11.1, 5, 3},
+    {0, 0, 90, 70, 2, 3.7, 2.2, 80.5, 61.3, 12, 9},
+    {-6, -4, 30, 30, 3, -5.5, -3.25, 34.1, 33.3, 7, 40},
+    {20, 20, 50, 50, 1, 15.2, 44.6, 40.7, 12.9, 10, 6},
+  };
+  static uint8_t luma[W * H];
+  LspfFrame f;
+  uint64_t st = 11;
+  int c, i, j, bad = 0;
+
+  for (i = 0; i < W * H; i++)
+    luma[i] = (uint8_t) (test_rand (&st) >> 24);
+  memset (&f, 0, sizeof (f));
+  f.format = LSPF_FORMAT_I420;
+  f.width = W;
+  f.height = H;
+  f.planes[0] = f.planes[1] = f.planes[2] = luma;
+  f.strides[0] = W;
+  f.strides[1] = f.strides[2] = W / 2;
+  for (c = 0; c < (int) (sizeof (cases) / sizeof (cases[0])); c++) {
+    LspfLumaSampler s;
+    int mw = cases[c].mw, mh = cases[c].mh, wrong = 0;
+    int *out = malloc (sizeof (int) * mw * mh);
+
+    memset (&s, 0, sizeof (s));
+    CHECK (out && lspf_sampler_prepare (&s, NULL, &f, cases[c].x0,
+            cases[c].y0, cases[c].x1, cases[c].y1, cases[c].step) == LSPF_OK,
+        "exact case %d: prepared", c);
+    lspf_sampler_patch_exact (&s, cases[c].left, cases[c].top, cases[c].pw,
+        cases[c].ph, mw, mh, out);
+    for (j = 0; j < mh; j++) {
+      double ph = cases[c].ph, t = cases[c].top;
+      double v0 = (t + ph * j / mh - s.y0) / s.step;
+      double v1 = (t + ph * (j + 1) / mh - s.y0) / s.step;
+      v0 = v0 < 0 ? 0 : (v0 > s.h - 1 ? s.h - 1 : v0);
+      v1 = v1 > s.h ? s.h : v1;
+      v1 = v1 < v0 + 1e-3 ? v0 + 1e-3 : v1;
+      for (i = 0; i < mw; i++) {
+        double pw = cases[c].pw, l = cases[c].left, sum = 0.0, area = 0.0;
+        double u0 = (l + pw * i / mw - s.x0) / s.step;
+        double u1 = (l + pw * (i + 1) / mw - s.x0) / s.step;
+        int cx, cy, want;
+        u0 = u0 < 0 ? 0 : (u0 > s.w - 1 ? s.w - 1 : u0);
+        u1 = u1 > s.w ? s.w : u1;
+        u1 = u1 < u0 + 1e-3 ? u0 + 1e-3 : u1;
+        for (cy = (int) floor (v0); cy < v1; cy++)
+          for (cx = (int) floor (u0); cx < u1; cx++) {
+            double ox = fmin (u1, cx + 1.0) - fmax (u0, cx);
+            double oy = fmin (v1, cy + 1.0) - fmax (v0, cy);
+            int x = s.x0 + cx * s.step, y = s.y0 + cy * s.step;
+            x = x < 0 ? 0 : (x >= W ? W - 1 : x);
+            y = y < 0 ? 0 : (y >= H ? H - 1 : y);
+            sum += ox * oy * luma[y * W + x];
+            area += ox * oy;
+          }
+        want = (int) floor (sum / area * (1 << LSPF_LUMA_FRAC) + 0.5);
+        if (abs (out[j * mw + i] - want) > 1)
+          wrong++;
+      }
+    }
+    if (wrong)
+      MISMATCH (bad, "exact case %d: %d patch pixels wrong", c, wrong);
+    free (out);
+    lspf_sampler_clear (&s);
+  }
+  CHECK (bad == 0, "%d exact patches differ from the cells' shares", bad);
+}
+
 /* A textured grey disc-and-bars target of radius @r at (cx, cy) over a
  * plain darker background: its size is told by its edges. */
 static void
@@ -736,6 +823,7 @@ main (void)
   test_fft ();
   test_fft_stages ();
   test_sampler ();
+  test_sampler_exact ();
   test_luma_cache ();
   test_scale_filter ();
   test_template ();
