@@ -38,6 +38,7 @@ struct _LspfScaleFilter
 {
   int tw, th;                   /* target at scale 1 */
   int mw, mh;                   /* model sample size, multiples of CELL */
+  int exact;                    /* samples by exact area means */
   int dim;                      /* features per sample */
   int trained;
   double factor[LSPF_SCALE_COUNT];      /* STEP^(k - middle) */
@@ -157,8 +158,12 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
   for (k = 0; k < n; k++) {
     double pw = s->tw * scale * s->factor[k];
     double ph = s->th * scale * s->factor[k];
-    lspf_sampler_patch (&s->sampler, cx - pw * 0.5, cy - ph * 0.5, pw, ph,
-        s->mw, s->mh, s->patch);
+    if (s->exact)
+      lspf_sampler_patch_exact (&s->sampler, cx - pw * 0.5, cy - ph * 0.5,
+          pw, ph, s->mw, s->mh, s->patch);
+    else
+      lspf_sampler_patch (&s->sampler, cx - pw * 0.5, cy - ph * 0.5, pw, ph,
+          s->mw, s->mh, s->patch);
     lspf_cell_features (ops, s->patch, s->mw, s->mh, CELL, 0, s->col);
     for (l = 0; l < s->dim; l++)
       s->x[(size_t) k * s->dim + l] = s->col[l] * s->window[k];
@@ -292,15 +297,20 @@ clampi (int v, int lo, int hi)
   return v < lo ? lo : (v > hi ? hi : v);
 }
 
-/* Model size for a @tw x @th target: at most MODEL_AREA pixels, the
- * target's aspect, whole cells, at least 2 x 2 cells. */
+/* Model size for a @tw x @th target: about MODEL_AREA pixels, the
+ * target's aspect, whole cells, at least 2 x 2 cells.  DSST keeps a
+ * smaller target at its own size; but then, under about 33 pixels a
+ * side, a scale step (3 %) moves its sample's borders by less than a
+ * pixel, and the 17 samples hardly differ: the filter holds the first
+ * size however the target grows (docs/accuracy.md, "The scale filter on
+ * small targets").  Such a target is sampled up to the model's size by
+ * exact area means (samples()), which see the steps. */
 static void
 model_size (int tw, int th, int *mw, int *mh)
 {
-  double k = 1.0, area = (double) tw * th;
+  double k, area = (double) tw * th;
 
-  if (area > MODEL_AREA)
-    k = sqrt (MODEL_AREA / area);
+  k = sqrt (MODEL_AREA / (area >= 1.0 ? area : 1.0));
   *mw = (int) floor (tw * k / CELL + 0.5) * CELL;
   *mh = (int) floor (th * k / CELL + 0.5) * CELL;
   *mw = clampi (*mw, 2 * CELL, MODEL_AREA / (2 * CELL));
@@ -322,6 +332,8 @@ lspf_scale_init (LspfScaleFilter * s, const LspfDspOps * ops,
   size_t nd;
 
   model_size (tw, th, &mw, &mh);
+  /* Sampled up: whole-pixel samples would carry nothing more. */
+  s->exact = (double) tw * th < MODEL_AREA;
   dim = (mw / CELL) * (mh / CELL) * ORIENT;
   nd = (size_t) dim * LSPF_SCALE_COUNT;
   if (dim != s->dim || mw != s->mw || mh != s->mh) {

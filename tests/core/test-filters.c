@@ -433,6 +433,39 @@ draw_target (uint8_t * rgb, int w, int h, double cx, double cy, double r,
   }
 }
 
+/* draw_target() as a camera sees it: each pixel the mean of 4 x 4 points
+ * over its area, so that a target growing by less than a pixel changes
+ * the pixels on its borders a little (a point-sampled one changes them
+ * only as a border crosses a pixel's centre). */
+static void
+draw_target_area (uint8_t * rgb, int w, int h, double cx, double cy,
+    double r)
+{
+  int x, y, i, j;
+
+  for (y = 0; y < h; y++) {
+    for (x = 0; x < w; x++) {
+      int sum = 0;
+      for (j = 0; j < 4; j++) {
+        for (i = 0; i < 4; i++) {
+          double px = x + (i + 0.5) / 4, py = y + (j + 0.5) / 4;
+          double dx = (px - cx) / r, dy = (py - cy) / r;
+          int v = 60 + ((x * 7 + y * 3) % 11);
+          if (dx * dx + dy * dy < 1.0) {
+            int ring = (int) floor (sqrt (dx * dx + dy * dy) * 4.0);
+            v = (ring & 1) ? 220 : 120;
+            if (fabs (dy) < 0.15)
+              v = 30;
+          }
+          sum += v;
+        }
+      }
+      rgb[(y * w + x) * 3] = rgb[(y * w + x) * 3 + 1] =
+          rgb[(y * w + x) * 3 + 2] = (uint8_t) ((sum + 8) / 16);
+    }
+  }
+}
+
 static LspfFrame
 rgb_frame (uint8_t * rgb, int w, int h)
 {
@@ -567,6 +600,23 @@ test_scale_filter (void)
       printf ("%d truth %.3f scale %.3f\n", i, r / 30, scale);
   }
   CHECK (scale > 1.25, "slow growth to 1.5: %.3f, not half of it", scale);
+
+  /* A small target, 16 pixels across, 1.5x over 60 frames: a scale step
+   * is half a pixel of it, and whole-pixel samples held it at 1.00; the
+   * exact samples of its model follow (1.47). */
+  draw_target_area (rgb, W, H, 100, 80, 8);
+  CHECK (lspf_scale_init (s, NULL, &f, 100, 80, 16, 16, 1.0)
+      == LSPF_OK, "init small");
+  scale = 1.0;
+  for (i = 1; i <= 60; i++) {
+    r = 8 * (1.0 + 0.5 * i / 60);
+    draw_target_area (rgb, W, H, 100, 80, r);
+    scale = lspf_scale_detect (s, NULL, &f, 100, 80, scale);
+    lspf_scale_update (s, NULL, &f, 100, 80, scale, 0.025);
+    if (getenv ("TEST_VERBOSE") && i % 10 == 0)
+      printf ("%d truth %.3f scale %.3f (small)\n", i, r / 8, scale);
+  }
+  CHECK (scale > 1.3, "small target grown to 1.5: %.3f", scale);
   /* Hostile: a huge box far outside the frame reads only edge pixels,
    * with bounded cost, and answers without crashing. */
   CHECK (lspf_scale_init (s, NULL, &f, -1e7, 1e7, 100000, 100000,
