@@ -745,12 +745,17 @@ exact_runs (double u0, double u1, int n, int *a, int *b, double *w)
   return k;
 }
 
+/* Columns whose runs lspf_sampler_patch_exact() keeps at once. */
+#define EXACT_COLS 128
+
 void
 lspf_sampler_patch_exact (LspfLumaSampler * s, double left, double top,
     double pw, double ph, int mw, int mh, int *out)
 {
   const size_t st = (size_t) s->w + 1;
-  int i, j;
+  int xa[EXACT_COLS][3], xb[EXACT_COLS][3], nx[EXACT_COLS];
+  double wx[EXACT_COLS][3], lx[EXACT_COLS][3];
+  int i0, i, j;
 
   if (!s->frame) {              /* not prepared */
     memset (out, 0, sizeof (int) * mw * mh);
@@ -758,32 +763,48 @@ lspf_sampler_patch_exact (LspfLumaSampler * s, double left, double top,
   }
   if (!s->built)
     build_table (s);
-  for (j = 0; j < mh; j++) {
-    int ya[3], yb[3], ny;
-    double wy[3];
+  /* The columns' runs depend on the column only: found once a block of
+   * columns, as the rows' once a row. */
+  for (i0 = 0; i0 < mw; i0 += EXACT_COLS) {
+    int nc = mw - i0 < EXACT_COLS ? mw - i0 : EXACT_COLS, p, q;
 
-    ny = exact_runs ((top + ph * j / mh - s->y0) / s->step,
-        (top + ph * (j + 1) / mh - s->y0) / s->step, s->h, ya, yb, wy);
-    for (i = 0; i < mw; i++) {
-      int xa[3], xb[3], nx, p, q;
-      double wx[3], sum = 0.0, area = 0.0;
+    for (i = 0; i < nc; i++) {
+      nx[i] = exact_runs ((left + pw * (i0 + i) / mw - s->x0) / s->step,
+          (left + pw * (i0 + i + 1) / mw - s->x0) / s->step, s->w, xa[i],
+          xb[i], wx[i]);
+      /* a run's length: its share (1 unless it is one cut cell) times
+       * its cells, one rounding either way */
+      for (p = 0; p < nx[i]; p++)
+        lx[i][p] = wx[i][p] * (double) (xb[i][p] - xa[i][p]);
+    }
+    for (j = 0; j < mh; j++) {
+      int ya[3], yb[3], ny;
+      double wy[3], ly[3];
 
-      nx = exact_runs ((left + pw * i / mw - s->x0) / s->step,
-          (left + pw * (i + 1) / mw - s->x0) / s->step, s->w, xa, xb, wx);
-      /* Each run's cells summed by the table (below 2^32, so exact
-       * modulo 2^32), each cell counted by the share of it inside. */
-      for (q = 0; q < ny; q++) {
-        const uint32_t *r0 = s->sat + (size_t) ya[q] * st;
-        const uint32_t *r1 = s->sat + (size_t) yb[q] * st;
-        for (p = 0; p < nx; p++) {
-          uint32_t run = r1[xb[p]] + r0[xa[p]] - r0[xb[p]] - r1[xa[p]];
-          double share = wx[p] * wy[q];
-          sum += share * (double) run;
-          area += share * ((double) (xb[p] - xa[p]) * (yb[q] - ya[q]));
+      ny = exact_runs ((top + ph * j / mh - s->y0) / s->step,
+          (top + ph * (j + 1) / mh - s->y0) / s->step, s->h, ya, yb, wy);
+      for (q = 0; q < ny; q++)
+        ly[q] = wy[q] * (double) (yb[q] - ya[q]);
+      for (i = 0; i < nc; i++) {
+        double sum = 0.0, area = 0.0;
+
+        /* Each run's cells summed by the table (below 2^32, so exact
+         * modulo 2^32), each cell counted by the share of it inside. */
+        for (q = 0; q < ny; q++) {
+          const uint32_t *r0 = s->sat + (size_t) ya[q] * st;
+          const uint32_t *r1 = s->sat + (size_t) yb[q] * st;
+          for (p = 0; p < nx[i]; p++) {
+            const int a = xa[i][p], b = xb[i][p];
+            uint32_t run = r1[b] + r0[a] - r0[b] - r1[a];
+            double share = wx[i][p] * wy[q];
+            sum += share * (double) run;
+            area += lx[i][p] * ly[q];
+          }
         }
+        /* rounded: the mean is not negative, so truncation floors */
+        out[(size_t) j * mw + i0 + i] =
+            (int) (sum / area * (1 << LSPF_LUMA_FRAC) + 0.5);
       }
-      out[(size_t) j * mw + i] =
-          (int) floor (sum / area * (1 << LSPF_LUMA_FRAC) + 0.5);
     }
   }
 }
