@@ -216,6 +216,36 @@ test_fft_stages (void)
 }
 
 /* The region cell of frame coordinate @v, clamped to [@lo, @hi]. */
+/* A sampler's region [x0, x1) x [y0, y1) at @step, and the patch read:
+ * the rectangle at (left, top), pw x ph, into mw x mh pixels. */
+typedef struct
+{
+  double x0, y0, x1, y1;
+  int step;
+  double left, top, pw, ph;
+  int mw, mh;
+} SamplerCase;
+
+/* A @w x @h frame of random luma (the seed @seed), its chroma planes the
+ * same bytes: the samplers read the luma only. */
+static LspfFrame
+noise_frame (uint8_t * luma, int w, int h, uint64_t seed)
+{
+  LspfFrame f;
+  int i;
+
+  for (i = 0; i < w * h; i++)
+    luma[i] = (uint8_t) (test_rand (&seed) >> 24);
+  memset (&f, 0, sizeof (f));
+  f.format = LSPF_FORMAT_I420;
+  f.width = w;
+  f.height = h;
+  f.planes[0] = f.planes[1] = f.planes[2] = luma;
+  f.strides[0] = w;
+  f.strides[1] = f.strides[2] = w / 2;
+  return f;
+}
+
 static int
 cell_index (double v, int origin, int step, int lo, int hi)
 {
@@ -234,13 +264,7 @@ static void
 test_sampler (void)
 {
   enum { W = 1500, H = 23 };
-  static const struct
-  {
-    double x0, y0, x1, y1;
-    int step;
-    double left, top, pw, ph;
-    int mw, mh;
-  } cases[] = {
+  static const SamplerCase cases[] = {
     {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 64, 32},
     {10, 2, 60, 20, 1, 12.5, 3.25, 40, 15, 8, 5},
     /* finer across only; finer on some rows and not others */
@@ -252,19 +276,9 @@ test_sampler (void)
     {5, 5, 1300, 20, 1, 5, 5, 1290, 14, 1200, 4},
   };
   static uint8_t luma[W * H];
-  LspfFrame f;
-  uint64_t st = 5;
+  LspfFrame f = noise_frame (luma, W, H, 5);
   int c, i, j, bad = 0;
 
-  for (i = 0; i < W * H; i++)
-    luma[i] = (uint8_t) (test_rand (&st) >> 24);
-  memset (&f, 0, sizeof (f));
-  f.format = LSPF_FORMAT_I420;
-  f.width = W;
-  f.height = H;
-  f.planes[0] = f.planes[1] = f.planes[2] = luma;
-  f.strides[0] = W;
-  f.strides[1] = f.strides[2] = W / 2;
   for (c = 0; c < (int) (sizeof (cases) / sizeof (cases[0])); c++) {
     LspfLumaSampler s;
     int *out = malloc (sizeof (int) * cases[c].mw * cases[c].mh), wrong = 0;
@@ -332,13 +346,7 @@ static void
 test_sampler_exact (void)
 {
   enum { W = 90, H = 70 };
-  static const struct
-  {
-    double x0, y0, x1, y1;
-    int step;
-    double left, top, pw, ph;
-    int mw, mh;
-  } cases[] = {
+  static const SamplerCase cases[] = {
     {10, 5, 40, 30, 1, 12.3, 7.9, 17.4, 11.1, 28, 16},
     {10, 5, 40, 30, 1, 12.3, 7.9, 17.4, 11.1, 5, 3},
     {0, 0, 90, 70, 2, 3.7, 2.2, 80.5, 61.3, 12, 9},
@@ -346,19 +354,9 @@ test_sampler_exact (void)
     {20, 20, 50, 50, 1, 15.2, 44.6, 40.7, 12.9, 10, 6},
   };
   static uint8_t luma[W * H];
-  LspfFrame f;
-  uint64_t st = 11;
+  LspfFrame f = noise_frame (luma, W, H, 11);
   int c, i, j, bad = 0;
 
-  for (i = 0; i < W * H; i++)
-    luma[i] = (uint8_t) (test_rand (&st) >> 24);
-  memset (&f, 0, sizeof (f));
-  f.format = LSPF_FORMAT_I420;
-  f.width = W;
-  f.height = H;
-  f.planes[0] = f.planes[1] = f.planes[2] = luma;
-  f.strides[0] = W;
-  f.strides[1] = f.strides[2] = W / 2;
   for (c = 0; c < (int) (sizeof (cases) / sizeof (cases[0])); c++) {
     LspfLumaSampler s;
     int mw = cases[c].mw, mh = cases[c].mh, wrong = 0;
