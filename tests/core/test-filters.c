@@ -406,8 +406,27 @@ test_sampler_exact (void)
   CHECK (bad == 0, "%d exact patches differ from the cells' shares", bad);
 }
 
-/* A textured grey disc-and-bars target of radius @r at (cx, cy) over a
- * plain darker background: its size is told by its edges. */
+/* The luma at the point (@px, @py) of pixel (@x, @y) of a textured grey
+ * disc-and-bars target of radius @r at (@cx, @cy) over a plain darker
+ * background: its size is told by its edges. */
+static int
+target_luma (double px, double py, int x, int y, double cx, double cy,
+    double r, int offset)
+{
+  double dx = (px - cx) / r, dy = (py - cy) / r;
+  int v = 60 + ((x * 7 + y * 3) % 11);
+
+  if (dx * dx + dy * dy < 1.0) {
+    /* Rings and a bar, in the target's own coordinates. */
+    int ring = (int) floor (sqrt (dx * dx + dy * dy) * 4.0 + offset);
+    v = (ring & 1) ? 220 : 120;
+    if (fabs (dy) < 0.15)
+      v = 30;
+  }
+  return v;
+}
+
+/* The target, each pixel its luma at the pixel's corner point. */
 static void
 draw_target (uint8_t * rgb, int w, int h, double cx, double cy, double r,
     int offset)
@@ -416,15 +435,7 @@ draw_target (uint8_t * rgb, int w, int h, double cx, double cy, double r,
 
   for (y = 0; y < h; y++) {
     for (x = 0; x < w; x++) {
-      double dx = (x - cx) / r, dy = (y - cy) / r;
-      int v = 60 + ((x * 7 + y * 3) % 11);
-      if (dx * dx + dy * dy < 1.0) {
-        /* Rings and a bar, in the target's own coordinates. */
-        int ring = (int) floor (sqrt (dx * dx + dy * dy) * 4.0 + offset);
-        v = (ring & 1) ? 220 : 120;
-        if (fabs (dy) < 0.15)
-          v = 30;
-      }
+      int v = target_luma (x, y, x, y, cx, cy, r, offset);
       rgb[(y * w + x) * 3] = rgb[(y * w + x) * 3 + 1] =
           rgb[(y * w + x) * 3 + 2] = (uint8_t) v;
     }
@@ -434,7 +445,7 @@ draw_target (uint8_t * rgb, int w, int h, double cx, double cy, double r,
 /* draw_target() as a camera sees it: each pixel the mean of 4 x 4 points
  * over its area, so that a target growing by less than a pixel changes
  * the pixels on its borders a little (a point-sampled one changes them
- * only as a border crosses a pixel's centre). */
+ * only as a border crosses a pixel's corner). */
 static void
 draw_target_area (uint8_t * rgb, int w, int h, double cx, double cy,
     double r)
@@ -444,20 +455,10 @@ draw_target_area (uint8_t * rgb, int w, int h, double cx, double cy,
   for (y = 0; y < h; y++) {
     for (x = 0; x < w; x++) {
       int sum = 0;
-      for (j = 0; j < 4; j++) {
-        for (i = 0; i < 4; i++) {
-          double px = x + (i + 0.5) / 4, py = y + (j + 0.5) / 4;
-          double dx = (px - cx) / r, dy = (py - cy) / r;
-          int v = 60 + ((x * 7 + y * 3) % 11);
-          if (dx * dx + dy * dy < 1.0) {
-            int ring = (int) floor (sqrt (dx * dx + dy * dy) * 4.0);
-            v = (ring & 1) ? 220 : 120;
-            if (fabs (dy) < 0.15)
-              v = 30;
-          }
-          sum += v;
-        }
-      }
+      for (j = 0; j < 4; j++)
+        for (i = 0; i < 4; i++)
+          sum += target_luma (x + (i + 0.5) / 4, y + (j + 0.5) / 4, x, y,
+              cx, cy, r, 0);
       rgb[(y * w + x) * 3] = rgb[(y * w + x) * 3 + 1] =
           rgb[(y * w + x) * 3 + 2] = (uint8_t) ((sum + 8) / 16);
     }
