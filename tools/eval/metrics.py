@@ -37,6 +37,11 @@ def iou(a, b):
     return inter / union if union > 0 else 0.0
 
 
+def centred_box(cx, cy, w, h):
+    """The w x h box (x, y, w, h) centred on (cx, cy)."""
+    return (cx - w / 2.0, cy - h / 2.0, w, h)
+
+
 def clip_box(box, size):
     """@box (x, y, w, h) cut to the frame @size (width, height); None when
     nothing of it is inside.  @size None leaves the box as it is."""
@@ -285,16 +290,13 @@ def evaluate(gt, result):
             if g[0] <= cx <= g[0] + g[2] and g[1] <= cy <= g[1] + g[3]:
                 lost_on.append(lost)
                 gcx, gcy = g[0] + g[2] / 2.0, g[1] + g[3] / 2.0
-                on_iou.append(overlap)
-                on_centred.append(iou(g, (gcx - b[2] / 2.0,
-                                          gcy - b[3] / 2.0, b[2], b[3])))
-                on_sized.append(iou(g, (cx - g[2] / 2.0, cy - g[3] / 2.0,
-                                        g[2], g[3])))
                 k = math.sqrt(g[2] * g[3] / (b[2] * b[3])) \
                     if b[2] > 0 and b[3] > 0 else 0.0
-                on_scaled.append(iou(g, (cx - k * b[2] / 2.0,
-                                         cy - k * b[3] / 2.0,
-                                         k * b[2], k * b[3])))
+                on_iou.append(overlap)
+                on_centred.append(iou(g, centred_box(gcx, gcy, b[2], b[3])))
+                on_sized.append(iou(g, centred_box(cx, cy, g[2], g[3])))
+                on_scaled.append(iou(g, centred_box(cx, cy, k * b[2],
+                                                    k * b[3])))
             if overlap <= 0.0:
                 tracking_off.append(not lost)
         if result['pcc'][i] is not None:
