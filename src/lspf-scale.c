@@ -38,7 +38,6 @@ struct _LspfScaleFilter
 {
   int tw, th;                   /* target at scale 1 */
   int mw, mh;                   /* model sample size, multiples of CELL */
-  int exact;                    /* samples by exact area means */
   int dim;                      /* features per sample */
   int trained;
   double factor[LSPF_SCALE_COUNT];      /* STEP^(k - middle) */
@@ -136,6 +135,15 @@ dft_real (const LspfScaleFilter * s, const double *x, int dim, double *re,
   }
 }
 
+/* Whether the target is under the model's area, so sampled up
+ * (model_size()): by exact area means then, since whole-pixel samples
+ * would carry nothing more. */
+static inline int
+sampled_up (const LspfScaleFilter * s)
+{
+  return (double) s->tw * s->th < MODEL_AREA;
+}
+
 /* The features of the samples at scale @scale * factor[k] around
  * (@cx, @cy), Hann-windowed over k, into s->x (sample by sample), and
  * their DFT over k into s->xf_re/im (frequency by frequency). */
@@ -158,7 +166,7 @@ samples (LspfScaleFilter * s, const LspfDspOps * ops, const LspfFrame * f,
   for (k = 0; k < n; k++) {
     double pw = s->tw * scale * s->factor[k];
     double ph = s->th * scale * s->factor[k];
-    if (s->exact)
+    if (sampled_up (s))
       lspf_sampler_patch_exact (&s->sampler, cx - pw * 0.5, cy - ph * 0.5,
           pw, ph, s->mw, s->mh, s->patch);
     else
@@ -332,8 +340,6 @@ lspf_scale_init (LspfScaleFilter * s, const LspfDspOps * ops,
   size_t nd;
 
   model_size (tw, th, &mw, &mh);
-  /* Sampled up: whole-pixel samples would carry nothing more. */
-  s->exact = (double) tw * th < MODEL_AREA;
   dim = (mw / CELL) * (mh / CELL) * ORIENT;
   nd = (size_t) dim * LSPF_SCALE_COUNT;
   if (dim != s->dim || mw != s->mw || mh != s->mh) {
